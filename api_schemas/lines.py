@@ -1,0 +1,121 @@
+"""Line types drawn over the mesh, and how lines meet the surface."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from api_schemas.base import Color, Degrees, Pixels, Strict
+
+
+class LineStyle(Strict):
+    enabled: bool = True
+    width: Pixels = Field(1.5, description="Line width in output pixels.")
+    color: Color = "#000000"
+
+
+class ObjectSpace(LineStyle):
+    """Every manifold edge between a front- and a back-facing face, per frame."""
+
+    method: Literal["object_space"] = "object_space"
+    width: Pixels = 2.5
+
+
+class TextureSilhouette(LineStyle):
+    """Sphere-map texture indexed by the view-space normal: dark where n·v → 0 (mipmapped)."""
+
+    method: Literal["texture"] = "texture"
+    width: Pixels = 2.5
+
+
+class BackfaceLines(LineStyle):
+    """Front faces, then back faces drawn as lines of ``width`` with polygon offset."""
+
+    method: Literal["backface_lines"] = "backface_lines"
+    width: Pixels = 2.5
+
+
+class BackfaceFill(LineStyle):
+    """Inverted hull: back faces filled in ``color``, pushed toward the viewer."""
+
+    method: Literal["backface_fill"] = "backface_fill"
+    width: Pixels = 2.5
+    offset: Annotated[float, Field(gt=0, le=64)] | None = Field(
+        None,
+        description="Push of the back faces in pixels; controls the thickness. Default: width.",
+    )
+
+
+class ImageSpace(LineStyle):
+    """Edges from depth and normal discontinuities of the rendered buffers."""
+
+    method: Literal["image_space"] = "image_space"
+    width: Pixels = 2.5
+    depth_threshold: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.02, description="Depth jump, as a fraction of the bounding-sphere diameter."
+    )
+    normal_threshold: Degrees = Field(50.0, description="Normal change between neighbours.")
+
+
+Silhouette = Annotated[
+    ObjectSpace | TextureSilhouette | BackfaceLines | BackfaceFill | ImageSpace,
+    Field(discriminator="method"),
+]
+
+
+class Crease(LineStyle):
+    angle: Degrees = Field(
+        60.0,
+        description="Edges whose two face normals differ by more than this angle "
+        "(0° = flat; Blender's 'crease angle' is 180° minus this).",
+    )
+
+
+class Boundary(LineStyle):
+    """Edges with a single face (holes, open borders)."""
+
+
+class Wireframe(LineStyle):
+    enabled: bool = False
+    width: Pixels = 1.0
+    method: Literal["polygon_offset", "stencil", "texture"] = Field(
+        "polygon_offset",
+        description="How lines win the z conflict with the fill: `polygon_offset` (two passes), "
+        "`stencil` (exact, per polygon, slow), `texture` (1D line texture, one pass).",
+    )
+
+
+class Hidden(Strict):
+    mode: Literal["off", "dashed", "faint", "show"] = Field(
+        "off",
+        description="`off`: hidden lines removed; `dashed`/`faint`: also drawn in their own style; "
+        "`show`: no removal at all (x-ray).",
+    )
+    color: Color = "#7f7f7f"
+    width: Pixels = 1.0
+    dash: Annotated[float, Field(gt=0, le=256)] = Field(6.0, description="Dash length in pixels.")
+
+
+class Halo(Strict):
+    width: Annotated[float, Field(ge=0, le=32)] = Field(
+        0.0, description="Gap in pixels cut around nearer lines in the lines behind; 0 = off."
+    )
+    shorten: bool = Field(True, description="Shorten the halo near line endpoints (keeps corners).")
+
+
+class Offset(Strict):
+    """glPolygonOffset(factor, units) used by every method that pushes the fill back."""
+
+    factor: Annotated[float, Field(ge=0, le=16)] = 1.0
+    units: Annotated[float, Field(ge=0, le=4096)] = 1.0
+
+
+class Lines(Strict):
+    silhouette: Silhouette = Field(default_factory=ObjectSpace)
+    crease: Crease = Field(default_factory=Crease)
+    boundary: Boundary = Field(default_factory=Boundary)
+    wireframe: Wireframe = Field(default_factory=Wireframe)
+    hidden: Hidden = Field(default_factory=Hidden)
+    halo: Halo = Field(default_factory=Halo)
+    offset: Offset = Field(default_factory=Offset)

@@ -1,0 +1,78 @@
+"""Named presets: partial requests merged under the caller's fields.
+
+A preset is written as the fields it changes from the schema defaults; ``GET /v1/presets``
+returns each one resolved into a full RenderRequest.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat"]
+
+# Discriminator keys: when caller and base disagree on one, the caller's subtree replaces
+# the base's instead of merging into it (a backface_fill ``offset`` must not leak into
+# an object_space silhouette).
+_TAGS = ("mode", "method")
+
+# What every request starts from before a preset or the caller's fields apply, so that a
+# partial subtree such as ``{"lines": {"silhouette": {"width": 3}}}`` still names its method.
+BASE: dict[str, Any] = {
+    "fill": {"mode": "toon"},
+    "lines": {"silhouette": {"method": "object_space"}},
+}
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "toon": {},
+    "lambert": {
+        "fill": {"mode": "lambert"},
+        "lines": {"silhouette": {"enabled": False}, "crease": {"enabled": False},
+                  "boundary": {"enabled": False}},
+    },
+    "flat": {
+        "fill": {"mode": "flat"},
+        "lines": {"crease": {"enabled": False}, "boundary": {"enabled": False}},
+    },
+    "hidden_line": {
+        "fill": {"mode": "none"},
+        "lines": {
+            "silhouette": {"width": 1.5},
+            "crease": {"angle": 40.0, "width": 1.5},
+            "hidden": {"mode": "dashed"},
+        },
+    },
+    "halo": {
+        "fill": {"mode": "none"},
+        "lines": {
+            "silhouette": {"width": 1.5},
+            "crease": {"width": 1.5},
+            "hidden": {"mode": "show", "color": "#000000", "width": 1.5},
+            "halo": {"width": 3.0},
+        },
+    },
+    "wireframe": {
+        "lines": {"wireframe": {"enabled": True, "method": "polygon_offset", "width": 1.0,
+                                "color": "#202020"}},
+    },
+    "technical": {
+        "fill": {"mode": "gooch"},
+        "lines": {
+            "silhouette": {"width": 2.0},
+            "crease": {"angle": 35.0, "width": 1.5},
+            "hidden": {"mode": "dashed", "color": "#5a5a5a"},
+        },
+    },
+}
+
+
+def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
+    """``override`` on top of ``base``, recursively; a changed ``mode``/``method`` replaces."""
+    if any(t in base and t in override and base[t] != override[t] for t in _TAGS):
+        return dict(override)
+    out = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = value
+    return out
