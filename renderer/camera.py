@@ -1,0 +1,112 @@
+"""Camera: orbit (auto-fit to the bounding sphere) or explicit, to view and projection matrices.
+
+Matrices are row-major 4×4 acting on column vectors (``clip = proj @ view @ [x, y, z, 1]``),
+in the mesh's own coordinates: the mesh is never moved or scaled.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from api_schemas.camera import Camera, Light
+from renderer.types import Matrix4
+
+_DEPTH_PAD = 1.05  # near/far sit 5% outside the bounding sphere
+
+
+@dataclass(frozen=True, eq=False)
+class View:
+    view: Matrix4
+    proj: Matrix4
+    eye: np.ndarray  # (3,) float64, mesh coordinates
+    forward: np.ndarray  # (3,) float64 unit, eye toward target
+    orthographic: bool
+    width: int
+    height: int
+
+    @property
+    def mvp(self) -> Matrix4:
+        return self.proj @ self.view
+
+    def project(self, points: np.ndarray) -> np.ndarray:
+        """(n, 3) mesh points -> (n, 3) pixel x, pixel y (row 0 at the top), NDC depth."""
+        homo = np.hstack([points, np.ones((len(points), 1))]) @ self.mvp.T
+        ndc = homo[:, :3] / homo[:, 3:4]
+        x = (ndc[:, 0] * 0.5 + 0.5) * self.width
+        y = (0.5 - ndc[:, 1] * 0.5) * self.height
+        return np.stack([x, y, ndc[:, 2]], axis=1)
+
+
+def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> Matrix4:
+    f = target - eye
+    f = f / np.linalg.norm(f)
+    s = np.cross(f, up)
+    if np.linalg.norm(s) < 1e-9:  # up parallel to the view direction: pick another up
+        s = np.cross(f, [0.0, 0.0, 1.0] if abs(f[2]) < 0.9 else [1.0, 0.0, 0.0])
+    s = s / np.linalg.norm(s)
+    u = np.cross(s, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, u, -f
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> Matrix4:
+    f = 1.0 / math.tan(math.radians(fov_y_deg) / 2)
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = f / aspect, f
+    m[2, 2], m[2, 3] = (far + near) / (near - far), 2 * far * near / (near - far)
+    m[3, 2] = -1.0
+    return m
+
+
+def orthographic(half_w: float, half_h: float, near: float, far: float) -> Matrix4:
+    m = np.eye(4)
+    m[0, 0], m[1, 1] = 1 / half_w, 1 / half_h
+    m[2, 2], m[2, 3] = -2 / (far - near), -(far + near) / (far - near)
+    return m
+
+
+def make_view(
+    camera: Camera, center: np.ndarray, radius: float, width: int, height: int
+) -> View:
+    """View and projection for ``camera`` around a bounding sphere (``center``, ``radius``)."""
+    aspect = width / height
+    radius = max(radius, 1e-12)
+    ortho = camera.projection == "orthographic"
+    if camera.eye is None:
+        az, el = math.radians(camera.azimuth), math.radians(camera.elevation)
+        direction = np.array([math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az)])
+        # Fit the sphere in the narrower of the two fields of view.
+        half_v = math.radians(camera.fov) / 2
+        half = min(half_v, math.atan(math.tan(half_v) * aspect))
+        distance = radius * camera.margin / math.sin(half) if not ortho else 3 * radius
+        eye = center + direction * distance
+        target, up = center, np.array([0.0, 1.0, 0.0])
+    else:
+        eye = np.asarray(camera.eye, dtype=np.float64)
+        target = np.asarray(camera.target, dtype=np.float64) if camera.target else center
+        up = np.asarray(camera.up, dtype=np.float64) if camera.up else np.array([0.0, 1.0, 0.0])
+    view = look_at(eye, target, up)
+    depth = -(view @ np.append(center, 1.0))[2]  # view-space distance to the sphere's center
+    far = depth + radius * _DEPTH_PAD
+    near = max(depth - radius * _DEPTH_PAD, far * 1e-4)
+    if ortho:
+        half_h = radius * (camera.margin if camera.eye is None else 1.0)
+        half_h = half_h if aspect >= 1 else half_h / aspect
+        proj = orthographic(half_h * aspect, half_h, near, far)
+    else:
+        proj = perspective(camera.fov, aspect, near, far)
+    forward = (target - eye) / np.linalg.norm(target - eye)
+    return View(view, proj, eye, forward, ortho, width, height)
+
+
+def light_direction(light: Light, view: View) -> np.ndarray:
+    """(3,) float32 unit direction toward the light, in view space."""
+    d = np.asarray(light.direction, dtype=np.float64)
+    if light.space == "world":
+        d = view.view[:3, :3] @ d
+    return (d / np.linalg.norm(d)).astype(np.float32)

@@ -1,0 +1,129 @@
+"""Shader sources: ``#include`` resolution, ``#define`` injection, the program registry.
+
+Sources live in the ``shaders`` package (``importlib.resources``). ``#include "x.glsl"`` on
+its own line splices ``shaders/include/x.glsl``; a ``#line`` directive after each splice
+keeps compiler messages pointing at the right file and line (source numbers are mapped back
+to file names in :class:`ShaderError`).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from importlib import resources
+
+import moderngl
+
+from renderer.errors import ShaderError
+
+_INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
+_LOG_LOCATION = re.compile(r"\b(\d+):(\d+)\((\d+)\)")
+
+
+@dataclass(frozen=True)
+class ProgramSpec:
+    vertex: str
+    fragment: str
+    geometry: str | None = None
+
+
+# Every program, listed once; compiled at worker start.
+PROGRAMS: dict[str, ProgramSpec] = {
+    "fill_flat": ProgramSpec("surface.vert", "flat.frag"),
+    "fill_lambert": ProgramSpec("surface.vert", "lambert.frag"),
+    "fill_toon": ProgramSpec("surface.vert", "toon.frag"),
+    "fill_gooch": ProgramSpec("surface.vert", "gooch.frag"),
+    "fill_depth": ProgramSpec("surface.vert", "depth_only.frag"),
+    "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
+}
+
+
+def _read(name: str) -> str:
+    root = resources.files("shaders")
+    path = root.joinpath(name) if "/" not in name else root.joinpath(*name.split("/"))
+    try:
+        return path.read_text(encoding="utf-8")
+    except (FileNotFoundError, IsADirectoryError) as exc:
+        raise ShaderError(f"shader file not found: shaders/{name}") from exc
+
+
+def preprocess(
+    name: str, defines: Mapping[str, str | int | float] | None = None
+) -> tuple[str, list[str]]:
+    """Source of ``name`` with includes spliced and ``defines`` inserted after ``#version``.
+
+    Returns
+    -------
+    (source, files): ``files[i]`` is the file that ``#line`` source number ``i`` stands for.
+    """
+    files: list[str] = [name]
+    out: list[str] = []
+
+    def splice(file: str, number: int, stack: tuple[str, ...]) -> None:
+        for lineno, line in enumerate(_read(file).splitlines(), start=1):
+            match = _INCLUDE.match(line)
+            if match is None:
+                out.append(line)
+                if line.lstrip().startswith("#version") and not stack and defines:
+                    out.extend(f"#define {key} {value}" for key, value in defines.items())
+                    out.append(f"#line {lineno + 1} {number}")
+                continue
+            include = f"include/{match.group(1)}"
+            if include in stack or include == file:
+                chain = " -> ".join((*stack, file, include))
+                raise ShaderError(f"include cycle: {chain}")
+            files.append(include)
+            child = len(files) - 1
+            out.append(f"#line 1 {child}")
+            splice(include, child, (*stack, file))
+            out.append(f"#line {lineno + 1} {number}")
+
+    splice(name, 0, ())
+    return "\n".join(out) + "\n", files
+
+
+def _name_locations(log: str, files: list[str]) -> str:
+    def repl(match: re.Match[str]) -> str:
+        number = int(match.group(1))
+        file = files[number] if number < len(files) else f"source {number}"
+        return f"{file}:{match.group(2)}({match.group(3)})"
+
+    return _LOG_LOCATION.sub(repl, log)
+
+
+def compile_program(
+    ctx: moderngl.Context, spec: ProgramSpec, defines: Mapping[str, str | int | float] | None = None
+) -> moderngl.Program:
+    stages = {"vertex_shader": spec.vertex, "fragment_shader": spec.fragment}
+    if spec.geometry is not None:
+        stages["geometry_shader"] = spec.geometry
+    sources: dict[str, str] = {}
+    file_maps: dict[str, list[str]] = {}
+    for stage, file in stages.items():
+        sources[stage], file_maps[stage] = preprocess(file, defines)
+    try:
+        return ctx.program(**sources)
+    except moderngl.Error as exc:
+        # moderngl titles each failing stage's log with the stage name ("fragment_shader");
+        # each stage numbers its own sources, so map each section with its own file list.
+        message = str(exc)
+        for stage, files in file_maps.items():
+            head, sep, tail = message.partition(stage)
+            if sep:
+                message = head + sep + _name_locations(tail, files)
+        raise ShaderError(f"compiling {', '.join(stages.values())} failed:\n{message}") from exc
+
+
+class ProgramRegistry:
+    """Compiled programs of one context, by name."""
+
+    def __init__(self, ctx: moderngl.Context) -> None:
+        self._programs = {name: compile_program(ctx, spec) for name, spec in PROGRAMS.items()}
+
+    def __getitem__(self, name: str) -> moderngl.Program:
+        return self._programs[name]
+
+    def release(self) -> None:
+        for program in self._programs.values():
+            program.release()

@@ -1,0 +1,75 @@
+"""Render targets: an (optionally multisampled) framebuffer, its resolve, and readback."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import moderngl
+import numpy as np
+
+from renderer.types import Image
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """How ``antialias`` samples per pixel are obtained: MSAA samples × supersampling factor."""
+
+    samples: int  # MSAA samples of the framebuffer (0 = none)
+    scale: int  # supersampling: the framebuffer is scale × the output size per side
+
+    @staticmethod
+    def choose(antialias: int, max_samples: int) -> Sampling:
+        if antialias <= 1:
+            return Sampling(0, 1)
+        if antialias <= max_samples:
+            return Sampling(antialias, 1)
+        # No MSAA with that many samples: a 2x2 supersample (4 samples per pixel).
+        return Sampling(0, 2)
+
+
+class RenderTarget:
+    """Color (RGBA8) + depth framebuffer of ``size × sampling.scale`` pixels."""
+
+    def __init__(self, ctx: moderngl.Context, width: int, height: int, sampling: Sampling) -> None:
+        self.ctx = ctx
+        self.output_size = (width, height)
+        self.sampling = sampling
+        self.size = (width * sampling.scale, height * sampling.scale)
+        samples = sampling.samples
+        self._color = ctx.renderbuffer(self.size, 4, samples=samples)
+        self._depth = ctx.depth_renderbuffer(self.size, samples=samples)
+        self.fbo = ctx.framebuffer(color_attachments=[self._color], depth_attachment=self._depth)
+        self._resolve: moderngl.Framebuffer | None = None
+        if samples:
+            self._resolved_color = ctx.renderbuffer(self.size, 4)
+            self._resolve = ctx.framebuffer(color_attachments=[self._resolved_color])
+
+    def use(self) -> None:
+        self.fbo.use()
+        self.ctx.viewport = (0, 0, *self.size)
+
+    def clear(self, rgba: tuple[float, float, float, float]) -> None:
+        self.fbo.clear(*rgba, depth=1.0)
+
+    def read(self) -> Image:
+        """(h, w, 4) uint8 RGBA of the output size, row 0 at the top (resolved, downsampled)."""
+        source = self.fbo
+        if self._resolve is not None:
+            self.ctx.copy_framebuffer(self._resolve, self.fbo)
+            source = self._resolve
+        raw = source.read(components=4, alignment=1)
+        w, h = self.size
+        image = np.frombuffer(raw, dtype=np.uint8).reshape(h, w, 4)[::-1]
+        s = self.sampling.scale
+        if s > 1:
+            # Box filter s×s blocks: the mean of each block's samples.
+            blocks = image.reshape(h // s, s, w // s, s, 4).astype(np.uint16)
+            image = ((blocks.sum(axis=(1, 3)) + (s * s) // 2) // (s * s)).astype(np.uint8)
+        return np.ascontiguousarray(image)
+
+    def release(self) -> None:
+        for obj in (self.fbo, self._color, self._depth):
+            obj.release()
+        if self._resolve is not None:
+            self._resolve.release()
+            self._resolved_color.release()

@@ -1,0 +1,34 @@
+"""What a render carries about itself, so it can be reproduced and its pixels mapped to 3D."""
+
+from __future__ import annotations
+
+from importlib import metadata
+from typing import Any
+
+from api_schemas.request import RenderRequest
+from renderer.camera import View
+from renderer.gl.context import GLInfo
+
+
+def package_version() -> str:
+    try:
+        return metadata.version("inkmesh")
+    except metadata.PackageNotFoundError:
+        return "0+unknown"
+
+
+def _matrix(m: Any) -> list[list[float]]:
+    return [[round(float(x), 9) for x in row] for row in m]
+
+
+def provenance(request: RenderRequest, view: View, info: GLInfo) -> dict[str, Any]:
+    """JSON-ready: the resolved request, row-major view and projection (mesh coordinates to
+    clip space: ``clip = projection @ view @ [x, y, z, 1]``), GL renderer, package version."""
+    return {
+        "request": request.model_dump(mode="json"),
+        "view": _matrix(view.view),
+        "projection": _matrix(view.proj),
+        "renderer": info.renderer,
+        "gl_version": info.version,
+        "version": package_version(),
+    }

@@ -1,0 +1,35 @@
+"""View-dependent edge tests in object space."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from renderer.camera import View
+from renderer.features import MeshFeatures
+from renderer.types import Edges, Points
+
+
+def front_facing(features: MeshFeatures, centroids: Points, view: View) -> np.ndarray:
+    """(f,) bool: faces whose normal points toward the eye.
+
+    Per face view vector (eye - centroid) under perspective, so faces near the outline are
+    classified as the camera actually sees them; the constant -forward under orthographic.
+    """
+    if view.orthographic:
+        toward_eye = -view.forward[None, :]
+    else:
+        toward_eye = view.eye[None, :] - centroids
+    return np.einsum("ij,ij->i", features.face_normals, toward_eye) > 0
+
+
+def silhouette_edges(features: MeshFeatures, centroids: Points, view: View) -> Edges:
+    """Manifold edges between one front- and one back-facing face.
+
+    Returns
+    -------
+    (k, 2) int32, rows sorted.
+    """
+    manifold = features.edge_face_count == 2
+    faces = features.edge_faces[manifold]
+    facing = front_facing(features, centroids, view)
+    return features.edges[manifold][facing[faces[:, 0]] != facing[faces[:, 1]]]

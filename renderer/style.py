@@ -1,0 +1,36 @@
+"""Plain values the passes read, derived from the request: colors and tone ramps."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from api_schemas.fill import ToneCount
+
+RGBA = tuple[float, float, float, float]
+
+
+def rgba(color: str) -> RGBA:
+    """``#rgb``, ``#rrggbb`` or ``#rrggbbaa`` -> (r, g, b, a) floats in [0, 1]."""
+    hexes = color.lstrip("#")
+    if len(hexes) == 3:
+        hexes = "".join(c * 2 for c in hexes)
+    if len(hexes) == 6:
+        hexes += "ff"
+    r, g, b, a = (int(hexes[i : i + 2], 16) / 255.0 for i in range(0, 8, 2))
+    return (r, g, b, a)
+
+
+def background_rgba(background: str) -> RGBA:
+    """Clear color; ``transparent`` clears to (0, 0, 0, 0) so blended RGB is premultiplied."""
+    return (0.0, 0.0, 0.0, 0.0) if background == "transparent" else rgba(background)
+
+
+def tone_colors(tones: list[str] | ToneCount) -> np.ndarray:
+    """(k, 4) uint8 RGBA tone colors, dark to light."""
+    if isinstance(tones, ToneCount):
+        base = np.array(rgba(tones.color))
+        k = np.linspace(tones.dark, 1.0, tones.count)[:, None]
+        colors = np.hstack([base[None, :3] * k, np.full((tones.count, 1), base[3])])
+    else:
+        colors = np.array([rgba(c) for c in tones])
+    return np.round(colors * 255).astype(np.uint8)

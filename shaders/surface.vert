@@ -1,0 +1,14 @@
+#version 330 core
+// Transforms mesh positions to clip space and normals to view space.
+uniform mat4 u_mvp;
+uniform mat4 u_view;
+in vec3 in_position;
+in vec3 in_normal;
+out vec3 v_normal;
+out vec3 v_view_pos;
+
+void main() {
+    gl_Position = u_mvp * vec4(in_position, 1.0);
+    v_normal = mat3(u_view) * in_normal;
+    v_view_pos = (u_view * vec4(in_position, 1.0)).xyz;
+}

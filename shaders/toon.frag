@@ -1,0 +1,23 @@
+#version 330 core
+// Diffuse in few tones through a 1D ramp; optional one-tone specular through a second ramp.
+#include "lighting.glsl"
+#include "ramp.glsl"
+uniform sampler2D u_tones;
+uniform sampler2D u_specular_ramp;
+uniform vec4 u_specular_color;
+uniform bool u_specular;
+uniform bool u_orthographic;
+uniform vec3 u_light;
+in vec3 v_normal;
+in vec3 v_view_pos;
+out vec4 out_color;
+
+void main() {
+    vec3 n = facing_normal(v_normal);
+    vec4 color = tone(u_tones, n, u_light);
+    if (u_specular) {
+        vec3 h = normalize(u_light + view_vector(v_view_pos, u_orthographic));
+        color.rgb = mix(color.rgb, u_specular_color.rgb, highlight(u_specular_ramp, n, h));
+    }
+    out_color = color;
+}
