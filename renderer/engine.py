@@ -14,6 +14,7 @@ from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
+from renderer.errors import RenderError
 from renderer.gl.targets import RenderTarget, Sampling
 from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
@@ -29,6 +30,9 @@ class RenderResult:
 
     def png(self, *, level: int = 1) -> bytes:
         return encode_png(self.image, text={"inkmesh": provenance_json(self.provenance)}, level=level)
+
+    def svg(self) -> bytes:
+        raise RenderError("SVG output is not implemented yet; request output.format 'png'")
 
 
 def provenance_json(p: dict[str, Any]) -> str:

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs what inkmesh needs on a fresh Debian/Ubuntu machine, idempotently:
+# the Mesa EGL packages (when missing) and a virtualenv in .venv with the package and its
+# test dependencies. Sourced by serve.sh and test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+apt_packages=(libegl1 libgl1 libgl1-mesa-dri libegl-mesa0)
+missing=()
+for pkg in "${apt_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done
+python_bin=${PYTHON:-python3}
+if ! "$python_bin" -c 'import venv, ensurepip' 2>/dev/null; then
+    missing+=(python3-venv)
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+    sudo_cmd=""
+    [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+    echo "setup: installing ${missing[*]}"
+    $sudo_cmd apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ ! -x .venv/bin/python ]; then
+    echo "setup: creating .venv"
+    "$python_bin" -m venv .venv
+fi
+stamp=.venv/.inkmesh-installed
+if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
+    echo "setup: installing inkmesh and its dependencies into .venv"
+    .venv/bin/pip install -q --upgrade pip
+    .venv/bin/pip install -q -e ".[test]"
+    touch "$stamp"
+fi
