@@ -15,7 +15,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import RenderError
-from renderer.gl.targets import RenderTarget, Sampling
+from renderer.gl.targets import Sampling, TargetPool
 from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
 from renderer.prepared import LRU, PreparedMesh
@@ -52,6 +52,7 @@ class Renderer:
         self.max_faces = max_faces
         self.meshes: LRU[str, PreparedMesh] = LRU(cache_size)
         self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
+        self.targets = TargetPool(self.ctx)
 
     def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
         """Parse and prepare ``data``; the same bytes again come from the cache."""
@@ -74,18 +75,16 @@ class Renderer:
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
-        target = RenderTarget(self.ctx, out.width, out.height, sampling)
-        try:
-            draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view), target)
-            image = target.read()
-        finally:
-            target.release()
+        target = self.targets.get(out.width, out.height, sampling)
+        draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view), target)
+        image = target.read()
         if out.background == "transparent":
             image = unpremultiply(image)
         return RenderResult(image, provenance(request, view, self.info))
 
     def close(self) -> None:
         self.gpu.clear()
+        self.targets.release()
         self.programs.release()
         release_context(self.ctx)
 

@@ -73,3 +73,38 @@ class RenderTarget:
         if self._resolve is not None:
             self._resolve.release()
             self._resolved_color.release()
+
+
+class TargetPool:
+    """Keeps the render targets of recent sizes: allocating one per frame costs time.
+
+    moderngl rebinds the previously bound framebuffer after making a new one, so a target is
+    never released while bound: the pool binds its own 1×1 framebuffer first.
+    """
+
+    def __init__(self, ctx: moderngl.Context, capacity: int = 4) -> None:
+        self.ctx = ctx
+        self.capacity = capacity
+        self._idle_color = ctx.renderbuffer((1, 1), 4)
+        self._idle = ctx.framebuffer(color_attachments=[self._idle_color])
+        self._targets: dict[tuple[int, int, Sampling], RenderTarget] = {}
+
+    def get(self, width: int, height: int, sampling: Sampling) -> RenderTarget:
+        key = (width, height, sampling)
+        target = self._targets.pop(key, None)
+        if target is None:
+            target = RenderTarget(self.ctx, width, height, sampling)
+        self._targets[key] = target  # most recent last
+        while len(self._targets) > self.capacity:
+            oldest = next(iter(self._targets))
+            self._idle.use()
+            self._targets.pop(oldest).release()
+        return target
+
+    def release(self) -> None:
+        self._idle.use()
+        for target in self._targets.values():
+            target.release()
+        self._targets.clear()
+        self._idle.release()
+        self._idle_color.release()
