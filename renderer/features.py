@@ -1,0 +1,219 @@
+"""Per-mesh geometry the line passes read: unique edges, faces per edge, dihedrals, normals.
+
+Computed once per mesh (the caller caches it by ``Mesh.content_hash``); per request only
+thresholds such as :func:`crease_edges` run.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TypeVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+from renderer.mesh import Mesh
+from renderer.types import Edges, Faces, Mask, Normals
+
+SMOOTH_ANGLE_DEG = 40.0  # shading normals split at creases sharper than this
+MAX_SMOOTH_VALENCE = 1024  # corners at busier vertices (huge fans) are shaded flat
+_PAIR_BLOCK = 1 << 22  # corner/face pairs per block while smoothing: bounds memory
+_T = TypeVar("_T", bound=np.generic)
+
+
+@dataclass(frozen=True, eq=False)
+class MeshFeatures:
+    """View-independent features of one mesh; every array is read-only.
+
+    Attributes
+    ----------
+    edges : (m, 2) int32
+        Unique undirected edges, each row ``v0 < v1``, rows in lexicographic order.
+    edge_faces : (m, 2) int32
+        The first two faces (lowest ids) on each edge, ``-1`` where there is none.
+    edge_face_count : (m,) int32
+        Faces on each edge: 1 boundary, 2 manifold, more than 2 non-manifold.
+    face_normals : (f, 3) float32
+        Unit normals from the winding as given (not made consistent).
+    face_areas : (f,) float32
+        Triangle areas, in squared mesh units.
+    dihedral_deg : (m,) float32
+        Angle between the two face normals, degrees (0 = flat); NaN unless manifold.
+    vertex_normals : (n, 3) float32
+        Area-weighted smooth normals, unit.
+    corner_normals : (f, 3, 3) float32
+        Shading normal at each triangle corner: the area-weighted mean of the faces around
+        that vertex whose normal is within ``SMOOTH_ANGLE_DEG`` of this face's, unit.
+    """
+
+    edges: Edges
+    edge_faces: NDArray[np.int32]
+    edge_face_count: NDArray[np.int32]
+    face_normals: Normals
+    face_areas: NDArray[np.float32]
+    dihedral_deg: NDArray[np.float32]
+    vertex_normals: Normals
+    corner_normals: NDArray[np.float32]
+
+    @property
+    def manifold(self) -> Mask:
+        """(m,) bool: edges with exactly two faces."""
+        mask: Mask = self.edge_face_count == 2
+        return mask
+
+    @property
+    def boundary_edges(self) -> Edges:
+        """(k, 2) int32: edges with one face, rows sorted."""
+        edges: Edges = self.edges[self.edge_face_count == 1]
+        return edges
+
+    @property
+    def non_manifold_edges(self) -> Edges:
+        """(k, 2) int32: edges with more than two faces, rows sorted."""
+        edges: Edges = self.edges[self.edge_face_count > 2]
+        return edges
+
+
+def crease_edges(features: MeshFeatures, angle_deg: float) -> Edges:
+    """Manifold edges whose dihedral angle exceeds ``angle_deg`` (degrees).
+
+    Returns
+    -------
+    (k, 2) int32, rows sorted, in the order of ``features.edges``.
+    """
+    edges: Edges = features.edges[features.manifold & (features.dihedral_deg > angle_deg)]
+    return edges
+
+
+def compute_features(mesh: Mesh) -> MeshFeatures:
+    """Edges, faces per edge, dihedral angles and normals of ``mesh``. Vectorised, no loops."""
+    faces, n_vertices = mesh.faces, len(mesh.vertices)
+    tri = mesh.vertices[faces].astype(np.float64)  # (f, 3 corners, 3)
+    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # |cross| = 2 * area
+    twice_area = np.linalg.norm(cross, axis=1)
+    face_normals = cross / np.where(twice_area > 0, twice_area, 1.0)[:, None]
+    edges, edge_faces, counts = _edges(faces, n_vertices)
+
+    # dihedral = acos(n0 . n1) on manifold edges; rounding can push |cos| past 1
+    dihedral = np.full(len(edges), np.nan, dtype=np.float32)
+    two = counts == 2
+    ef = edge_faces[two]
+    cos = np.einsum("ij,ij->i", face_normals[ef[:, 0]], face_normals[ef[:, 1]])
+    dihedral[two] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+    starts, valence, incident = _vertex_faces(faces, n_vertices)
+    # where the faces cancel (a doubled sheet) use the vertex's first face; unused vertices: +z
+    first = face_normals[incident[np.minimum(starts, len(incident) - 1)]]
+    first_face = np.where(valence[:, None] > 0, first, (0.0, 0.0, 1.0))
+    vertex_normals = _unit(_sum_per_vertex(faces, cross, n_vertices), fallback=first_face)
+    corner = _corner_normals(faces, cross, face_normals, starts, valence, incident)
+    return MeshFeatures(
+        edges=_frozen(edges),
+        edge_faces=_frozen(edge_faces),
+        edge_face_count=_frozen(counts),
+        face_normals=_frozen(face_normals.astype(np.float32)),
+        face_areas=_frozen((0.5 * twice_area).astype(np.float32)),
+        dihedral_deg=_frozen(dihedral),
+        vertex_normals=_frozen(vertex_normals.astype(np.float32)),
+        corner_normals=_frozen(corner.astype(np.float32).reshape(-1, 3, 3)),
+    )
+
+
+def _edges(
+    faces: Faces, n_vertices: int
+) -> tuple[Edges, NDArray[np.int32], NDArray[np.int32]]:
+    """Unique edges, their first two faces and face counts, from one stable sort."""
+    a, b = faces.ravel(), faces[:, [1, 2, 0]].ravel()  # half-edges a->b; face i: 3i..3i+2
+    lo, hi = np.minimum(a, b).astype(np.int64), np.maximum(a, b).astype(np.int64)
+    key = lo * n_vertices + hi  # integer order of keys = lexicographic order of (v0, v1)
+    order = np.argsort(key, kind="stable")  # stable: faces on an edge stay in id order
+    sorted_key = key[order]
+    first = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
+    counts = np.diff(np.r_[first, len(key)]).astype(np.int32)
+    face_of = (order // 3).astype(np.int32)
+    second = np.where(counts >= 2, face_of[np.minimum(first + 1, len(key) - 1)], -1)
+    edge_faces = np.stack([face_of[first], second], axis=1).astype(np.int32)
+    unique = sorted_key[first]
+    edges = np.stack([unique // n_vertices, unique % n_vertices], axis=1).astype(np.int32)
+    return edges, edge_faces, counts
+
+
+def _vertex_faces(
+    faces: Faces, n_vertices: int
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """CSR vertex -> faces: the faces on v are ``incident[starts[v]:starts[v] + valence[v]]``."""
+    flat = faces.ravel()
+    # sorting unique keys (vertex, corner position) = a stable sort by vertex, but ~4x faster
+    incident = np.argsort(flat.astype(np.int64) * len(flat) + np.arange(len(flat))) // 3
+    valence = np.bincount(flat, minlength=n_vertices)
+    starts = np.cumsum(valence) - valence
+    return starts, valence, incident
+
+
+def _sum_per_vertex(
+    faces: Faces, cross: NDArray[np.float64], n_vertices: int
+) -> NDArray[np.float64]:
+    """(n, 3): sum of the area-weighted normals (cross products) of the faces on each vertex."""
+    flat, weights = faces.ravel(), np.repeat(cross, 3, axis=0)
+    columns = [np.bincount(flat, weights[:, k], minlength=n_vertices) for k in range(3)]
+    return np.stack(columns, axis=1)
+
+
+def _corner_normals(
+    faces: Faces,
+    cross: NDArray[np.float64],
+    face_normals: NDArray[np.float64],
+    starts: NDArray[np.int64],
+    valence: NDArray[np.int64],
+    incident: NDArray[np.int64],
+) -> NDArray[np.float64]:
+    """(3f, 3) unit: per corner, the sum of ``cross`` over the faces around its vertex whose
+    normal is within SMOOTH_ANGLE_DEG of the corner's face normal (its own face included).
+
+    Every (corner, incident face) pair is expanded with ``np.repeat``, masked by the angle
+    test and summed per corner with ``np.add.reduceat``; blocks of corners bound the memory.
+    Columns are kept apart ((3, f) float32): 1-D gathers are several times faster.
+    """
+    cos_limit = np.float32(np.cos(np.radians(SMOOTH_ANGLE_DEG)))
+    normals_t = np.ascontiguousarray(face_normals.T, dtype=np.float32)  # (3, f)
+    cross_t = np.zeros((3, len(faces) + 1), dtype=np.float32)  # last column 0: masked pairs
+    cross_t[:, :-1] = cross.T
+    corner_vertex = faces.ravel()
+    corner_face = np.repeat(np.arange(len(faces)), 3)
+    out = face_normals[corner_face]  # flat shading: the fallback at huge-valence vertices
+    smooth = np.flatnonzero(valence[corner_vertex] <= MAX_SMOOTH_VALENCE)
+    ends = np.cumsum(valence[corner_vertex[smooth]])
+    cuts = np.searchsorted(ends, np.arange(_PAIR_BLOCK, ends[-1] if len(ends) else 0, _PAIR_BLOCK))
+    for corners in np.split(smooth, cuts):  # a few blocks of corners, never one per face
+        if not len(corners):
+            continue
+        deg = valence[corner_vertex[corners]]
+        offset = np.cumsum(deg) - deg  # where each corner's pairs start
+        rank = np.arange(int(deg.sum())) - np.repeat(offset, deg)
+        pair_face = incident[np.repeat(starts[corner_vertex[corners]], deg) + rank]
+        own_face = np.repeat(corner_face[corners], deg)
+        # cos = n_own . n_pair, one 1-D gather per component (much faster than 2-D gathers)
+        cos = np.zeros(len(pair_face), dtype=np.float32)
+        for row in normals_t:  # x, y, z
+            cos += np.take(row, own_face) * np.take(row, pair_face)
+        chosen = np.where(cos >= cos_limit, pair_face, len(faces))  # masked pairs add zero
+        summed = np.stack([np.add.reduceat(np.take(row, chosen), offset) for row in cross_t], 1)
+        out[corners] = _unit(summed.astype(np.float64), fallback=face_normals[corner_face[corners]])
+    return out
+
+
+def _unit(v: NDArray[np.float64], *, fallback: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Rows of ``v`` scaled to unit length; zero rows take ``fallback`` (broadcast)."""
+    norm = np.sqrt(np.einsum("ij,ij->i", v, v))[:, None]
+    if norm.all():  # the common case, without the masks
+        unit: NDArray[np.float64] = v / norm
+    else:
+        unit = np.where(norm > 0, v / np.where(norm > 0, norm, 1.0), fallback)
+    return unit
+
+
+def _frozen(a: NDArray[_T]) -> NDArray[_T]:
+    """``a`` made contiguous and read-only: features are shared between requests."""
+    a = np.ascontiguousarray(a)
+    a.flags.writeable = False
+    return a

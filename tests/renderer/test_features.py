@@ -1,0 +1,169 @@
+"""renderer.features: edges and faces per edge, dihedrals, normals, against analytic oracles."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from meshgen import (
+    CUBE_CORNERS,
+    CUBE_QUAD_NORMALS,
+    CUBE_QUADS,
+    cube_obj,
+    obj_bytes,
+    open_box_obj,
+    uv_sphere_obj,
+)
+
+import renderer.features as features_module
+from renderer.features import MeshFeatures, compute_features, crease_edges
+from renderer.mesh import Mesh, load_mesh
+
+
+def features_of(data: bytes, fmt: str = "obj") -> tuple[Mesh, MeshFeatures]:
+    mesh = load_mesh(data, fmt)
+    return mesh, compute_features(mesh)
+
+
+def axis_aligned(mesh: Mesh, edges: np.ndarray) -> np.ndarray:
+    """(k,) bool: the edge's endpoints differ in exactly one coordinate (a box edge)."""
+    delta = mesh.vertices[edges[:, 0]] != mesh.vertices[edges[:, 1]]
+    one: np.ndarray = delta.sum(axis=1) == 1
+    return one
+
+
+def test_cube_has_18_edges_all_manifold_sorted_and_typed() -> None:
+    mesh, feats = features_of(cube_obj())
+    assert feats.edges.shape == (18, 2) and feats.edges.dtype == np.int32
+    assert (feats.edges[:, 0] < feats.edges[:, 1]).all()
+    assert np.array_equal(np.lexsort(feats.edges.T[::-1]), np.arange(18))
+    assert (feats.edge_face_count == 2).all() and feats.manifold.all()
+    assert feats.boundary_edges.shape == (0, 2) and feats.non_manifold_edges.shape == (0, 2)
+    assert axis_aligned(mesh, feats.edges).sum() == 12  # 12 box edges + 6 quad diagonals
+
+
+def test_edge_faces_are_faces_that_hold_the_edge() -> None:
+    mesh, feats = features_of(uv_sphere_obj(8, 12))
+    for side in (0, 1):
+        face = mesh.faces[feats.edge_faces[:, side]]
+        for end in (0, 1):
+            assert (face == feats.edges[:, end, None]).any(axis=1).all()
+    assert (feats.edge_faces[:, 0] < feats.edge_faces[:, 1]).all()
+
+
+def test_cube_creases_at_60_degrees_are_the_12_box_edges() -> None:
+    mesh, feats = features_of(cube_obj())
+    creases = crease_edges(feats, 60.0)
+    assert creases.shape == (12, 2) and axis_aligned(mesh, creases).all()
+    box = axis_aligned(mesh, feats.edges)
+    np.testing.assert_allclose(feats.dihedral_deg[box], 90.0, atol=1e-4)
+    np.testing.assert_allclose(feats.dihedral_deg[~box], 0.0, atol=1e-2)
+    assert crease_edges(feats, 90.5).shape == (0, 2)
+
+
+def test_cube_normals_areas_and_hard_corner_normals() -> None:
+    mesh, feats = features_of(cube_obj(2.0))
+    assert feats.face_areas.dtype == np.float32 and feats.face_areas.sum() == pytest.approx(24.0)
+    outward = {tuple(n) for n in CUBE_QUAD_NORMALS.tolist()}
+    assert {tuple(n) for n in np.round(feats.face_normals).astype(int).tolist()} == outward
+    # 90 degree edges are sharper than SMOOTH_ANGLE_DEG: every corner shades flat
+    flat = np.repeat(feats.face_normals[:, None], 3, axis=1)
+    np.testing.assert_allclose(feats.corner_normals, flat, atol=1e-6)
+    # area weights depend on which diagonal split each quad: only roughly along the corner
+    corner = mesh.vertices / np.linalg.norm(mesh.vertices, axis=1, keepdims=True)
+    assert (np.einsum("ij,ij->i", feats.vertex_normals, corner) > 0.9).all()
+
+
+def test_open_box_has_4_boundary_edges_around_its_top() -> None:
+    mesh, feats = features_of(open_box_obj(2.0))
+    boundary = feats.boundary_edges
+    assert boundary.shape == (4, 2)
+    assert (mesh.vertices[boundary][..., 2] == 1.0).all()
+    assert np.isnan(feats.dihedral_deg[feats.edge_face_count == 1]).all()
+    assert (feats.edge_faces[feats.edge_face_count == 1, 1] == -1).all()
+    assert feats.manifold.sum() == 8 + 5  # box edges but the top 4, and 5 quad diagonals
+    assert crease_edges(feats, 1.0).shape == (8, 2)
+
+
+def test_three_faces_on_one_edge_are_non_manifold_and_keep_the_first_two() -> None:
+    fin = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]], float)
+    _, feats = features_of(obj_bytes(fin, [[0, 1, 2], [0, 1, 3], [1, 0, 4]]))
+    np.testing.assert_array_equal(feats.non_manifold_edges, [[0, 1]])
+    row = np.flatnonzero(feats.edge_face_count == 3)
+    np.testing.assert_array_equal(feats.edge_faces[row], [[0, 1]])
+    assert np.isnan(feats.dihedral_deg[row]).all()
+
+
+@pytest.mark.parametrize(("hinge_deg", "smooth"), [(30.0, True), (50.0, False)])
+def test_corner_normals_smooth_only_below_the_smooth_angle(hinge_deg: float, smooth: bool) -> None:
+    a = np.radians(hinge_deg)  # two triangles folded by hinge_deg about the x axis
+    pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -np.cos(a), np.sin(a)]], float)
+    _, feats = features_of(obj_bytes(pts, [[0, 1, 2], [1, 0, 3]]))
+    assert feats.dihedral_deg[feats.manifold] == pytest.approx(hinge_deg, abs=1e-3)
+    shared = feats.corner_normals[0, :2]  # face 0, corners at vertices 0 and 1 (on the hinge)
+    if smooth:
+        mean = feats.face_normals.sum(axis=0) / np.linalg.norm(feats.face_normals.sum(axis=0))
+        np.testing.assert_allclose(shared, [mean, mean], atol=1e-6)
+    else:
+        np.testing.assert_allclose(shared, [feats.face_normals[0]] * 2, atol=1e-6)
+
+
+def test_sphere_normals_are_radial_and_smooth() -> None:
+    mesh, feats = features_of(uv_sphere_obj(32, 64, radius=3.0))
+    radial = mesh.vertices / 3.0
+    np.testing.assert_allclose(feats.vertex_normals, radial, atol=0.02)
+    np.testing.assert_allclose(feats.corner_normals, radial[mesh.faces], atol=0.02)
+    np.testing.assert_allclose(np.linalg.norm(feats.vertex_normals, axis=1), 1.0, atol=1e-6)
+
+
+def test_inconsistent_winding_is_measured_as_given() -> None:
+    triangles = CUBE_QUADS[:, [0, 1, 2, 0, 2, 3]].reshape(-1, 3)
+    triangles[0] = triangles[0, ::-1]  # one triangle of the -x quad turned inside out
+    _, feats = features_of(obj_bytes(CUBE_CORNERS, triangles.tolist()))
+    assert (np.abs(feats.dihedral_deg - 180.0) < 1e-3).sum() == 1  # that quad's diagonal
+    assert (np.abs(feats.dihedral_deg - 90.0) < 1e-3).sum() == 12
+    assert (feats.dihedral_deg < 1e-3).sum() == 5
+
+
+def test_huge_valence_vertex_falls_back_to_flat_corners() -> None:
+    n = features_module.MAX_SMOOTH_VALENCE + 1  # a cone whose apex has n faces
+    phi = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    pts = np.vstack([[0, 0, 1], np.c_[np.cos(phi), np.sin(phi), np.zeros(n)]])
+    fan = [[0, 1 + i, 1 + (i + 1) % n] for i in range(n)]
+    mesh, feats = features_of(obj_bytes(pts, fan))
+    apex = mesh.faces == 0
+    np.testing.assert_allclose(feats.corner_normals[apex], feats.face_normals, atol=1e-6)
+
+
+def test_blocked_smoothing_matches_one_block(monkeypatch: pytest.MonkeyPatch) -> None:
+    mesh = load_mesh(uv_sphere_obj(12, 24), "obj")
+    whole = compute_features(mesh).corner_normals
+    monkeypatch.setattr(features_module, "_PAIR_BLOCK", 50)
+    np.testing.assert_array_equal(compute_features(mesh).corner_normals, whole)
+
+
+def test_features_are_read_only() -> None:
+    _, feats = features_of(cube_obj())
+    for name in MeshFeatures.__dataclass_fields__:
+        assert not getattr(feats, name).flags.writeable, name
+
+
+def test_spot_is_closed_after_merging(meshes_dir: Path) -> None:
+    _, feats = features_of((meshes_dir / "spot.obj").read_bytes())
+    assert len(feats.boundary_edges) == 0 and len(feats.non_manifold_edges) == 0
+
+
+def test_bunny_has_holes_at_its_bottom(meshes_dir: Path) -> None:
+    mesh, feats = features_of((meshes_dir / "stanford-bunny.obj").read_bytes())
+    assert len(feats.boundary_edges) > 0
+    (_, y_min, _), (_, y_max, _) = mesh.bounds
+    y = mesh.vertices[feats.boundary_edges.ravel(), 1]
+    assert (y < y_min + 0.2 * (y_max - y_min)).all()
+
+
+def test_fandisk_crease_count_never_grows_with_the_angle(meshes_dir: Path) -> None:
+    _, feats = features_of((meshes_dir / "fandisk.obj").read_bytes())
+    counts = [len(crease_edges(feats, angle)) for angle in range(0, 181, 5)]
+    assert counts == sorted(counts, reverse=True) and counts[0] > counts[-1] == 0
+    assert counts[0] <= int(feats.manifold.sum())
