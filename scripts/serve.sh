@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Starts inkmesh on its embedded defaults, installing what it needs first.
-# Until the HTTP service lands this renders the sample mesh with the CLI.
+# Starts inkmesh on its embedded defaults (http://127.0.0.1:8000, docs at /docs), installing
+# what it needs first. Settings come from INKMESH_* variables; extra arguments go to
+# `inkmesh serve` (--host, --port, --workers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-mesh=../shared/meshes/spot.obj
-exec .venv/bin/inkmesh render "$mesh" -o spot.png "$@"
+exec .venv/bin/inkmesh serve "$@"

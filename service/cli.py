@@ -71,6 +71,22 @@ def _presets(args: argparse.Namespace) -> int:
     return 0
 
 
+def _serve(args: argparse.Namespace) -> int:
+    from pydantic import ValidationError as SettingsError
+
+    from service.server import serve
+    from service.settings import Settings
+
+    overrides = {k: v for k, v in (("host", args.host), ("port", args.port), ("workers", args.workers)) if v is not None}
+    try:
+        settings = Settings(**overrides)  # INKMESH_* variables, then these flags on top
+    except SettingsError as exc:
+        print(f"inkmesh: invalid settings:\n{exc}", file=sys.stderr)
+        return 2
+    serve(settings)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="inkmesh", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -82,6 +98,11 @@ def build_parser() -> argparse.ArgumentParser:
     render.set_defaults(func=_render)
     presets = sub.add_parser("presets", help="print every preset as a full RenderRequest (JSON)")
     presets.set_defaults(func=_presets)
+    serve = sub.add_parser("serve", help="run the HTTP API (uvicorn); settings from INKMESH_* variables")
+    serve.add_argument("--host", help="address to bind (INKMESH_HOST, default 127.0.0.1)")
+    serve.add_argument("--port", type=int, help="port to bind (INKMESH_PORT, default 8000)")
+    serve.add_argument("--workers", type=int, help="render worker processes (INKMESH_WORKERS, default: CPU count)")
+    serve.set_defaults(func=_serve)
     return parser
 
 

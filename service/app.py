@@ -1,0 +1,58 @@
+"""``create_app(settings)``: the FastAPI app; its lifespan starts and stops the pool."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+
+from service import errors, openapi
+from service.metrics import Metrics
+from service.middleware.body_limit import BodyLimit
+from service.middleware.request_metrics import RequestMetrics
+from service.pool import RenderPool
+from service.routes import health, meshes, presets, render
+from service.settings import Settings
+from service.store import DiskMeshStore
+from service.version import package_version
+
+log = logging.getLogger("inkmesh.service")
+
+DESCRIPTION = """Non-photorealistic rendering of 3D meshes: toon shading, silhouettes, creases,
+hidden lines, halos, wireframes. Errors are RFC 9457 `application/problem+json`."""
+
+
+def create_app(settings: Settings) -> FastAPI:
+    metrics = Metrics()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        app.state.store = DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes)
+        metrics.store_bytes.set(app.state.store.total_bytes)
+        pool = RenderPool(settings, metrics)
+        app.state.pool = pool
+        await pool.start()
+        log.info("inkmesh: %d workers starting; mesh store %s", settings.workers, settings.store_dir)
+        try:
+            yield
+        finally:
+            await pool.close(settings.shutdown_grace_s)
+            log.info("inkmesh: workers stopped")
+
+    app = FastAPI(title="inkmesh", version=package_version(), description=DESCRIPTION, lifespan=lifespan,
+                  separate_input_output_schemas=False)
+    app.state.settings = settings
+    app.state.metrics = metrics
+    for module in (render, meshes, presets, health):
+        app.include_router(module.router)
+    errors.install(app)
+    openapi.install(app)
+    app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
+                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After"])
+    app.add_middleware(RequestMetrics, metrics=metrics)
+    return app

@@ -1,0 +1,113 @@
+"""OpenAPI pieces FastAPI cannot infer: problem+json error responses, image bodies, the
+multipart ``params`` part as a RenderRequest, and one example per preset."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.openapi.utils import get_openapi
+
+from api_schemas.presets import PRESETS
+from api_schemas.request import preset_request
+from service.models import Problem, ValidationProblem
+
+_REF = "#/components/schemas/{model}"
+
+ERRORS: dict[int, tuple[str, str]] = {
+    400: ("Problem", "The mesh could not be parsed or failed a check (the detail names it)."),
+    404: ("Problem", "No mesh with this id, or no preset with this name."),
+    406: ("Problem", "The Accept header allows neither image/png nor image/svg+xml."),
+    413: ("Problem", "Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit)."),
+    415: ("Problem", "Unknown mesh format; `supported_formats` lists those accepted. Also: a compressed request body."),
+    422: ("ValidationProblem", "Invalid params: `errors` gives each field path and reason (malformed JSON too)."),
+    500: ("Problem", "The worker rendering the request crashed (it has been replaced), or the renderer failed."),
+    503: ("Problem", "Queue full or shutting down; retry after the `Retry-After` header's seconds."),
+    504: ("Problem", "The render overran INKMESH_RENDER_TIMEOUT_S; the worker was replaced."),
+}
+
+
+def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
+    """``responses=`` entries for these status codes, as application/problem+json."""
+    out: dict[int | str, dict[str, Any]] = {}
+    for code in codes:
+        model, description = ERRORS[code]
+        content: dict[str, Any] = {"schema": {"$ref": _REF.format(model=model)}}
+        entry: dict[str, Any] = {"description": description,
+                                 "content": {"application/problem+json": content}}
+        if code == 503:
+            entry["headers"] = {"Retry-After": {"schema": {"type": "integer"},
+                                                "description": "Seconds to wait before retrying."}}
+        out[code] = entry
+    return out
+
+
+def image(description: str) -> dict[int | str, dict[str, Any]]:
+    """The 200 image response, with its caching and provenance headers (and a 304)."""
+    binary = {"schema": {"type": "string", "format": "binary"}}
+    return {
+        200: {"description": description,
+              "content": {"image/png": binary, "image/svg+xml": {"schema": {"type": "string"}}},
+              "headers": {
+                  "ETag": {"schema": {"type": "string"}, "description": "Weak tag of mesh + resolved params."},
+                  "Cache-Control": {"schema": {"type": "string"}},
+                  "X-Inkmesh-Renderer": {"schema": {"type": "string"}, "description": "GL renderer string of the worker."},
+              }},
+        304: {"description": "If-None-Match matched: the image is unchanged."},
+    }
+
+
+def preset_examples() -> dict[str, dict[str, Any]]:
+    """``openapi_examples`` for a RenderRequest body: each preset, plus an override."""
+    examples = {name: {"summary": f"the {name} preset", "value": {"preset": name}} for name in PRESETS}
+    examples["override"] = {"summary": "a preset with overrides",
+                            "value": {"preset": "technical", "output": {"width": 512, "height": 512}}}
+    return examples
+
+
+def install(app: FastAPI) -> None:
+    """Replace ``app.openapi`` by a cached generator that adds what the routes cannot say."""
+
+    def build() -> dict[str, Any]:
+        if app.openapi_schema is not None:
+            return app.openapi_schema
+        schema = get_openapi(title=app.title, version=app.version, description=app.description,
+                             routes=app.routes, separate_input_output_schemas=False)
+        components = schema.setdefault("components", {}).setdefault("schemas", {})
+        for model in (Problem, ValidationProblem):
+            defs = model.model_json_schema(ref_template=_REF)
+            for name, sub in defs.pop("$defs", {}).items():
+                components.setdefault(name, sub)
+            components[model.__name__] = defs
+        _multipart_params(schema)
+        _preset_responses(schema)
+        app.openapi_schema = schema
+        return schema
+
+    app.openapi = build  # type: ignore[method-assign]
+
+
+def _multipart_params(schema: dict[str, Any]) -> None:
+    """``params`` in the multipart render body is a JSON RenderRequest part."""
+    for path in schema.get("paths", {}).values():
+        for op in path.values():
+            content = op.get("requestBody", {}).get("content", {}).get("multipart/form-data")
+            if not content or "$ref" not in content.get("schema", {}):
+                continue
+            name = content["schema"]["$ref"].rsplit("/", 1)[-1]
+            body = schema["components"]["schemas"].get(name, {})
+            if "params" in body.get("properties", {}):
+                desc = body["properties"]["params"].get("description", "")
+                body["properties"]["params"] = {"allOf": [{"$ref": _REF.format(model="RenderRequest")}],
+                                                "description": desc}
+                content["encoding"] = {"params": {"contentType": "application/json"}}
+
+
+def _preset_responses(schema: dict[str, Any]) -> None:
+    """Examples on GET /v1/presets/{name}: each preset's full request."""
+    op = schema.get("paths", {}).get("/v1/presets/{name}", {}).get("get")
+    if op is None:
+        return
+    media = op["responses"]["200"]["content"]["application/json"]
+    media["examples"] = {name: {"summary": name, "value": preset_request(name).model_dump(mode="json")}
+                         for name in PRESETS}

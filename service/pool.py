@@ -1,0 +1,340 @@
+"""The render pool: N worker processes, a bounded queue, deadlines, crash recovery.
+
+Lives on the event loop of the API process. A job waits in one FIFO queue (at most
+``queue_depth``; beyond that :class:`Unavailable` at once, a 503 with Retry-After) until an
+idle worker takes it, mesh affinity first (:mod:`service.dispatch`). A worker runs one job
+at a time under ``render_timeout_s``: past it the worker is killed and replaced and that
+job alone fails with :class:`RenderTimeout`. A worker that dies mid-job fails that job with
+:class:`WorkerCrashed` and is replaced. Restarts are counted and logged.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import signal
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+
+from renderer import errors as renderer_errors
+from renderer.errors import InkmeshError, RenderError, RenderTimeout
+from service.dispatch import IdleWorker, assign
+from service.exceptions import ServiceError, Unavailable, WorkerCrashed
+from service.metrics import Metrics
+from service.models import Readiness, WorkerState
+from service.process import WorkerProcess
+from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.settings import Settings
+
+log = logging.getLogger("inkmesh.pool")
+_MAX_BACKOFF_S = 30.0
+_STOP_TIMEOUT_S = 5.0
+
+
+@dataclass(eq=False)
+class _Pending:
+    job: Job
+    future: asyncio.Future[Reply]
+    load: Callable[[], bytes] | None
+    enqueued: float
+    timer: asyncio.TimerHandle | None = None
+
+
+@dataclass(eq=False)
+class _Slot:
+    index: int
+    proc: WorkerProcess | None = None
+    state: str = "starting"  # starting ready busy restarting failed stopped
+    renderer: str | None = None
+    restarts: int = 0
+    failures: int = 0  # consecutive failed starts, for the backoff
+    detail: str | None = None
+    held: frozenset[str] = frozenset()
+    current: _Pending | None = None
+    started: float = 0.0
+    deadline: asyncio.TimerHandle | None = None
+    kill_reason: str | None = None
+
+
+@dataclass
+class RenderPool:
+    settings: Settings
+    metrics: Metrics
+    _slots: list[_Slot] = field(default_factory=list)
+    _queue: deque[_Pending] = field(default_factory=deque)
+    _head_skips: int = 0
+    _closing: bool = False
+    _loop: asyncio.AbstractEventLoop | None = None
+
+    # -- lifecycle -------------------------------------------------------------------------
+
+    async def start(self) -> None:
+        self._loop = asyncio.get_running_loop()
+        self._slots = [_Slot(i) for i in range(self.settings.workers)]
+        for slot in self._slots:
+            self._spawn(slot)
+        self._gauges()
+
+    async def close(self, grace_s: float) -> None:
+        """Stop taking jobs, let queued and running ones finish within ``grace_s``, stop workers."""
+        self._closing = True
+        loop = asyncio.get_running_loop()
+        end = loop.time() + grace_s
+        while (self._queue or any(s.current for s in self._slots)) and loop.time() < end:
+            await asyncio.sleep(0.05)
+        while self._queue:
+            self._fail(self._queue.popleft(), Unavailable("the service is shutting down", retry_after_s=self.settings.retry_after_s))
+        for slot in self._slots:
+            if slot.current is not None:
+                self._fail(slot.current, Unavailable("the service stopped before this render finished",
+                                                     retry_after_s=self.settings.retry_after_s))
+                slot.current = None
+            if slot.proc is not None:
+                try:
+                    slot.proc.send(None)
+                except OSError:
+                    pass
+        procs = [s.proc for s in self._slots if s.proc is not None]
+        done = await asyncio.gather(*(asyncio.to_thread(p.join, _STOP_TIMEOUT_S) for p in procs))
+        for proc, finished in zip(procs, done):
+            if not finished:
+                proc.kill()
+                await asyncio.to_thread(proc.join, _STOP_TIMEOUT_S)
+        for slot in self._slots:
+            slot.state, slot.proc = "stopped", None
+        self._gauges()
+
+    # -- jobs ------------------------------------------------------------------------------
+
+    async def run(self, job: Job, *, load: Callable[[], bytes] | None = None) -> Rendered | Stats:
+        """Run ``job`` on a worker. ``load`` supplies the mesh bytes if the worker lacks them.
+
+        Raises the renderer's errors as the worker reported them, or :class:`Unavailable`,
+        :class:`RenderTimeout`, :class:`WorkerCrashed`.
+        """
+        loop = asyncio.get_running_loop()
+        retry = self.settings.retry_after_s
+        if self._closing:
+            self.metrics.rejected.labels("shutting_down").inc()
+            raise Unavailable("the service is shutting down", retry_after_s=retry)
+        if not self._idle() and len(self._queue) >= self.settings.queue_depth:
+            self.metrics.rejected.labels("queue_full").inc()
+            raise Unavailable(
+                f"all {len(self._slots)} workers are busy and {len(self._queue)} requests are "
+                f"waiting (the queue holds {self.settings.queue_depth}); retry after {retry} s",
+                retry_after_s=retry)
+        pending = _Pending(job, loop.create_future(), load, loop.time())
+        pending.timer = loop.call_later(self.settings.render_timeout_s, self._expire, pending)
+        self._queue.append(pending)
+        self._dispatch()
+        try:
+            reply = await pending.future
+        except asyncio.CancelledError:
+            self._withdraw(pending)
+            raise
+        if isinstance(reply, Failed):
+            raise _error(reply)
+        return reply
+
+    def _dispatch(self) -> None:
+        while self._queue:
+            idle = [IdleWorker(s.index, s.held) for s in self._slots if s.state == "ready"]
+            choice = assign([p.job.mesh_id for p in self._queue], idle,
+                            window=max(2, len(self._slots)), head_skips=self._head_skips)
+            if choice is None:
+                break
+            index, position = choice
+            self._head_skips = 0 if position == 0 else self._head_skips + 1
+            pending = self._queue[position]
+            del self._queue[position]
+            self._begin(self._slots[index], pending)
+        self._gauges()
+
+    def _begin(self, slot: _Slot, pending: _Pending) -> None:
+        assert self._loop is not None and slot.proc is not None
+        if pending.timer is not None:
+            pending.timer.cancel()
+        self.metrics.queue_wait_seconds.observe(self._loop.time() - pending.enqueued)
+        job = pending.job
+        try:
+            if job.mesh_id in slot.held:
+                job = replace(job, data=None)  # it has the mesh: do not ship the bytes
+            elif job.data is None and pending.load is not None:
+                job = replace(job, data=pending.load())
+        except InkmeshError as exc:
+            self._fail(pending, exc)
+            return
+        slot.current, slot.state, slot.started = pending, "busy", time.perf_counter()
+        slot.deadline = self._loop.call_later(self.settings.render_timeout_s, self._overrun, slot)
+        try:
+            slot.proc.send(job)
+        except OSError:
+            pass  # the worker is gone: its reader reports the exit and this job fails there
+
+    # -- events from workers (loop thread) -------------------------------------------------
+
+    def _on_message(self, proc: WorkerProcess, message: object) -> None:
+        slot = self._slot_of(proc)
+        if slot is None:
+            return
+        if isinstance(message, Ready):
+            slot.state, slot.renderer, slot.failures, slot.detail = "ready", message.renderer, 0, None
+            log.info("worker %d ready (pid %s, %s)", slot.index, proc.pid, message.renderer)
+        elif isinstance(message, StartFailed):
+            slot.detail = message.message
+            log.error("worker %d could not start: %s", slot.index, message.message)
+        elif isinstance(message, (Rendered, Stats, Failed)):
+            self._finish(slot, message)
+        self._dispatch()
+
+    def _finish(self, slot: _Slot, reply: Reply) -> None:
+        if slot.deadline is not None:
+            slot.deadline.cancel()
+        pending, slot.current = slot.current, None
+        slot.held, slot.state = frozenset(reply.held), "ready"
+        kind = pending.job.kind if pending else "render"
+        self.metrics.render_seconds.labels(kind).observe(time.perf_counter() - slot.started)
+        if isinstance(reply, (Rendered, Stats)):
+            (self.metrics.mesh_parses if reply.parsed else self.metrics.mesh_cache_hits).inc()
+        if pending is not None and not pending.future.done():
+            pending.future.set_result(reply)
+
+    def _on_exit(self, proc: WorkerProcess, exitcode: int | None) -> None:
+        slot = self._slot_of(proc)
+        if slot is None:
+            return
+        if slot.deadline is not None:
+            slot.deadline.cancel()
+        slot.proc, slot.held, slot.renderer = None, frozenset(), None
+        if self._closing:
+            slot.state = "stopped"
+            self._gauges()
+            return
+        how = _describe_exit(exitcode)
+        was_starting = slot.state in ("starting", "restarting", "failed")
+        reason = slot.kill_reason or ("start_failed" if was_starting else "crash")
+        if slot.current is not None:
+            self._fail(slot.current, WorkerCrashed(
+                f"the render crashed: the worker process died ({how}) while rendering this "
+                "request; it has been replaced. Retry; if this mesh and these params crash it "
+                "again, report them"))
+            slot.current = None
+        slot.restarts += 1
+        self.metrics.worker_restarts.labels(reason).inc()
+        log.warning("worker %d (pid %s) %s: %s; restarting", slot.index, proc.pid,
+                    {"timeout": "overran its deadline and was killed", "crash": "died",
+                     "start_failed": "failed to start"}[reason], how)
+        slot.kill_reason = None
+        if reason == "start_failed":
+            slot.state, slot.failures = "failed", slot.failures + 1
+            delay = min(_MAX_BACKOFF_S, 2.0 ** (slot.failures - 1))
+            assert self._loop is not None
+            self._loop.call_later(delay, self._respawn_failed, slot)
+        else:
+            self._spawn(slot)
+        self._gauges()
+
+    def _overrun(self, slot: _Slot) -> None:
+        pending = slot.current
+        if pending is None or slot.proc is None:
+            return
+        self._fail(pending, RenderTimeout(
+            f"the render took longer than the {self.settings.render_timeout_s:g} s deadline and "
+            "was stopped; lower output.width/height or antialias, or send a smaller mesh"))
+        slot.current, slot.state, slot.kill_reason = None, "restarting", "timeout"
+        slot.proc.kill()
+        self._gauges()
+
+    def _expire(self, pending: _Pending) -> None:
+        if pending in self._queue:
+            self._queue.remove(pending)
+            self.metrics.rejected.labels("queue_timeout").inc()
+            self._fail(pending, Unavailable(
+                f"no worker became free within {self.settings.render_timeout_s:g} s; retry later",
+                retry_after_s=self.settings.retry_after_s))
+            self._gauges()
+
+    # -- helpers ---------------------------------------------------------------------------
+
+    def _spawn(self, slot: _Slot) -> None:
+        assert self._loop is not None
+        slot.state = "starting" if slot.restarts == 0 else "restarting"
+        slot.proc = WorkerProcess(self._config(slot.index), self._loop,
+                                  on_message=self._on_message, on_exit=self._on_exit)
+        slot.proc.start()
+
+    def _respawn_failed(self, slot: _Slot) -> None:
+        if not self._closing and slot.proc is None:
+            self._spawn(slot)
+            slot.state = "failed"  # stays "failed" (with its detail) until Ready
+
+    def _config(self, index: int) -> WorkerConfig:
+        s = self.settings
+        return WorkerConfig(index=index, cache_size=s.worker_cache_size, max_faces=s.max_faces,
+                            max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
+                            egl_device=s.egl_device, png_level=s.png_level,
+                            fault_injection=s.fault_injection)
+
+    def _slot_of(self, proc: WorkerProcess) -> _Slot | None:
+        for slot in self._slots:
+            if slot.proc is proc:
+                return slot
+        return None
+
+    def _idle(self) -> bool:
+        return any(s.state == "ready" for s in self._slots)
+
+    def _withdraw(self, pending: _Pending) -> None:
+        if pending in self._queue:
+            self._queue.remove(pending)
+            if pending.timer is not None:
+                pending.timer.cancel()
+            self._gauges()
+
+    def _fail(self, pending: _Pending, exc: Exception) -> None:
+        if pending.timer is not None:
+            pending.timer.cancel()
+        if not pending.future.done():
+            pending.future.set_exception(exc)
+
+    def _gauges(self) -> None:
+        self.metrics.queue_depth.set(len(self._queue))
+        self.metrics.workers_busy.set(sum(s.state == "busy" for s in self._slots))
+        self.metrics.workers_ready.set(sum(s.state in ("ready", "busy") for s in self._slots))
+
+    # -- status ----------------------------------------------------------------------------
+
+    @property
+    def ready(self) -> bool:
+        return bool(self._slots) and not self._closing and all(s.state in ("ready", "busy") for s in self._slots)
+
+    def status(self) -> Readiness:
+        workers = [WorkerState(index=s.index, state=s.state, renderer=s.renderer,  # type: ignore[arg-type]
+                               restarts=s.restarts, detail=s.detail) for s in self._slots]
+        renderer = next((s.renderer for s in self._slots if s.renderer), None)
+        return Readiness(status="ready" if self.ready else "starting", renderer=renderer, workers=workers)
+
+    @property
+    def renderer(self) -> str | None:
+        return next((s.renderer for s in self._slots if s.renderer), None)
+
+
+def _error(reply: Failed) -> Exception:
+    """The exception a worker reported, rebuilt from its class name in renderer.errors."""
+    cls = getattr(renderer_errors, reply.error, None)
+    if isinstance(cls, type) and issubclass(cls, InkmeshError) and not issubclass(cls, ServiceError):
+        return cls(reply.message)
+    return RenderError(reply.message)
+
+
+def _describe_exit(exitcode: int | None) -> str:
+    if exitcode is None:
+        return "exit status unknown"
+    if exitcode < 0:
+        try:
+            return f"killed by {signal.Signals(-exitcode).name}"
+        except ValueError:
+            return f"killed by signal {-exitcode}"
+    return f"exit code {exitcode}"

@@ -1,0 +1,85 @@
+"""One worker process as the pool sees it: the spawned process, its pipe, a reader thread.
+
+The reader thread blocks on the pipe and posts every message to the event loop; when the
+pipe closes (the worker exited, crashed or was killed) it reaps the process and posts its
+exit code. All other state lives in the pool, on the loop thread.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import multiprocessing
+import threading
+from collections.abc import Callable
+from multiprocessing.context import SpawnContext, SpawnProcess
+
+from service import worker
+from service.protocol import Job, WorkerConfig
+
+log = logging.getLogger("inkmesh.pool")
+_REAP_TIMEOUT_S = 10.0
+
+
+class WorkerProcess:
+    def __init__(self, config: WorkerConfig, loop: asyncio.AbstractEventLoop, *,
+                 on_message: Callable[[WorkerProcess, object], None],
+                 on_exit: Callable[[WorkerProcess, int | None], None]) -> None:
+        self.config = config
+        self._loop = loop
+        self._on_message = on_message
+        self._on_exit = on_exit
+        ctx: SpawnContext = multiprocessing.get_context("spawn")
+        self._conn, child = ctx.Pipe(duplex=True)
+        self._process: SpawnProcess = ctx.Process(
+            target=worker.main, args=(child, config), name=f"inkmesh-worker-{config.index}", daemon=True
+        )
+        self._child = child
+        self._reader = threading.Thread(target=self._read, name=f"inkmesh-reader-{config.index}", daemon=True)
+
+    @property
+    def pid(self) -> int | None:
+        return self._process.pid
+
+    def start(self) -> None:
+        self._process.start()
+        self._child.close()  # only the worker holds its end now: its death is our EOF
+        self._reader.start()
+
+    def send(self, job: Job | None) -> None:
+        """Raises OSError when the worker is gone (the reader thread reports the exit)."""
+        self._conn.send(job)
+
+    def kill(self) -> None:
+        if self._process.is_alive():
+            self._process.kill()
+
+    def join(self, timeout: float) -> bool:
+        """Wait for the reader thread (and so the process) to finish; True if it did."""
+        self._reader.join(timeout)
+        return not self._reader.is_alive()
+
+    def _read(self) -> None:
+        while True:
+            try:
+                message = self._conn.recv()
+            except (EOFError, OSError):
+                break
+            except Exception:  # an unpicklable reply: treat the worker as broken
+                log.exception("worker %d sent an unreadable message", self.config.index)
+                self.kill()
+                break
+            self._post(self._on_message, message)
+        self._process.join(_REAP_TIMEOUT_S)
+        if self._process.exitcode is None:  # closed its pipe but does not exit
+            self._process.kill()
+            self._process.join()
+        self._conn.close()
+        self._post(self._on_exit, self._process.exitcode)
+
+    def _post(self, callback: Callable[[WorkerProcess, object], None] | Callable[[WorkerProcess, int | None], None],
+              value: object) -> None:
+        try:
+            self._loop.call_soon_threadsafe(callback, self, value)  # type: ignore[arg-type]
+        except RuntimeError:  # the loop is closed: the service is gone
+            pass

@@ -1,0 +1,80 @@
+"""Messages between the pool (API process) and a worker process, over one duplex pipe.
+
+API -> worker: a :class:`Job` (or ``None``: finish and exit).
+worker -> API: :class:`Ready` or :class:`StartFailed` once, then one reply per job:
+:class:`Rendered`, :class:`Stats` or :class:`Failed`.
+
+Every reply carries ``held``, the mesh ids the worker's cache holds after the job, so the
+dispatcher's view of each worker is exact (a worker handles one job at a time).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from api_schemas.request import RenderRequest
+from service.models import MeshStats
+
+JobKind = Literal["render", "stats"]
+
+
+@dataclass(frozen=True)
+class WorkerConfig:
+    """What a worker needs to start; plain data, pickled across ``spawn``."""
+
+    index: int
+    cache_size: int
+    max_faces: int
+    max_bytes: int
+    memory_mb: int
+    egl_device: int | None
+    png_level: int
+    fault_injection: bool
+
+
+@dataclass(frozen=True)
+class Job:
+    kind: JobKind
+    mesh_id: str
+    fmt: str
+    data: bytes | None  # the mesh file; None when the worker already holds ``mesh_id``
+    request: RenderRequest | None  # for kind "render"
+    fault: str | None = None  # test-only fault, honoured when the worker's config allows
+
+
+@dataclass(frozen=True)
+class Ready:
+    renderer: str
+    gl_version: str
+
+
+@dataclass(frozen=True)
+class StartFailed:
+    message: str
+
+
+@dataclass(frozen=True)
+class Rendered:
+    body: bytes
+    media_type: str
+    renderer: str
+    parsed: bool
+    held: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Stats:
+    stats: MeshStats
+    parsed: bool
+    held: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Failed:
+    error: str  # class name in renderer.errors: MeshError, UnsupportedFormat, LimitExceeded, ...
+    message: str
+    held: tuple[str, ...]
+
+
+Reply = Rendered | Stats | Failed

@@ -1,0 +1,109 @@
+"""/v1/meshes: upload once (id = content hash), then render by id with JSON params."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Body, File, Form, Header, Path, Response, UploadFile
+from fastapi.concurrency import run_in_threadpool
+
+from api_schemas.request import RenderRequest
+from service import openapi
+from service.deps import FaultDep, MetricsDep, PoolDep, SettingsDep, StoreDep
+from service.exceptions import NotFound
+from service.models import MeshInfo
+from service.params import finalize
+from service.protocol import Job, Rendered, Stats
+from service.responses import etag_of, image_response, matches, not_modified
+from service.routes.upload import FORMAT_PART, MESH_PART, read_upload
+from service.store import MeshStore
+
+router = APIRouter(prefix="/v1/meshes", tags=["meshes"])
+MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST /v1/meshes returned.")]
+
+
+def _info(store: MeshStore, mesh_id: str) -> MeshInfo:
+    info = store.get(mesh_id)
+    if info is None:
+        raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, or "
+                       "evicted when the store was full); upload it with POST /v1/meshes")
+    return info
+
+
+@router.post(
+    "",
+    status_code=201,
+    summary="Upload a mesh",
+    responses={200: {"model": MeshInfo, "description": "These bytes were uploaded before: the stored entry."},
+               **openapi.errors(400, 413, 415, 500, 503, 504)},
+)
+async def upload_mesh(
+    mesh: Annotated[UploadFile, File(description=MESH_PART)],
+    response: Response,
+    pool: PoolDep,
+    store: StoreDep,
+    settings: SettingsDep,
+    metrics: MetricsDep,
+    fault: FaultDep,
+    format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
+) -> MeshInfo:
+    """Parse and store a mesh; its id is the sha256 of its format and bytes, so the same
+    file always gets the same id, and a second upload is not parsed again."""
+    upload = await read_upload(mesh, format, settings)
+    response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
+    known = store.get(upload.mesh_id)
+    if known is not None:
+        metrics.store_meshes_uploaded.labels("existing").inc()
+        response.status_code = 200
+        return known
+    reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, upload.data, None, fault))
+    assert isinstance(reply, Stats)
+    info = MeshInfo(id=upload.mesh_id, format=upload.fmt, bytes=len(upload.data), **reply.stats.model_dump())
+    await run_in_threadpool(store.put, info, upload.data)
+    metrics.store_meshes_uploaded.labels("new").inc()
+    metrics.store_bytes.set(store.total_bytes)
+    return info
+
+
+@router.get("/{mesh_id}", summary="A stored mesh's stats", responses=openapi.errors(404, 422))
+async def get_mesh(mesh_id: MeshId, store: StoreDep) -> MeshInfo:
+    return _info(store, mesh_id)
+
+
+@router.delete("/{mesh_id}", status_code=204, response_class=Response, summary="Delete a stored mesh",
+               responses=openapi.errors(404, 422))
+async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep) -> Response:
+    if not await run_in_threadpool(store.delete, mesh_id):
+        raise NotFound(f"no mesh with id {mesh_id!r} in the store")
+    metrics.store_bytes.set(store.total_bytes)
+    return Response(status_code=204)
+
+
+@router.post(
+    "/{mesh_id}/render",
+    response_class=Response,
+    summary="Render a stored mesh",
+    responses={**openapi.image("The rendered image."),
+               **openapi.errors(400, 404, 406, 413, 422, 500, 503, 504)},
+)
+async def render_mesh(
+    mesh_id: MeshId,
+    pool: PoolDep,
+    store: StoreDep,
+    settings: SettingsDep,
+    fault: FaultDep,
+    params: Annotated[RenderRequest | None, Body(openapi_examples=openapi.preset_examples())] = None,
+    accept: Annotated[str | None, Header(include_in_schema=False)] = None,
+    if_none_match: Annotated[str | None, Header(include_in_schema=False)] = None,
+) -> Response:
+    """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
+    absent for all defaults. The worker that already holds the mesh is preferred."""
+    info = _info(store, mesh_id)
+    request = finalize(params or RenderRequest(), accept=accept, settings=settings, loc=("body",))
+    etag = etag_of(mesh_id, request)
+    if matches(if_none_match, etag):
+        return not_modified(etag, settings.cache_max_age_s)
+    job = Job("render", mesh_id, info.format, None, request, fault)
+    reply = await pool.run(job, load=lambda: store.read(mesh_id))
+    assert isinstance(reply, Rendered)
+    return image_response(reply, etag, settings.cache_max_age_s)

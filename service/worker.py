@@ -1,0 +1,123 @@
+"""What runs inside one worker process: its own EGL context, a mesh cache, a job loop.
+
+Started by :mod:`service.pool` with the ``spawn`` method, so no GL state or thread is
+inherited. Untrusted mesh bytes are parsed only here, under the pool's deadline and this
+process's memory limit.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import resource
+import signal
+import time
+from multiprocessing.connection import Connection
+
+from renderer.engine import Renderer
+from renderer.errors import InkmeshError, LimitExceeded, RenderError
+from renderer.features import crease_edges
+from renderer.mesh import load_mesh
+from renderer.prepared import LRU, PreparedMesh
+from service.models import MeshStats
+from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.warmup import warm_up
+
+log = logging.getLogger("inkmesh.worker")
+DEFAULT_CREASE_DEG = 60.0
+
+
+def main(conn: Connection, config: WorkerConfig) -> None:
+    """Process entry point: start, announce, then answer jobs until ``None`` or EOF."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the API process decides when we stop
+    try:
+        worker = Worker(config)
+    except Exception as exc:  # report why, so /readyz and the log can say it
+        conn.send(StartFailed(f"{type(exc).__name__}: {exc}"))
+        return
+    conn.send(Ready(worker.renderer.info.renderer, worker.renderer.info.version))
+    while True:
+        try:
+            job = conn.recv()
+        except (EOFError, OSError):
+            break
+        if job is None:
+            break
+        conn.send(worker.handle(job))
+    worker.close()
+
+
+class Worker:
+    def __init__(self, config: WorkerConfig) -> None:
+        self.config = config
+        if config.memory_mb:
+            limit = config.memory_mb * 2**20
+            resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
+        self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
+                                 max_faces=config.max_faces)
+        self.meshes: LRU[str, PreparedMesh] = LRU(
+            config.cache_size, on_evict=lambda p: self.renderer.gpu.pop(p.mesh.content_hash)
+        )
+        warm_up(self.renderer)
+
+    def handle(self, job: Job) -> Reply:
+        try:
+            if job.fault and self.config.fault_injection:
+                inject(job.fault)
+            misses = self.meshes.misses
+            prepared = self.meshes.get_or_make(job.mesh_id, lambda: self._prepare(job))
+            parsed = self.meshes.misses > misses
+            if job.kind == "stats":
+                return Stats(mesh_stats(prepared), parsed, self.held())
+            assert job.request is not None
+            result = self.renderer.render(prepared, job.request)
+            if job.request.output.format == "svg":
+                body, media_type = result.svg(), "image/svg+xml"
+            else:
+                body, media_type = result.png(level=self.config.png_level), "image/png"
+            return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.held())
+        except InkmeshError as exc:
+            return Failed(type(exc).__name__, str(exc), self.held())
+        except MemoryError:
+            return Failed("LimitExceeded", "the mesh needs more memory than a worker may use "
+                          f"({self.config.memory_mb:,} MiB); send a smaller mesh", self.held())
+        except Exception as exc:  # a bug: log it here, tell the client only that it failed
+            log.exception("worker %d: unexpected error", self.config.index)
+            return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
+                          "the error is logged on the server", self.held())
+
+    def _prepare(self, job: Job) -> PreparedMesh:
+        if job.data is None:
+            raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
+        mesh = load_mesh(job.data, job.fmt, max_faces=self.config.max_faces, max_bytes=self.config.max_bytes)
+        return PreparedMesh.build(mesh)
+
+    def held(self) -> tuple[str, ...]:
+        return tuple(self.meshes._items)
+
+    def close(self) -> None:
+        self.meshes.clear()
+        self.renderer.close()
+
+
+def mesh_stats(prepared: PreparedMesh) -> MeshStats:
+    mesh, features = prepared.mesh, prepared.features
+    boundary, non_manifold = len(features.boundary_edges), len(features.non_manifold_edges)
+    return MeshStats(
+        vertices=len(mesh.vertices), faces=len(mesh.faces),
+        bounds=[[round(float(x), 6) for x in row] for row in mesh.bounds],
+        boundary_edges=boundary, non_manifold_edges=non_manifold,
+        crease_edges=len(crease_edges(features, DEFAULT_CREASE_DEG)),
+        watertight=boundary == 0 and non_manifold == 0,
+    )
+
+
+def inject(fault: str) -> None:
+    """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``."""
+    if fault == "crash":
+        os.kill(os.getpid(), signal.SIGSEGV)
+    elif fault == "hang":
+        while True:
+            time.sleep(3600)
+    elif fault.startswith("sleep:"):
+        time.sleep(float(fault.split(":", 1)[1]))
