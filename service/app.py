@@ -11,8 +11,8 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from service import errors, openapi
 from service.metrics import Metrics
-from service.middleware.body_limit import BodyLimit
-from service.middleware.request_metrics import RequestMetrics
+from service.body_limit import BodyLimit
+from service.request_metrics import RequestMetrics
 from service.pool import RenderPool
 from service.routes import health, meshes, presets, render
 from service.settings import Settings

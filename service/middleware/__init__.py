@@ -1,1 +1,0 @@
-"""ASGI middleware, one per file."""
