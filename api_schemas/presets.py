@@ -10,10 +10,10 @@ from typing import Any, Literal
 
 PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat"]
 
-# Discriminator keys: when caller and base disagree on one, the caller's subtree replaces
-# the base's instead of merging into it (a backface_fill ``offset`` must not leak into
-# an object_space silhouette).
-_TAGS = ("mode", "method")
+# Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
+# the caller's subtree replaces the base's instead of merging into it (a backface_fill
+# ``offset`` must not leak into an object_space silhouette, nor toon tones into lambert).
+_UNIONS: dict[tuple[str, ...], str] = {("fill",): "mode", ("lines", "silhouette"): "method"}
 
 # What every request starts from before a preset or the caller's fields apply, so that a
 # partial subtree such as ``{"lines": {"silhouette": {"width": 3}}}`` still names its method.
@@ -65,14 +65,17 @@ PRESETS: dict[str, dict[str, Any]] = {
 }
 
 
-def deep_merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
-    """``override`` on top of ``base``, recursively; a changed ``mode``/``method`` replaces."""
-    if any(t in base and t in override and base[t] != override[t] for t in _TAGS):
+def deep_merge(
+    base: dict[str, Any], override: dict[str, Any], _path: tuple[str, ...] = ()
+) -> dict[str, Any]:
+    """``override`` on top of ``base``, recursively; a union whose tag changes is replaced."""
+    tag = _UNIONS.get(_path)
+    if tag is not None and tag in base and tag in override and base[tag] != override[tag]:
         return dict(override)
     out = dict(base)
     for key, value in override.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = deep_merge(out[key], value)
+            out[key] = deep_merge(out[key], value, (*_path, key))
         else:
             out[key] = value
     return out

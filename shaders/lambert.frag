@@ -1,6 +1,7 @@
 #version 330 core
 // color * max(n.l, 0) + color * ambient.
 #include "lighting.glsl"
+#include "wire_texture.glsl"
 uniform vec4 u_color;
 uniform vec3 u_light;
 uniform float u_ambient;
@@ -10,5 +11,5 @@ out vec4 out_color;
 
 void main() {
     float d = diffuse(facing_normal(v_normal), u_light);
-    out_color = vec4(u_color.rgb * min(d + u_ambient, 1.0), u_color.a);
+    out_color = apply_wire(vec4(u_color.rgb * min(d + u_ambient, 1.0), u_color.a));
 }

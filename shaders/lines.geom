@@ -1,12 +1,14 @@
 #version 330 core
 // Expands a segment into a quad `u_width` pixels wide (+1 px feather for antialiasing),
-// extended by half the width past each end for round caps.
-// v_coord: (distance along the segment from its start, signed distance across), pixels.
+// extended by half the width past each end for round caps, after trimming `u_shorten`
+// pixels off both ends (halo depth pass: keeps corners where lines meet).
+// v_coord: (distance along the kept segment from its start, signed distance across), pixels.
 layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 
 uniform vec2 u_viewport;     // target size in pixels
 uniform float u_width;       // pixels
+uniform float u_shorten;     // pixels trimmed at each end
 uniform float u_depth_bias;  // NDC z pulled toward the viewer
 out vec2 v_coord;
 flat out float v_length;
@@ -22,16 +24,25 @@ void main() {
     vec2 sa = (na.xy * 0.5 + 0.5) * u_viewport;
     vec2 sb = (nb.xy * 0.5 + 0.5) * u_viewport;
     vec2 d = sb - sa;
-    float len = length(d);
-    vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
+    float full = length(d);
+    vec2 dir = full > 1e-6 ? d / full : vec2(1.0, 0.0);
+    float t0 = 0.0;
+    float t1 = full;
+    if (u_shorten > 0.0) {
+        if (full <= 2.0 * u_shorten) return;
+        t0 = u_shorten;
+        t1 = full - u_shorten;
+    }
     vec2 nrm = vec2(-dir.y, dir.x);
     float r = 0.5 * u_width + 1.0;
+    float len = t1 - t0;
     v_length = len;
     vec2 corner[4] = vec2[](vec2(-r, -r), vec2(-r, r), vec2(len + r, -r), vec2(len + r, r));
     for (int i = 0; i < 4; ++i) {
-        float t = clamp(corner[i].x / max(len, 1e-6), 0.0, 1.0);
+        float along = t0 + corner[i].x;
+        float t = clamp(along / max(full, 1e-6), 0.0, 1.0);
         float z = mix(na.z, nb.z, t) - u_depth_bias;
-        vec2 s = sa + dir * corner[i].x + nrm * corner[i].y;
+        vec2 s = sa + dir * along + nrm * corner[i].y;
         v_coord = corner[i];
         gl_Position = vec4(s / u_viewport * 2.0 - 1.0, z, 1.0);
         EmitVertex();

@@ -1,14 +1,18 @@
 #version 330 core
-// Transforms mesh positions to clip space and normals to view space.
+// Transforms mesh positions to clip space and normals to view space. The surface buffer is
+// a triangle soup, so gl_VertexID % 3 is the corner: v_bary is its barycentric coordinate.
 uniform mat4 u_mvp;
 uniform mat4 u_view;
 in vec3 in_position;
 in vec3 in_normal;
 out vec3 v_normal;
 out vec3 v_view_pos;
+out vec3 v_bary;
 
 void main() {
     gl_Position = u_mvp * vec4(in_position, 1.0);
     v_normal = mat3(u_view) * in_normal;
     v_view_pos = (u_view * vec4(in_position, 1.0)).xyz;
+    int corner = gl_VertexID % 3;
+    v_bary = vec3(corner == 0, corner == 1, corner == 2);
 }

@@ -2,6 +2,7 @@
 // Diffuse in few tones through a 1D ramp; optional one-tone specular through a second ramp.
 #include "lighting.glsl"
 #include "ramp.glsl"
+#include "wire_texture.glsl"
 uniform sampler2D u_tones;
 uniform sampler2D u_specular_ramp;
 uniform vec4 u_specular_color;
@@ -19,5 +20,5 @@ void main() {
         vec3 h = normalize(u_light + view_vector(v_view_pos, u_orthographic));
         color.rgb = mix(color.rgb, u_specular_color.rgb, highlight(u_specular_ramp, n, h));
     }
-    out_color = color;
+    out_color = apply_wire(color);
 }

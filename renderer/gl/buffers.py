@@ -25,6 +25,8 @@ class GpuMesh:
         self.surface = ctx.buffer(np.ascontiguousarray(soup).tobytes())
         self.points = ctx.buffer(np.ascontiguousarray(vertices, dtype=np.float32).tobytes())
         self.face_count = len(faces)
+        self.faces = faces
+        self.vertices = vertices
         self.nbytes = self.surface.size + self.points.size
         self._surface_vaos: dict[int, moderngl.VertexArray] = {}
 

@@ -26,15 +26,19 @@ class ProgramSpec:
     vertex: str
     fragment: str
     geometry: str | None = None
+    defines: tuple[tuple[str, str], ...] = ()
 
 
-# Every program, listed once; compiled at worker start.
+_FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
+          "gooch": "gooch.frag", "depth": "depth_only.frag"}
+_WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
+
+# Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
+# ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in.
 PROGRAMS: dict[str, ProgramSpec] = {
-    "fill_flat": ProgramSpec("surface.vert", "flat.frag"),
-    "fill_lambert": ProgramSpec("surface.vert", "lambert.frag"),
-    "fill_toon": ProgramSpec("surface.vert", "toon.frag"),
-    "fill_gooch": ProgramSpec("surface.vert", "gooch.frag"),
-    "fill_depth": ProgramSpec("surface.vert", "depth_only.frag"),
+    **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
+    **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
+       for mode, frag in _FILLS.items()},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
 }
 
@@ -92,16 +96,14 @@ def _name_locations(log: str, files: list[str]) -> str:
     return _LOG_LOCATION.sub(repl, log)
 
 
-def compile_program(
-    ctx: moderngl.Context, spec: ProgramSpec, defines: Mapping[str, str | int | float] | None = None
-) -> moderngl.Program:
+def compile_program(ctx: moderngl.Context, spec: ProgramSpec) -> moderngl.Program:
     stages = {"vertex_shader": spec.vertex, "fragment_shader": spec.fragment}
     if spec.geometry is not None:
         stages["geometry_shader"] = spec.geometry
     sources: dict[str, str] = {}
     file_maps: dict[str, list[str]] = {}
     for stage, file in stages.items():
-        sources[stage], file_maps[stage] = preprocess(file, defines)
+        sources[stage], file_maps[stage] = preprocess(file, dict(spec.defines))
     try:
         return ctx.program(**sources)
     except moderngl.Error as exc:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
+from renderer.gl import raw
 from renderer.types import Image
 
 
@@ -28,7 +29,11 @@ class Sampling:
 
 
 class RenderTarget:
-    """Color (RGBA8) + depth framebuffer of ``size × sampling.scale`` pixels."""
+    """Color (RGBA8) + depth/stencil (D24S8) framebuffer of ``size × sampling.scale`` pixels.
+
+    moderngl makes no stencil buffers, so the depth-stencil renderbuffer comes from
+    ``gl/raw.py``; moderngl then sees a color-only framebuffer whose ``depth_mask`` we own.
+    """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, sampling: Sampling) -> None:
         self.ctx = ctx
@@ -37,8 +42,10 @@ class RenderTarget:
         self.size = (width * sampling.scale, height * sampling.scale)
         samples = sampling.samples
         self._color = ctx.renderbuffer(self.size, 4, samples=samples)
-        self._depth = ctx.depth_renderbuffer(self.size, samples=samples)
-        self.fbo = ctx.framebuffer(color_attachments=[self._color], depth_attachment=self._depth)
+        self.fbo = ctx.framebuffer(color_attachments=[self._color])
+        self._depth_stencil = raw.create_depth_stencil(*self.size, samples)
+        raw.attach_depth_stencil(self.fbo.glo, self._depth_stencil)
+        self.fbo.depth_mask = True
         self._resolve: moderngl.Framebuffer | None = None
         if samples:
             self._resolved_color = ctx.renderbuffer(self.size, 4)
@@ -49,7 +56,9 @@ class RenderTarget:
         self.ctx.viewport = (0, 0, *self.size)
 
     def clear(self, rgba: tuple[float, float, float, float]) -> None:
+        self.fbo.depth_mask = True
         self.fbo.clear(*rgba, depth=1.0)
+        raw.clear_stencil(0)
 
     def read(self) -> Image:
         """(h, w, 4) uint8 RGBA of the output size, row 0 at the top (resolved, downsampled)."""
@@ -68,8 +77,9 @@ class RenderTarget:
         return np.ascontiguousarray(image)
 
     def release(self) -> None:
-        for obj in (self.fbo, self._color, self._depth):
-            obj.release()
+        self.fbo.release()
+        self._color.release()
+        raw.delete_renderbuffer(self._depth_stencil)
         if self._resolve is not None:
             self._resolve.release()
             self._resolved_color.release()

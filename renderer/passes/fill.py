@@ -8,10 +8,11 @@ import moderngl
 import numpy as np
 
 from api_schemas.fill import Fill, FlatFill, GoochFill, LambertFill, NoFill, ToonFill
-from api_schemas.lines import Offset
+from api_schemas.lines import Offset, Wireframe
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.shaders import ProgramRegistry
+from renderer.passes.lines_texture import bind_wire_texture
 from renderer.passes.toon import bind_toon
 from renderer.style import rgba
 
@@ -21,22 +22,58 @@ class FillContext:
     ctx: moderngl.Context
     programs: ProgramRegistry
     fbo: moderngl.Framebuffer
+    size: tuple[int, int]  # framebuffer pixels
+    scale: int  # supersampling factor: output pixels -> framebuffer pixels
+
+
+_PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lambert",
+            ToonFill: "fill_toon", GoochFill: "fill_gooch"}
+
+
+def fill_program(fc: FillContext, fill: Fill, *, wire: bool = False) -> moderngl.Program:
+    return fc.programs[_PROGRAM[type(fill)] + ("_wire" if wire else "")]
 
 
 def draw_fill(
-    fc: FillContext, gpu: GpuMesh, view: View, fill: Fill, light: np.ndarray, offset: Offset
+    fc: FillContext, gpu: GpuMesh, view: View, fill: Fill, light: np.ndarray, offset: Offset,
+    texture_wire: Wireframe | None = None,
 ) -> None:
-    """Fill the surface and write depth, pushed back by ``offset`` (glPolygonOffset)."""
+    """Fill the surface and write depth (unless the framebuffer's depth mask is off), pushed
+    back by ``offset`` (glPolygonOffset). ``texture_wire``: the 1D-texture wireframe, drawn
+    in the same pass."""
     ctx = fc.ctx
-    name = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lambert",
-            ToonFill: "fill_toon", GoochFill: "fill_gooch"}[type(fill)]
-    program = fc.programs[name]
+    program = fill_program(fc, fill, wire=texture_wire is not None)
+    release = set_fill_uniforms(ctx, program, view, fill, light)
+    if texture_wire is not None:
+        release += bind_wire_texture(ctx, program, texture_wire, fc.scale)
+    ctx.enable(moderngl.DEPTH_TEST)
+    ctx.depth_func = "<"
+    ctx.polygon_offset = (offset.factor, offset.units)
+    if isinstance(fill, NoFill) and texture_wire is None:
+        fc.fbo.color_mask = (False, False, False, False)
+    if isinstance(fill, NoFill) and texture_wire is not None:
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    else:
+        ctx.disable(moderngl.BLEND)
+    gpu.surface_vao(program).render(moderngl.TRIANGLES)
+    fc.fbo.color_mask = (True, True, True, True)
+    ctx.polygon_offset = (0.0, 0.0)
+    for obj in release:
+        obj.release()
+
+
+def set_fill_uniforms(
+    ctx: moderngl.Context, program: moderngl.Program, view: View, fill: Fill, light: np.ndarray
+) -> list[moderngl.Texture]:
+    """Uniforms of the fill program; returns textures to release after drawing."""
     program["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
     if "u_view" in program:
         program["u_view"].write(view.view.T.astype("f4").tobytes())
     if "u_light" in program:
         program["u_light"].value = tuple(float(x) for x in light)
-    release = []
+    release: list[moderngl.Texture] = []
     if isinstance(fill, (FlatFill, LambertFill)):
         program["u_color"].value = rgba(fill.color)
         if isinstance(fill, LambertFill):
@@ -48,14 +85,4 @@ def draw_fill(
         program["u_alpha"].value = rgba(fill.color)[3]
     elif isinstance(fill, ToonFill):
         release = bind_toon(ctx, program, fill, view.orthographic)
-    ctx.enable(moderngl.DEPTH_TEST)
-    ctx.disable(moderngl.BLEND)
-    ctx.depth_func = "<"
-    ctx.polygon_offset = (offset.factor, offset.units)
-    if isinstance(fill, NoFill):
-        fc.fbo.color_mask = (False, False, False, False)
-    gpu.surface_vao(program).render(moderngl.TRIANGLES)
-    fc.fbo.color_mask = (True, True, True, True)
-    ctx.polygon_offset = (0.0, 0.0)
-    for obj in release:
-        obj.release()
+    return release

@@ -1,4 +1,5 @@
-"""Edge lines as screen-space quads (lines.geom): any width, round caps, antialiased edges."""
+"""Edge lines as screen-space quads (lines.geom): any width, round caps, antialiased edges,
+optional dashes; the one routine every edge-based line pass draws with."""
 
 from __future__ import annotations
 
@@ -13,40 +14,53 @@ from renderer.types import Edges
 
 # Lines are pulled toward the viewer by this much NDC depth on top of the fill's polygon
 # offset, so a wide quad spilling over the faces beside a crease is not cut by them.
-_DEPTH_BIAS = 2e-5
+DEPTH_BIAS = 2e-5
 
 
 @dataclass(frozen=True)
 class LineStroke:
     width: float  # pixels of the framebuffer (already × supersampling)
     color: RGBA
+    dash: float = 0.0  # dash length in pixels, 0 = solid
+    shorten: float = 0.0  # pixels trimmed off both ends (halo depth pass)
 
 
-def draw_edges(
-    ctx: moderngl.Context,
-    program: moderngl.Program,
-    gpu: GpuMesh,
-    view: View,
-    size: tuple[int, int],
-    edges: Edges,
-    stroke: LineStroke,
-    *,
-    depth_func: str = "<=",
-) -> None:
-    """Draw ``edges`` (k, 2) over the mesh, depth-tested with ``depth_func``, blended."""
+@dataclass(frozen=True)
+class LineTarget:
+    ctx: moderngl.Context
+    program: moderngl.Program
+    gpu: GpuMesh
+    view: View
+    size: tuple[int, int]  # framebuffer pixels
+
+
+def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: str = "<=",
+               blend: bool = True) -> None:
+    """Draw ``edges`` (k, 2) over the mesh, depth-tested with ``depth_func``.
+
+    Depth and color write masks are the framebuffer's, set by the calling pass.
+    """
     if len(edges) == 0:
         return
-    program["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
-    program["u_viewport"].value = (float(size[0]), float(size[1]))
+    ctx, program = lt.ctx, lt.program
+    program["u_mvp"].write(lt.view.mvp.T.astype("f4").tobytes())
+    program["u_viewport"].value = (float(lt.size[0]), float(lt.size[1]))
     program["u_width"].value = stroke.width
     program["u_color"].value = stroke.color
-    program["u_depth_bias"].value = _DEPTH_BIAS
-    ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
+    program["u_dash"].value = stroke.dash
+    program["u_shorten"].value = stroke.shorten
+    program["u_hard"].value = False
+    program["u_depth_bias"].value = DEPTH_BIAS
+    ctx.enable(moderngl.DEPTH_TEST)
+    if blend:
+        ctx.enable(moderngl.BLEND)
+        # RGB over, alpha accumulates: a transparent background ends up premultiplied.
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    else:
+        ctx.disable(moderngl.BLEND)
     ctx.depth_func = depth_func
-    # RGB over, alpha accumulates: a transparent background ends up premultiplied.
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-    vao, index = gpu.line_vao(program, edges)
+    vao, index = lt.gpu.line_vao(program, edges)
     vao.render(moderngl.LINES)
     vao.release()
     index.release()

@@ -1,0 +1,89 @@
+"""The only ctypes GL calls: what moderngl has no API for (stencil, depth-stencil buffers).
+
+Calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
+one moderngl made current). Every function takes plain ints.
+"""
+
+from __future__ import annotations
+
+import ctypes
+from functools import cache
+
+GL_FRAMEBUFFER = 0x8D40
+GL_RENDERBUFFER = 0x8D41
+GL_DEPTH24_STENCIL8 = 0x88F0
+GL_DEPTH_STENCIL_ATTACHMENT = 0x821A
+GL_FRAMEBUFFER_COMPLETE = 0x8CD5
+GL_STENCIL_TEST = 0x0B90
+GL_STENCIL_BUFFER_BIT = 0x00000400
+GL_ALWAYS, GL_NOTEQUAL, GL_EQUAL = 0x0207, 0x0205, 0x0202
+GL_KEEP, GL_REPLACE, GL_ZERO = 0x1E00, 0x1E01, 0
+GL_FRAMEBUFFER_BINDING = 0x8CA6
+
+_u = ctypes.c_uint
+_i = ctypes.c_int
+
+
+@cache
+def _lib() -> ctypes.CDLL:
+    return ctypes.CDLL("libOpenGL.so.0")
+
+
+@cache
+def _fn(name: str, *argtypes: type) -> ctypes._CFuncPtr:  # type: ignore[name-defined]
+    f = getattr(_lib(), name)
+    f.argtypes = list(argtypes)
+    f.restype = None
+    return f  # type: ignore[no-any-return]
+
+
+def create_depth_stencil(width: int, height: int, samples: int) -> int:
+    """A GL_DEPTH24_STENCIL8 renderbuffer; returns its name."""
+    name = _u(0)
+    _fn("glGenRenderbuffers", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+    _fn("glBindRenderbuffer", _u, _u)(GL_RENDERBUFFER, name.value)
+    _fn("glRenderbufferStorageMultisample", _u, _i, _u, _i, _i)(
+        GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height
+    )
+    _fn("glBindRenderbuffer", _u, _u)(GL_RENDERBUFFER, 0)
+    return name.value
+
+
+def attach_depth_stencil(framebuffer: int, renderbuffer: int) -> None:
+    """Attach ``renderbuffer`` as depth+stencil of ``framebuffer`` (a moderngl ``glo``)."""
+    previous = _i(0)
+    get = getattr(_lib(), "glGetIntegerv")
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
+    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
+    _fn("glFramebufferRenderbuffer", _u, _u, _u, _u)(
+        GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffer
+    )
+    status = getattr(_lib(), "glCheckFramebufferStatus")
+    status.argtypes, status.restype = [_u], _u
+    ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE
+    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, previous.value)
+    if not ok:
+        raise RuntimeError("depth-stencil framebuffer incomplete")
+
+
+def delete_renderbuffer(renderbuffer: int) -> None:
+    name = _u(renderbuffer)
+    _fn("glDeleteRenderbuffers", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+
+
+def stencil_test(enabled: bool) -> None:
+    _fn("glEnable" if enabled else "glDisable", _u)(GL_STENCIL_TEST)
+
+
+def stencil_func(func: int, ref: int, mask: int) -> None:
+    _fn("glStencilFunc", _u, _i, _u)(func, ref, mask)
+
+
+def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
+    _fn("glStencilOp", _u, _u, _u)(sfail, dpfail, dppass)
+
+
+def clear_stencil(value: int = 0) -> None:
+    _fn("glClearStencil", _i)(value)
+    _fn("glClear", _u)(GL_STENCIL_BUFFER_BIT)

@@ -1,0 +1,45 @@
+"""Which edges each enabled line type draws for one request and view."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from api_schemas.lines import LineStyle, ObjectSpace
+from api_schemas.request import RenderRequest
+from renderer.camera import View
+from renderer.features import crease_edges
+from renderer.prepared import PreparedMesh
+from renderer.silhouettes import silhouette_edges
+from renderer.types import Edges
+
+LineKind = Literal["wireframe", "crease", "boundary", "silhouette"]
+
+
+@dataclass(frozen=True, eq=False)
+class LineSet:
+    kind: LineKind
+    style: LineStyle
+    edges: Edges  # (k, 2) int32 vertex ids
+
+
+def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> list[LineSet]:
+    """The enabled edge-based line types, in drawing order (silhouettes last, on top).
+
+    Silhouettes come from edges only for ``object_space``; the other methods are passes of
+    their own. Wireframe edges are listed whatever the method, for hidden-line styles, halos
+    and SVG; the raster ``stencil`` and ``texture`` methods draw the visible ones themselves.
+    """
+    lines = request.lines
+    features = prepared.features
+    out: list[LineSet] = []
+    if lines.wireframe.enabled:
+        out.append(LineSet("wireframe", lines.wireframe, features.edges))
+    if lines.crease.enabled:
+        out.append(LineSet("crease", lines.crease, crease_edges(features, lines.crease.angle)))
+    if lines.boundary.enabled:
+        out.append(LineSet("boundary", lines.boundary, features.boundary_edges))
+    silhouette = lines.silhouette
+    if silhouette.enabled and isinstance(silhouette, ObjectSpace):
+        out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view)))
+    return out
