@@ -34,6 +34,12 @@ class RenderResult:
     def svg(self) -> bytes:
         raise RenderError("SVG output is not implemented yet; request output.format 'png'")
 
+    def encode(self, *, level: int = 1) -> tuple[bytes, str]:
+        """The bytes the request's ``output.format`` asks for, and their media type."""
+        if self.provenance["request"]["output"]["format"] == "svg":
+            return self.svg(), "image/svg+xml"
+        return self.png(level=level), "image/png"
+
 
 def provenance_json(p: dict[str, Any]) -> str:
     import json
