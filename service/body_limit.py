@@ -36,17 +36,27 @@ class BodyLimit:
             await problem_for(refusal, scope.get("path", ""))(scope, receive, send)
             return
         received = 0
+        exceeded = False
 
         async def counted() -> Message:
-            nonlocal received
+            nonlocal received, exceeded
             message = await receive()
             if message["type"] == "http.request":
                 received += len(message.get("body", b""))
                 if received > self.max_bytes:
+                    exceeded = True
                     raise self._too_large(None)
             return message
 
-        await self.app(scope, counted, send)
+        async def sending(message: Message) -> None:
+            # FastAPI turns any error while it parses a form into its own 400: answer the
+            # 413 instead, whatever the app made of the cut-off body
+            if not exceeded:
+                await send(message)
+            elif message["type"] == "http.response.start":
+                await problem_for(self._too_large(None), scope.get("path", ""))(scope, receive, send)
+
+        await self.app(scope, counted, sending)
 
     def _too_large(self, length: int | None) -> LimitExceeded:
         size = f"{length:,} bytes" if length is not None else "over the limit"

@@ -33,5 +33,14 @@ class Metrics:
         self.store_meshes_uploaded = Counter("inkmesh_mesh_uploads", "POST /v1/meshes, by outcome (new, existing).",
                                              ["outcome"], registry=r)
 
+        for kind in ("render", "stats"):  # export every series from the start, at zero
+            self.render_seconds.labels(kind)
+        for reason in ("crash", "timeout", "start_failed"):
+            self.worker_restarts.labels(reason)
+        for reason in ("queue_full", "queue_timeout", "shutting_down"):
+            self.rejected.labels(reason)
+        for outcome in ("new", "existing"):
+            self.store_meshes_uploaded.labels(outcome)
+
     def render(self) -> bytes:
         return generate_latest(self.registry)

@@ -80,6 +80,7 @@ def install(app: FastAPI) -> None:
                 components.setdefault(name, sub)
             components[model.__name__] = defs
         _multipart_params(schema)
+        _validation_problems(schema)
         _preset_responses(schema)
         app.openapi_schema = schema
         return schema
@@ -101,6 +102,19 @@ def _multipart_params(schema: dict[str, Any]) -> None:
                 body["properties"]["params"] = {"allOf": [{"$ref": _REF.format(model="RenderRequest")}],
                                                 "description": desc}
                 content["encoding"] = {"params": {"contentType": "application/json"}}
+
+
+def _validation_problems(schema: dict[str, Any]) -> None:
+    """FastAPI's default 422 (HTTPValidationError) is, here, a ValidationProblem."""
+    default = _REF.format(model="HTTPValidationError")
+    for path in schema.get("paths", {}).values():
+        for op in path.values():
+            response = op.get("responses", {}).get("422")
+            if response and response.get("content", {}).get("application/json", {}).get("schema", {}).get("$ref") == default:
+                op["responses"]["422"] = errors(422)[422]
+    components = schema["components"]["schemas"]
+    components.pop("HTTPValidationError", None)
+    components.pop("ValidationError", None)
 
 
 def _preset_responses(schema: dict[str, Any]) -> None:
