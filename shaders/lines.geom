@@ -40,7 +40,9 @@ void main() {
     vec2 corner[4] = vec2[](vec2(-r, -r), vec2(-r, r), vec2(len + r, -r), vec2(len + r, r));
     for (int i = 0; i < 4; ++i) {
         float along = t0 + corner[i].x;
-        float t = clamp(along / max(full, 1e-6), 0.0, 1.0);
+        // Depth extrapolated along the segment (not clamped at the ends), so quads of any
+        // width over the same segment agree exactly on depth, caps included.
+        float t = along / max(full, 1e-6);
         float z = mix(na.z, nb.z, t) - u_depth_bias;
         vec2 s = sa + dir * along + nrm * corner[i].y;
         v_coord = corner[i];

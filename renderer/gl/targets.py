@@ -118,3 +118,14 @@ class TargetPool:
         self._targets.clear()
         self._idle.release()
         self._idle_color.release()
+
+
+def set_write_masks(fbo: moderngl.Framebuffer, *, color: bool, depth: bool) -> None:
+    """Color and depth write masks of the bound ``fbo``.
+
+    moderngl applies a new ``color_mask`` only when the framebuffer is next used, so this
+    re-binds it (same framebuffer, same viewport) to make both take effect now.
+    """
+    fbo.color_mask = (color, color, color, color)
+    fbo.depth_mask = depth
+    fbo.use()

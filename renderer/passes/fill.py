@@ -12,6 +12,7 @@ from api_schemas.lines import Offset, Wireframe
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.shaders import ProgramRegistry
+from renderer.gl.targets import set_write_masks
 from renderer.passes.lines_texture import bind_wire_texture
 from renderer.passes.toon import bind_toon
 from renderer.style import rgba
@@ -49,8 +50,9 @@ def draw_fill(
     ctx.enable(moderngl.DEPTH_TEST)
     ctx.depth_func = "<"
     ctx.polygon_offset = (offset.factor, offset.units)
+    depth_writes = fc.fbo.depth_mask
     if isinstance(fill, NoFill) and texture_wire is None:
-        fc.fbo.color_mask = (False, False, False, False)
+        set_write_masks(fc.fbo, color=False, depth=depth_writes)
     if isinstance(fill, NoFill) and texture_wire is not None:
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
@@ -58,7 +60,7 @@ def draw_fill(
     else:
         ctx.disable(moderngl.BLEND)
     gpu.surface_vao(program).render(moderngl.TRIANGLES)
-    fc.fbo.color_mask = (True, True, True, True)
+    set_write_masks(fc.fbo, color=True, depth=depth_writes)
     ctx.polygon_offset = (0.0, 0.0)
     for obj in release:
         obj.release()

@@ -14,8 +14,14 @@ from collections.abc import Sequence
 import moderngl
 
 from api_schemas.lines import Halo, Offset
-from renderer.passes.lines import LineStroke, LineTarget, draw_edges
+from renderer.gl.targets import set_write_masks
+from renderer.passes.lines import DEPTH_BIAS, LineStroke, LineTarget, draw_edges
 from renderer.types import Edges
+
+# The thick lines sit this much NDC depth behind the lines, on top of the polygon offset:
+# lines nearer to each other than this (the segments of one chain, lines meeting at a
+# vertex) do not cut each other; a line farther behind is cut within the halo.
+HALO_DEPTH_GAP = 2e-3
 
 
 def draw_halo_depth(
@@ -24,13 +30,12 @@ def draw_halo_depth(
 ) -> None:
     """``sets``: (edges, line width in framebuffer pixels) per line type."""
     width = halo.width * scale
-    fbo.color_mask = (False, False, False, False)
-    fbo.depth_mask = True
+    set_write_masks(fbo, color=False, depth=True)
     lt.ctx.polygon_offset = (offset.factor, offset.units)
     for edges, line_width in sets:
         stroke = LineStroke(line_width + 2 * width, (0.0, 0.0, 0.0, 1.0),
-                            shorten=width if halo.shorten else 0.0)
+                            shorten=width if halo.shorten else 0.0,
+                            depth_bias=DEPTH_BIAS - HALO_DEPTH_GAP)
         draw_edges(lt, edges, stroke, depth_func="<", blend=False)
     lt.ctx.polygon_offset = (0.0, 0.0)
-    fbo.color_mask = (True, True, True, True)
-    fbo.depth_mask = False
+    set_write_masks(fbo, color=True, depth=False)

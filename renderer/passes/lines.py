@@ -23,6 +23,7 @@ class LineStroke:
     color: RGBA
     dash: float = 0.0  # dash length in pixels, 0 = solid
     shorten: float = 0.0  # pixels trimmed off both ends (halo depth pass)
+    depth_bias: float = DEPTH_BIAS  # NDC depth toward the viewer (negative: pushed back)
 
 
 @dataclass(frozen=True)
@@ -50,7 +51,7 @@ def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: 
     program["u_dash"].value = stroke.dash
     program["u_shorten"].value = stroke.shorten
     program["u_hard"].value = False
-    program["u_depth_bias"].value = DEPTH_BIAS
+    program["u_depth_bias"].value = stroke.depth_bias
     ctx.enable(moderngl.DEPTH_TEST)
     if blend:
         ctx.enable(moderngl.BLEND)

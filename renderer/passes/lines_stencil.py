@@ -18,6 +18,7 @@ from api_schemas.lines import Offset
 from renderer.camera import View
 from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
+from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext, fill_program, set_fill_uniforms
 from renderer.passes.lines import DEPTH_BIAS, LineStroke, LineTarget
 
@@ -67,10 +68,10 @@ def draw_stencil_wireframe(
         ctx.depth_func = "<"
         ctx.polygon_offset = (offset.factor, offset.units)
         if not color_fill:
-            fc.fbo.color_mask = (False, False, False, False)
+            set_write_masks(fc.fbo, color=False, depth=True)
         surface_vao.render(moderngl.TRIANGLES, vertices=3, first=3 * i)
         if not color_fill:
-            fc.fbo.color_mask = (True, True, True, True)
+            set_write_masks(fc.fbo, color=True, depth=True)
     raw.stencil_test(False)
     ctx.polygon_offset = (0.0, 0.0)
     outline_vao.release()
