@@ -1,0 +1,95 @@
+"""The worker pool through a live server: concurrency, backpressure, crashes, deadlines.
+
+Crash and hang faults come from the test-only ``X-Inkmesh-Fault`` header, honoured
+because these servers run with ``fault_injection=True``.
+"""
+
+from __future__ import annotations
+
+import json
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import httpx
+
+from conftest import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
+
+
+def render(live: LiveServer, *, fault: str | None = None, mesh: bytes = CUBE,
+           params: object = SMALL) -> httpx.Response:
+    headers = {"X-Inkmesh-Fault": fault} if fault else {}
+    with live.client() as client:
+        return client.post("/v1/render", files={"mesh": ("cube.obj", mesh)},
+                           data={"params": json.dumps(params)}, headers=headers)
+
+
+def test_twenty_parallel_requests_with_two_workers_all_succeed(server: LiveServer, meshes_dir: Path) -> None:
+    with server.client() as client:
+        spot = client.post("/v1/meshes", files={"mesh": ("spot.obj", (meshes_dir / "spot.obj").read_bytes())})
+        spot_id = spot.json()["id"]
+
+    def one(n: int) -> int:
+        with server.client() as client:
+            if n % 2:
+                r = client.post(f"/v1/meshes/{spot_id}/render", json={"output": {"width": 128 + n, "height": 96}})
+            else:
+                r = client.post("/v1/render", files={"mesh": ("cube.obj", CUBE)},
+                                data={"params": json.dumps({"output": {"width": 64 + n, "height": 64}})})
+            return r.status_code
+
+    with ThreadPoolExecutor(20) as executor:
+        statuses = list(executor.map(one, range(20)))
+    assert statuses == [200] * 20
+    assert server.metric("inkmesh_queue_depth") == 0
+
+
+def test_a_full_queue_answers_503_with_retry_after_at_once(tight_server: LiveServer) -> None:
+    """One worker, queue of one: a slow render runs, one waits, the third is refused."""
+    with ThreadPoolExecutor(2) as executor:
+        running = executor.submit(render, tight_server, fault="sleep:1.5")
+        tight_server.wait_for("inkmesh_workers_busy", 1)
+        waiting = executor.submit(render, tight_server)
+        tight_server.wait_for("inkmesh_queue_depth", 1)
+        refused = render(tight_server)
+        body = assert_problem(refused, 503, "busy", "retry")
+        assert refused.headers["retry-after"] == "1" and body["retry_after_s"] == 1
+        assert running.result().status_code == 200
+        assert waiting.result().status_code == 200
+    assert tight_server.metric("inkmesh_rejected_total", reason="queue_full") >= 1
+    with tight_server.client() as client:
+        assert_still_serves(client)
+
+
+def test_a_crashing_worker_fails_only_its_own_request_and_is_replaced(server: LiveServer) -> None:
+    restarts = server.metric("inkmesh_worker_restarts_total", reason="crash")
+    with ThreadPoolExecutor(5) as executor:
+        crash = executor.submit(render, server, fault="crash")
+        others = [executor.submit(render, server, params={"output": {"width": 64 + n, "height": 48}})
+                  for n in range(4)]
+        assert_problem(crash.result(), 500, "crashed", "SIGSEGV", "replaced")
+        assert [f.result().status_code for f in others] == [200] * 4
+    server.wait_for("inkmesh_worker_restarts_total", restarts + 1, reason="crash")
+    server.wait_ready()
+    with server.client() as client:
+        assert_still_serves(client)
+        workers = client.get("/readyz").json()["workers"]
+        assert sum(w["restarts"] for w in workers) >= 1
+
+
+def test_a_render_past_the_deadline_is_504_and_the_worker_is_replaced(tight_server: LiveServer) -> None:
+    restarts = tight_server.metric("inkmesh_worker_restarts_total", reason="timeout")
+    r = render(tight_server, fault="hang")
+    assert_problem(r, 504, "3 s deadline")
+    tight_server.wait_for("inkmesh_worker_restarts_total", restarts + 1, reason="timeout")
+    tight_server.wait_ready()
+    with tight_server.client() as client:
+        assert_still_serves(client)
+
+
+def test_a_request_waiting_for_a_restarting_worker_is_served_once_it_is_warm(server: LiveServer) -> None:
+    """The other worker and the respawned one keep serving: a crash loses no queued job."""
+    with ThreadPoolExecutor(2) as executor:
+        crash = executor.submit(render, server, fault="crash")
+        assert crash.result().status_code == 500
+        follow = [executor.submit(render, server) for _ in range(4)]
+        assert [f.result().status_code for f in follow] == [200] * 4
