@@ -14,7 +14,7 @@ from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
-from renderer.errors import RenderError
+from renderer.errors import LimitExceeded, RenderError
 from renderer.gl.targets import Sampling, TargetPool
 from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
@@ -51,11 +51,12 @@ class Renderer:
     """Owns one EGL context; not thread-safe (one per process or worker)."""
 
     def __init__(self, *, cache_size: int = 16, device_index: int | None = None,
-                 max_faces: int = 2_000_000) -> None:
+                 max_faces: int = 2_000_000, stencil_max_faces: int = 50_000) -> None:
         self.ctx = create_context(device_index=device_index)
         self.info: GLInfo = context_info(self.ctx)
         self.programs = ProgramRegistry(self.ctx)
         self.max_faces = max_faces
+        self.stencil_max_faces = stencil_max_faces
         self.meshes: LRU[str, PreparedMesh] = LRU(cache_size)
         self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
         self.targets = TargetPool(self.ctx)
@@ -78,6 +79,7 @@ class Renderer:
         )
 
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
+        self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
@@ -87,6 +89,17 @@ class Renderer:
         if out.background == "transparent":
             image = unpremultiply(image)
         return RenderResult(image, provenance(request, view, self.info))
+
+    def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
+        wire = request.lines.wireframe
+        faces = len(prepared.mesh.faces)
+        if wire.enabled and wire.method == "stencil" and faces > self.stencil_max_faces:
+            raise LimitExceeded(
+                f"the stencil wireframe draws one polygon at a time and is limited to "
+                f"{self.stencil_max_faces:,} faces on this server; this mesh has {faces:,}. "
+                "Use lines.wireframe.method 'polygon_offset' or 'texture', which draw the "
+                "same lines in one pass"
+            )
 
     def close(self) -> None:
         self.gpu.clear()

@@ -96,8 +96,8 @@ def draw_frame(inputs: FrameInputs, target: RenderTarget) -> None:
     # 3. Halo depth.
     target.fbo.depth_mask = False
     if lines.halo.width > 0:
-        draw_halo_depth(lt, target.fbo, [(s.edges, s.style.width * scale) for s in sets],
-                        lines.halo, lines.offset, scale)
+        draw_halo_depth(lt, target.fbo, inputs.prepared.mesh.vertices,
+                        [(s.edges, s.style.width * scale) for s in sets], lines.halo, lines.offset, scale)
 
     # 4. Hidden lines.
     if lines.hidden.mode in ("dashed", "faint"):

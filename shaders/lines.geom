@@ -1,14 +1,15 @@
 #version 330 core
 // Expands a segment into a quad `u_width` pixels wide (+1 px feather for antialiasing),
 // extended by half the width past each end for round caps, after trimming `u_shorten`
-// pixels off both ends (halo depth pass: keeps corners where lines meet).
+// pixels off each end marked by v_shorten (halo depth pass: keeps corners where lines meet).
 // v_coord: (distance along the kept segment from its start, signed distance across), pixels.
 layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 
 uniform vec2 u_viewport;     // target size in pixels
 uniform float u_width;       // pixels
-uniform float u_shorten;     // pixels trimmed at each end
+uniform float u_shorten;     // pixels trimmed at each marked end
+in float v_shorten[];
 uniform float u_depth_bias;  // NDC z pulled toward the viewer
 out vec2 v_coord;
 flat out float v_length;
@@ -28,10 +29,12 @@ void main() {
     vec2 dir = full > 1e-6 ? d / full : vec2(1.0, 0.0);
     float t0 = 0.0;
     float t1 = full;
-    if (u_shorten > 0.0) {
-        if (full <= 2.0 * u_shorten) return;
-        t0 = u_shorten;
-        t1 = full - u_shorten;
+    float cut0 = u_shorten * v_shorten[0];
+    float cut1 = u_shorten * v_shorten[1];
+    if (cut0 + cut1 > 0.0) {
+        if (full <= cut0 + cut1) return;
+        t0 = cut0;
+        t1 = full - cut1;
     }
     vec2 nrm = vec2(-dir.y, dir.x);
     float r = 0.5 * u_width + 1.0;

@@ -13,6 +13,7 @@ from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import set_write_masks
+from renderer.passes.lines import blend_over
 from renderer.passes.lines_texture import bind_wire_texture
 from renderer.passes.toon import bind_toon
 from renderer.style import rgba
@@ -54,9 +55,7 @@ def draw_fill(
     if isinstance(fill, NoFill) and texture_wire is None:
         set_write_masks(fc.fbo, color=False, depth=depth_writes)
     if isinstance(fill, NoFill) and texture_wire is not None:
-        ctx.enable(moderngl.BLEND)
-        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        blend_over(ctx)
     else:
         ctx.disable(moderngl.BLEND)
     gpu.surface_vao(program).render(moderngl.TRIANGLES)

@@ -35,15 +35,8 @@ class LineTarget:
     size: tuple[int, int]  # framebuffer pixels
 
 
-def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: str = "<=",
-               blend: bool = True) -> None:
-    """Draw ``edges`` (k, 2) over the mesh, depth-tested with ``depth_func``.
-
-    Depth and color write masks are the framebuffer's, set by the calling pass.
-    """
-    if len(edges) == 0:
-        return
-    ctx, program = lt.ctx, lt.program
+def set_line_uniforms(lt: LineTarget, stroke: LineStroke) -> None:
+    program = lt.program
     program["u_mvp"].write(lt.view.mvp.T.astype("f4").tobytes())
     program["u_viewport"].value = (float(lt.size[0]), float(lt.size[1]))
     program["u_width"].value = stroke.width
@@ -52,16 +45,28 @@ def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: 
     program["u_shorten"].value = stroke.shorten
     program["u_hard"].value = False
     program["u_depth_bias"].value = stroke.depth_bias
+
+
+def blend_over(ctx: moderngl.Context) -> None:
+    """RGB over, alpha accumulates: a transparent background ends up premultiplied."""
+    ctx.enable(moderngl.BLEND)
+    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+
+
+def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: str = "<=") -> None:
+    """Draw ``edges`` (k, 2) over the mesh, depth-tested with ``depth_func``, blended.
+
+    Depth and color write masks are the framebuffer's, set by the calling pass.
+    """
+    if len(edges) == 0:
+        return
+    ctx = lt.ctx
+    set_line_uniforms(lt, stroke)
     ctx.enable(moderngl.DEPTH_TEST)
-    if blend:
-        ctx.enable(moderngl.BLEND)
-        # RGB over, alpha accumulates: a transparent background ends up premultiplied.
-        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-    else:
-        ctx.disable(moderngl.BLEND)
+    blend_over(ctx)
     ctx.depth_func = depth_func
-    vao, index = lt.gpu.line_vao(program, edges)
+    vao, index = lt.gpu.line_vao(lt.program, edges)
     vao.render(moderngl.LINES)
     vao.release()
     index.release()

@@ -20,7 +20,7 @@ from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext, fill_program, set_fill_uniforms
-from renderer.passes.lines import DEPTH_BIAS, LineStroke, LineTarget
+from renderer.passes.lines import LineStroke, LineTarget, blend_over, set_line_uniforms
 
 _REFS = 255
 
@@ -34,21 +34,14 @@ def draw_stencil_wireframe(
     release = set_fill_uniforms(ctx, surface, view, fill, light)
     surface_vao = gpu.surface_vao(surface)
     lines = lt.program
-    lines["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
-    lines["u_viewport"].value = (float(fc.size[0]), float(fc.size[1]))
-    lines["u_width"].value = stroke.width
-    lines["u_color"].value = stroke.color
-    lines["u_dash"].value = 0.0
-    lines["u_shorten"].value = 0.0
-    lines["u_hard"].value = True
-    lines["u_depth_bias"].value = DEPTH_BIAS
+    set_line_uniforms(lt, stroke)
+    lines["u_hard"].value = True  # outlines mark whole pixels: no half-covered fringe
     # Non-indexed (f * 6 endpoints): draw i is then exactly vertices 6i..6i+5.
     outline = ctx.buffer(np.ascontiguousarray(gpu.vertices[gpu.faces[:, [0, 1, 1, 2, 2, 0]]], dtype=np.float32).tobytes())
     outline_vao = ctx.vertex_array(lines, [(outline, "3f", "in_position")])
     color_fill = not isinstance(fill, NoFill)
-    ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    ctx.enable(moderngl.DEPTH_TEST)
+    blend_over(ctx)
     fc.fbo.depth_mask = True
     raw.stencil_test(True)
     raw.clear_stencil(0)
