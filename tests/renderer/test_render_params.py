@@ -27,6 +27,9 @@ LAMBERT = {"fill": {"mode": "lambert"}}
 GOOCH = {"fill": {"mode": "gooch"}}
 FLAT = {"fill": {"mode": "flat"}}
 LOW_BOUNDARY_VIEW = {"camera": {"elevation": -60.0}}
+WIRE = {"lines": {"wireframe": {"enabled": True}}}
+HIDDEN = {"lines": {"hidden": {"mode": "dashed"}}}
+SHOW = {"fill": {"mode": "none"}, "lines": {"hidden": {"mode": "show", "color": "#000000"}}}
 CASES: list[tuple[str, dict[str, Any], str, Any]] = [
     (BUNNY, {}, "preset", "technical"),
     (BUNNY, {}, "output.width", 80),
@@ -72,6 +75,21 @@ CASES: list[tuple[str, dict[str, Any], str, Any]] = [
     (BUNNY, LOW_BOUNDARY_VIEW, "lines.boundary.enabled", False),
     (BUNNY, LOW_BOUNDARY_VIEW, "lines.boundary.width", 5.0),
     (BUNNY, LOW_BOUNDARY_VIEW, "lines.boundary.color", "#ff0000"),
+    (FANDISK, {}, "lines.wireframe.enabled", True),
+    (FANDISK, WIRE, "lines.wireframe.method", "stencil"),
+    (FANDISK, WIRE, "lines.wireframe.method", "texture"),
+    (FANDISK, WIRE, "lines.wireframe.width", 3.0),
+    (FANDISK, WIRE, "lines.wireframe.color", "#ff0000"),
+    (FANDISK, WIRE, "lines.offset.factor", 0.0),
+    (FANDISK, {**WIRE, "lines": {**WIRE["lines"], "offset": {"factor": 0.0}}}, "lines.offset.units", 4000.0),
+    (FANDISK, {}, "lines.hidden.mode", "dashed"),
+    (FANDISK, {}, "lines.hidden.mode", "faint"),
+    (FANDISK, {}, "lines.hidden.mode", "show"),
+    (FANDISK, HIDDEN, "lines.hidden.color", "#ff0000"),
+    (FANDISK, HIDDEN, "lines.hidden.width", 3.0),
+    (FANDISK, HIDDEN, "lines.hidden.dash", 2.0),
+    (FANDISK, SHOW, "lines.halo.width", 3.0),
+    (FANDISK, {**SHOW, "lines": {**SHOW["lines"], "halo": {"width": 3.0}}}, "lines.halo.shorten", False),
 ]
 
 
