@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 from renderer.mesh import Mesh
 from renderer.types import Edges, Faces, Mask, Normals
 
-SMOOTH_ANGLE_DEG = 40.0  # shading normals split at creases sharper than this
+SMOOTH_ANGLE_DEG = 60.0  # shading normals split at creases sharper than this
 MAX_SMOOTH_VALENCE = 1024  # corners at busier vertices (huge fans) are shaded flat
 _PAIR_BLOCK = 1 << 22  # corner/face pairs per block while smoothing: bounds memory
 _T = TypeVar("_T", bound=np.generic)

@@ -97,7 +97,8 @@ def draw_frame(inputs: FrameInputs, target: RenderTarget) -> None:
     target.fbo.depth_mask = False
     if lines.halo.width > 0:
         draw_halo_depth(lt, target.fbo, inputs.prepared.mesh.vertices,
-                        [(s.edges, s.style.width * scale) for s in sets], lines.halo, lines.offset, scale)
+                        [(s.edges, s.style.width * scale) for s in sets], lines.halo, lines.offset, scale,
+                        inputs.prepared.radius)
 
     # 4. Hidden lines.
     if lines.hidden.mode in ("dashed", "faint"):

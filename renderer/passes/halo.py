@@ -21,13 +21,14 @@ import numpy as np
 
 from api_schemas.lines import Halo, Offset
 from renderer.gl.targets import set_write_masks
-from renderer.passes.lines import DEPTH_BIAS, LineStroke, LineTarget, set_line_uniforms
+from renderer.passes.lines import LineStroke, LineTarget, set_line_uniforms
 from renderer.types import Edges, Points
 
-# The thick lines sit this much NDC depth behind the lines, on top of the polygon offset:
-# lines nearer to each other than this (the segments of one chain, lines meeting at a
-# vertex) do not cut each other; a line farther behind is cut within the halo.
-HALO_DEPTH_GAP = 2e-3
+# The thick lines sit this far behind the lines (fraction of the bounding-sphere radius,
+# along each eye ray), on top of the polygon offset: lines nearer to each other than this
+# (the segments of one chain, lines meeting at a vertex) do not cut each other; a line
+# farther behind is cut within the halo.
+HALO_DEPTH_GAP = 0.02
 
 
 def corner_ends(edge_sets: Sequence[Edges], n_vertices: int) -> list[np.ndarray]:
@@ -40,7 +41,7 @@ def corner_ends(edge_sets: Sequence[Edges], n_vertices: int) -> list[np.ndarray]
 
 def draw_halo_depth(
     lt: LineTarget, fbo: moderngl.Framebuffer, vertices: Points,
-    sets: Sequence[tuple[Edges, float]], halo: Halo, offset: Offset, scale: int,
+    sets: Sequence[tuple[Edges, float]], halo: Halo, offset: Offset, scale: int, radius: float,
 ) -> None:
     """``sets``: (edges, line width in framebuffer pixels) per line type."""
     width = halo.width * scale
@@ -57,7 +58,7 @@ def draw_halo_depth(
         thick = line_width + 2 * width
         stroke = LineStroke(thick, (0.0, 0.0, 0.0, 1.0),
                             shorten=(thick / 2 + 1 + width) if halo.shorten else 0.0,
-                            depth_bias=DEPTH_BIAS - HALO_DEPTH_GAP)
+                            push=HALO_DEPTH_GAP * radius)
         set_line_uniforms(lt, stroke)
         # Non-indexed endpoints with their shorten flags: (2k, 4) = position, flag.
         data = np.hstack([vertices[edges.ravel()], corner.reshape(-1, 1)]).astype(np.float32)

@@ -23,7 +23,8 @@ class LineStroke:
     color: RGBA
     dash: float = 0.0  # dash length in pixels, 0 = solid
     shorten: float = 0.0  # pixels trimmed off both ends (halo depth pass)
-    depth_bias: float = DEPTH_BIAS  # NDC depth toward the viewer (negative: pushed back)
+    depth_bias: float = DEPTH_BIAS  # NDC depth toward the viewer
+    push: float = 0.0  # view-space distance moved away from the eye along each eye ray
 
 
 @dataclass(frozen=True)
@@ -37,7 +38,10 @@ class LineTarget:
 
 def set_line_uniforms(lt: LineTarget, stroke: LineStroke) -> None:
     program = lt.program
-    program["u_mvp"].write(lt.view.mvp.T.astype("f4").tobytes())
+    program["u_view"].write(lt.view.view.T.astype("f4").tobytes())
+    program["u_proj"].write(lt.view.proj.T.astype("f4").tobytes())
+    program["u_orthographic"].value = lt.view.orthographic
+    program["u_push"].value = stroke.push
     program["u_viewport"].value = (float(lt.size[0]), float(lt.size[1]))
     program["u_width"].value = stroke.width
     program["u_color"].value = stroke.color

@@ -95,7 +95,7 @@ def test_three_faces_on_one_edge_are_non_manifold_and_keep_the_first_two() -> No
     assert np.isnan(feats.dihedral_deg[row]).all()
 
 
-@pytest.mark.parametrize(("hinge_deg", "smooth"), [(30.0, True), (50.0, False)])
+@pytest.mark.parametrize(("hinge_deg", "smooth"), [(45.0, True), (75.0, False)])
 def test_corner_normals_smooth_only_below_the_smooth_angle(hinge_deg: float, smooth: bool) -> None:
     a = np.radians(hinge_deg)  # two triangles folded by hinge_deg about the x axis
     pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -np.cos(a), np.sin(a)]], float)
