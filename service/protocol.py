@@ -29,6 +29,7 @@ class WorkerConfig:
     max_bytes: int
     memory_mb: int
     egl_device: int | None
+    llvmpipe_threads: int | None
     png_level: int
     fault_injection: bool
 

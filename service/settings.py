@@ -57,6 +57,10 @@ class Settings(BaseSettings):
                                   "with 413. 0: no limit.")
     egl_device: int | None = Field(None, ge=0, description="EGL device index every worker's "
                                    "context is pinned to (multi-GPU hosts); unset: the default.")
+    llvmpipe_threads: int | None = Field(None, ge=1, le=64, description="Rasterizer threads per "
+                                         "worker when the GL driver is Mesa's llvmpipe (sets "
+                                         "LP_NUM_THREADS in the worker); unset: Mesa's default, one "
+                                         "per CPU. 1 suits workers = CPU count under full load.")
     png_level: int = Field(1, ge=0, le=9, description="zlib level of PNG output (speed over size).")
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS, "
                                     'as JSON (`["https://app.example"]`); `["*"]` for any; '

@@ -53,6 +53,8 @@ class Worker:
         if config.memory_mb:
             limit = config.memory_mb * 2**20
             resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
+        if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
+            os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
                                  max_faces=config.max_faces)
         self.meshes: LRU[str, PreparedMesh] = LRU(
