@@ -102,10 +102,10 @@ def draw_frame(inputs: FrameInputs, target: RenderTarget) -> None:
 
     # 4. Hidden lines.
     if lines.hidden.mode in ("dashed", "faint"):
-        draw_hidden(lt, [s.edges for s in sets], lines.hidden, scale)
+        draw_hidden(lt, sets, lines.hidden, scale)
 
     # 5. Visible lines.
     for s in sets:
         if _drawn_by_lines(s, request):
-            draw_edges(lt, s.edges, _stroke(s.style, scale))
+            draw_edges(lt, s.edges, _stroke(s.style, scale), cache_key=s.cache_key)
     target.fbo.depth_mask = True

@@ -21,6 +21,7 @@ class LineSet:
     kind: LineKind
     style: LineStyle
     edges: Edges  # (k, 2) int32 vertex ids
+    cache_key: tuple[object, ...] | None = None  # set when the edges do not depend on the view
 
 
 def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> list[LineSet]:
@@ -34,11 +35,12 @@ def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> lis
     features = prepared.features
     out: list[LineSet] = []
     if lines.wireframe.enabled:
-        out.append(LineSet("wireframe", lines.wireframe, features.edges))
+        out.append(LineSet("wireframe", lines.wireframe, features.edges, ("wireframe",)))
     if lines.crease.enabled:
-        out.append(LineSet("crease", lines.crease, crease_edges(features, lines.crease.angle)))
+        angle = lines.crease.angle
+        out.append(LineSet("crease", lines.crease, crease_edges(features, angle), ("crease", angle)))
     if lines.boundary.enabled:
-        out.append(LineSet("boundary", lines.boundary, features.boundary_edges))
+        out.append(LineSet("boundary", lines.boundary, features.boundary_edges, ("boundary",)))
     silhouette = lines.silhouette
     if silhouette.enabled and isinstance(silhouette, ObjectSpace):
         out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view)))

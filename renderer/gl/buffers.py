@@ -13,7 +13,9 @@ class GpuMesh:
 
     ``surface``: (3f, 6) float32 positions + corner normals, one vertex per triangle corner
     (so hard edges keep their own normals). ``points``: (n, 3) float32 positions, indexed by
-    per-request edge index buffers for lines.
+    per-request edge index buffers for lines. ``smooth_vao``: the faces indexed over
+    ``points`` with smooth per-vertex normals (inverted hull, silhouette passes), made on
+    first use.
     """
 
     def __init__(
@@ -29,6 +31,9 @@ class GpuMesh:
         self.vertices = vertices
         self.nbytes = self.surface.size + self.points.size
         self._surface_vaos: dict[int, moderngl.VertexArray] = {}
+        self._line_cache: dict[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = {}
+        self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
+        self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
     def surface_vao(self, program: moderngl.Program) -> moderngl.VertexArray:
         """A VAO binding ``surface`` to ``program`` (cached per program)."""
@@ -41,6 +46,29 @@ class GpuMesh:
             self._surface_vaos[key] = vao
         return vao
 
+    def smooth_vao(self, program: moderngl.Program, vertex_normals: np.ndarray) -> moderngl.VertexArray:
+        """An indexed VAO of the faces over ``points`` with smooth per-vertex normals.
+
+        ``vertex_normals``: (n, 3) float32 smooth, position-merged normals of the same mesh
+        (``MeshFeatures.vertex_normals``), uploaded on first use; binds ``in_position`` and
+        ``in_normal`` where ``program`` has them (cached per program).
+        """
+        if self._smooth is None:
+            normals = self.ctx.buffer(np.ascontiguousarray(vertex_normals, dtype=np.float32).tobytes())
+            index = self.ctx.buffer(np.ascontiguousarray(self.faces, dtype=np.int32).tobytes())
+            self._smooth = (normals, index)
+            self.nbytes += normals.size + index.size
+        key = program.glo
+        vao = self._smooth_vaos.get(key)
+        if vao is None:
+            normals, index = self._smooth
+            content = [(self.points, "3f", "in_position")]
+            if "in_normal" in program:
+                content.append((normals, "3f", "in_normal"))
+            vao = self.ctx.vertex_array(program, content, index_buffer=index, index_element_size=4)
+            self._smooth_vaos[key] = vao
+        return vao
+
     def line_vao(self, program: moderngl.Program, edges: Edges) -> tuple[moderngl.VertexArray, moderngl.Buffer]:
         """A VAO drawing ``edges`` (k, 2) as GL_LINES over ``points``; release both after use."""
         index = self.ctx.buffer(np.ascontiguousarray(edges, dtype=np.int32).tobytes())
@@ -49,8 +77,28 @@ class GpuMesh:
         )
         return vao, index
 
+    def cached_line_vao(self, program: moderngl.Program, key: tuple[object, ...], edges: Edges) -> moderngl.VertexArray:
+        """Like :meth:`line_vao` for edge sets that do not change with the view (wireframe,
+        creases at one angle, boundaries): built once per (program, key), kept until release."""
+        full = (program.glo, *key)
+        entry = self._line_cache.get(full)
+        if entry is None:
+            entry = self.line_vao(program, edges)
+            self._line_cache[full] = entry
+            while len(self._line_cache) > 16:  # a slider over crease angles must not pile up
+                old_vao, old_index = self._line_cache.pop(next(iter(self._line_cache)))
+                old_vao.release()
+                old_index.release()
+        return entry[0]
+
     def release(self) -> None:
-        for vao in self._surface_vaos.values():
+        for line_vao, index in self._line_cache.values():
+            line_vao.release()
+            index.release()
+        for vao in (*self._surface_vaos.values(), *self._smooth_vaos.values()):
             vao.release()
+        if self._smooth is not None:
+            for buffer in self._smooth:
+                buffer.release()
         self.surface.release()
         self.points.release()

@@ -12,11 +12,11 @@ from collections.abc import Sequence
 from api_schemas.lines import Hidden
 from renderer.passes.lines import LineStroke, LineTarget, draw_edges
 from renderer.style import rgba
-from renderer.types import Edges
+from renderer.linesets import LineSet
 
 
-def draw_hidden(lt: LineTarget, edge_sets: Sequence[Edges], hidden: Hidden, scale: int) -> None:
+def draw_hidden(lt: LineTarget, sets: Sequence[LineSet], hidden: Hidden, scale: int) -> None:
     dash = hidden.dash * scale if hidden.mode == "dashed" else 0.0
     stroke = LineStroke(hidden.width * scale, rgba(hidden.color), dash=dash)
-    for edges in edge_sets:
-        draw_edges(lt, edges, stroke, depth_func=">")
+    for s in sets:
+        draw_edges(lt, s.edges, stroke, depth_func=">", cache_key=s.cache_key)

@@ -58,10 +58,13 @@ def blend_over(ctx: moderngl.Context) -> None:
                       moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
 
 
-def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: str = "<=") -> None:
+def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: str = "<=",
+               cache_key: tuple[object, ...] | None = None) -> None:
     """Draw ``edges`` (k, 2) over the mesh, depth-tested with ``depth_func``, blended.
 
-    Depth and color write masks are the framebuffer's, set by the calling pass.
+    ``cache_key`` names an edge set that does not change with the view, so its GPU index
+    buffer is kept with the mesh. Depth and color write masks are the framebuffer's, set by
+    the calling pass.
     """
     if len(edges) == 0:
         return
@@ -70,6 +73,9 @@ def draw_edges(lt: LineTarget, edges: Edges, stroke: LineStroke, *, depth_func: 
     ctx.enable(moderngl.DEPTH_TEST)
     blend_over(ctx)
     ctx.depth_func = depth_func
+    if cache_key is not None:
+        lt.gpu.cached_line_vao(lt.program, cache_key, edges).render(moderngl.LINES)
+        return
     vao, index = lt.gpu.line_vao(lt.program, edges)
     vao.render(moderngl.LINES)
     vao.release()

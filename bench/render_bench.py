@@ -1,0 +1,112 @@
+"""Renderer benchmark (not a test): medians on the shared meshes at 1024², ratios against
+a bare single-pass Lambert render of the same mesh measured in the same run.
+
+    .venv/bin/python bench/render_bench.py [--runs 9] [--size 1024] [--methods]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from api_schemas.request import RenderRequest
+from renderer import Renderer
+from renderer.features import compute_features
+from renderer.mesh import load_mesh
+
+MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+
+
+def median_ms(fn: Callable[[], object], runs: int) -> float:
+    fn()  # warm-up: shader caches, first allocation of targets
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return 1000 * statistics.median(times)
+
+
+def request(size: int, **params: Any) -> RenderRequest:
+    out = {"width": size, "height": size, "antialias": 1, **params.pop("output", {})}
+    return RenderRequest.model_validate({**params, "output": out})
+
+
+def foundation(renderer: Renderer, runs: int, size: int) -> None:
+    print(f"\n## Foundation, {size}x{size}, antialias off, median of {runs} (ms)\n")
+    print("| mesh | load | features | cached load | bare lambert | full toon+crease+silhouette | ratio | PNG encode | PNG / render |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in ("stanford-bunny.obj", "fandisk.obj"):
+        data = (MESHES / name).read_bytes()
+        load = median_ms(lambda: load_mesh(data, name), runs)
+        mesh = load_mesh(data, name)
+        features = median_ms(lambda: compute_features(mesh), runs)
+        prepared = renderer.load(data, name)
+        cached = median_ms(lambda: renderer.load(data, name), runs)
+        bare_req = request(size, preset="lambert")
+        full_req = request(size)  # defaults: toon + creases + object-space silhouettes + boundaries
+        bare = median_ms(lambda: renderer.render(prepared, bare_req), runs)
+        full = median_ms(lambda: renderer.render(prepared, full_req), runs)
+        result = renderer.render(prepared, full_req)
+        png = median_ms(lambda: result.png(), runs)
+        print(f"| {name} | {load:.1f} | {features:.1f} | {cached:.2f} | {bare:.1f} | {full:.1f} | "
+              f"{full / bare:.2f}x | {png:.1f} | {png / full:.2f} |")
+
+
+METHODS: dict[str, dict[str, Any]] = {
+    "toon+crease+silhouette (default)": {},
+    "wireframe polygon_offset": {"lines": {"wireframe": {"enabled": True, "method": "polygon_offset"}}},
+    "wireframe texture": {"lines": {"wireframe": {"enabled": True, "method": "texture"}}},
+    "hidden_line preset (dashed)": {"preset": "hidden_line"},
+    "hidden faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
+    "halo preset (show + halo 3 px)": {"preset": "halo"},
+    "technical preset": {"preset": "technical"},
+    **{f"silhouette {m}": {"lines": {"silhouette": {"method": m}}}
+       for m in ("object_space", "texture", "backface_lines", "backface_fill", "image_space")},
+    "toon, antialias 2 (MSAA)": {"output": {"antialias": 2}},
+    "toon, antialias 4 (MSAA)": {"output": {"antialias": 4}},
+}
+
+
+def methods(renderer: Renderer, runs: int, size: int) -> None:
+    data = (MESHES / "stanford-bunny.obj").read_bytes()
+    prepared = renderer.load(data, "bunny.obj")
+    bare = median_ms(lambda: renderer.render(prepared, request(size, preset="lambert")), runs)
+    print(f"\n## Methods on the bunny, {size}x{size}, median of {runs}; bare lambert {bare:.1f} ms\n")
+    print("| method | ms | ratio to bare |")
+    print("|---|---|---|")
+    for label, params in METHODS.items():
+        req = request(size, **params)
+        try:
+            ms = median_ms(lambda: renderer.render(prepared, req), runs)
+        except Exception as exc:  # a method not built yet shows as such, the rest still run
+            print(f"| {label} | n/a ({type(exc).__name__}: {exc}) | |")
+            continue
+        print(f"| {label} | {ms:.1f} | {ms / bare:.2f}x |")
+    fandisk = renderer.load((MESHES / "fandisk.obj").read_bytes(), "fandisk.obj")
+    bare_f = median_ms(lambda: renderer.render(fandisk, request(size, preset="lambert")), runs)
+    stencil = request(size, lines={"wireframe": {"enabled": True, "method": "stencil"}})
+    st = median_ms(lambda: renderer.render(fandisk, stencil), max(3, runs // 3))
+    print(f"| wireframe stencil (fandisk, 12,946 faces; bunny is over the cap) | {st:.1f} | "
+          f"{st / bare_f:.2f}x of fandisk's bare {bare_f:.1f} ms |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--runs", type=int, default=9)
+    parser.add_argument("--size", type=int, default=1024)
+    parser.add_argument("--methods", action="store_true", help="also time every line method")
+    args = parser.parse_args()
+    renderer = Renderer()
+    print(f"GL renderer: {renderer.info.renderer}")
+    foundation(renderer, args.runs, args.size)
+    if args.methods:
+        methods(renderer, args.runs, args.size)
+
+
+if __name__ == "__main__":
+    main()
