@@ -19,7 +19,9 @@ class Camera(Strict):
     elevation: Annotated[float, Field(ge=-90, le=90)] = Field(
         20.0, description="Degrees above the horizontal plane."
     )
-    projection: Literal["perspective", "orthographic"] = "perspective"
+    projection: Literal["perspective", "orthographic"] = Field(
+        "perspective", description="`orthographic` keeps parallel lines parallel (technical drawings)."
+    )
     fov: Annotated[float, Field(gt=0, lt=180)] = Field(
         35.0, description="Vertical field of view in degrees (perspective only)."
     )

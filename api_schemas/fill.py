@@ -12,29 +12,29 @@ from api_schemas.base import Color, Strict, Unit
 class NoFill(Strict):
     """Background only; the surface still writes depth so hidden lines are removed."""
 
-    mode: Literal["none"] = "none"
+    mode: Literal["none"] = Field("none", description="Selects the fill; each mode has its own fields.")
 
 
 class FlatFill(Strict):
     """The base color, unlit: exactly this color on every pixel of the object."""
 
     mode: Literal["flat"] = "flat"
-    color: Color = "#d0d0d0"
+    color: Color = Field("#d0d0d0", description="Surface color (CSS hex).")
 
 
 class LambertFill(Strict):
     """color × max(n·l, 0) + color × ambient."""
 
     mode: Literal["lambert"] = "lambert"
-    color: Color = "#d0d0d0"
+    color: Color = Field("#d0d0d0", description="Surface color (CSS hex).")
     ambient: Unit = Field(0.15, description="Fraction of the color on unlit parts.")
 
 
 class ToneCount(Strict):
     """``count`` tones over a base color, from ``dark`` × color up to the color."""
 
-    count: Annotated[int, Field(ge=2, le=16)] = 3
-    color: Color = "#f0a040"
+    count: Annotated[int, Field(ge=2, le=16)] = Field(3, description="Number of tones.")
+    color: Color = Field("#f0a040", description="The lightest tone (CSS hex).")
     dark: Unit = Field(0.35, description="Brightness of the darkest tone (fraction of color).")
 
 
@@ -46,11 +46,11 @@ ToneList = Annotated[
 class Specular(Strict):
     """One-tone highlight through a second 1D ramp on s = h·n (linear filtering)."""
 
-    enabled: bool = True
+    enabled: bool = Field(True, description="Draw the highlight.")
     threshold: Annotated[float, Field(gt=0, lt=1)] = Field(
         0.97, description="h·n above which the highlight is drawn."
     )
-    color: Color = "#ffffff"
+    color: Color = Field("#ffffff", description="Highlight color (CSS hex).")
 
 
 class ToonFill(Strict):
@@ -71,11 +71,11 @@ class GoochFill(Strict):
     """Cool-to-warm shading (Gooch 1998): mix(cool + alpha·color, warm + beta·color, (1 + n·l)/2)."""
 
     mode: Literal["gooch"] = "gooch"
-    color: Color = "#c8c8c8"
-    cool: Color = "#1f3fa8"
-    warm: Color = "#d8b030"
-    alpha: Unit = 0.35
-    beta: Unit = 0.45
+    color: Color = Field("#c8c8c8", description="Object color mixed into both ends (CSS hex).")
+    cool: Color = Field("#1f3fa8", description="Color facing away from the light (CSS hex).")
+    warm: Color = Field("#d8b030", description="Color facing the light (CSS hex).")
+    alpha: Unit = Field(0.35, description="How much of `color` the cool end takes.")
+    beta: Unit = Field(0.45, description="How much of `color` the warm end takes.")
 
 
 Fill = Annotated[

@@ -10,9 +10,9 @@ from api_schemas.base import Color, Degrees, Pixels, Strict
 
 
 class LineStyle(Strict):
-    enabled: bool = True
+    enabled: bool = Field(True, description="Draw this line type.")
     width: Pixels = Field(1.5, description="Line width in output pixels.")
-    color: Color = "#000000"
+    color: Color = Field("#000000", description="Line color (CSS hex; #rrggbbaa for translucent).")
 
 
 class ObjectSpace(LineStyle):
@@ -92,8 +92,8 @@ class Hidden(Strict):
         description="`off`: hidden lines removed; `dashed`/`faint`: also drawn in their own style; "
         "`show`: no removal at all (x-ray).",
     )
-    color: Color = "#7f7f7f"
-    width: Pixels = 1.0
+    color: Color = Field("#7f7f7f", description="Hidden-line color (CSS hex).")
+    width: Pixels = Field(1.0, description="Hidden-line width in output pixels.")
     dash: Annotated[float, Field(gt=0, le=256)] = Field(6.0, description="Dash length in pixels.")
 
 
@@ -107,15 +107,23 @@ class Halo(Strict):
 class Offset(Strict):
     """glPolygonOffset(factor, units) used by every method that pushes the fill back."""
 
-    factor: Annotated[float, Field(ge=0, le=16)] = 1.0
-    units: Annotated[float, Field(ge=0, le=4096)] = 1.0
+    factor: Annotated[float, Field(ge=0, le=16)] = Field(
+        1.0,
+        description="Depth-slope factor, per pixel of line reach: the fill is pushed back by "
+        "factor × slope × (half the widest line + 1 px).",
+    )
+    units: Annotated[float, Field(ge=0, le=4096)] = Field(
+        1.0, description="Constant push in depth-buffer units."
+    )
 
 
 class Lines(Strict):
-    silhouette: Silhouette = Field(default_factory=ObjectSpace)
-    crease: Crease = Field(default_factory=Crease)
-    boundary: Boundary = Field(default_factory=Boundary)
-    wireframe: Wireframe = Field(default_factory=Wireframe)
-    hidden: Hidden = Field(default_factory=Hidden)
-    halo: Halo = Field(default_factory=Halo)
-    offset: Offset = Field(default_factory=Offset)
+    silhouette: Silhouette = Field(
+        default_factory=ObjectSpace, description="Outline where the surface turns away; `method` picks the technique."
+    )
+    crease: Crease = Field(default_factory=Crease, description="Sharp edges, found once per mesh.")
+    boundary: Boundary = Field(default_factory=Boundary, description="Open borders and holes.")
+    wireframe: Wireframe = Field(default_factory=Wireframe, description="Every triangle edge.")
+    hidden: Hidden = Field(default_factory=Hidden, description="What happens to lines behind the surface.")
+    halo: Halo = Field(default_factory=Halo, description="Gaps cut in lines that pass behind nearer lines.")
+    offset: Offset = Field(default_factory=Offset, description="How far the fill is pushed behind the lines.")

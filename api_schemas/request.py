@@ -22,11 +22,11 @@ class RenderRequest(Strict):
     preset: PresetName | None = Field(
         None, description="Named preset applied under the other fields (see GET /v1/presets)."
     )
-    output: Output = Field(default_factory=Output)
-    camera: Camera = Field(default_factory=Camera)
-    light: Light = Field(default_factory=Light)
-    fill: Fill = Field(default_factory=ToonFill)
-    lines: Lines = Field(default_factory=Lines)
+    output: Output = Field(default_factory=Output, description="Format, size, background, antialiasing.")
+    camera: Camera = Field(default_factory=Camera, description="Where the mesh is seen from.")
+    light: Light = Field(default_factory=Light, description="One directional light.")
+    fill: Fill = Field(default_factory=ToonFill, description="Surface shading; `mode` picks the model.")
+    lines: Lines = Field(default_factory=Lines, description="Line types drawn over the surface.")
 
     @model_validator(mode="before")
     @classmethod
