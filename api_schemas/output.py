@@ -25,3 +25,10 @@ class Output(Strict):
         description="Samples per pixel: 1 = off; 2 or 4 = MSAA where the GL context offers "
         "that many samples, otherwise supersampling.",
     )
+    svg_fill: Literal["none", "raster", "vector"] = Field(
+        "none",
+        description="The surface under the lines of an SVG (`format = svg` only): `none`: lines "
+        "only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; "
+        "`vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as "
+        "one region; lambert and gooch posterized into 8 bands).",
+    )

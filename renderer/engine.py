@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from api_schemas.request import RenderRequest
-from renderer.camera import make_view
+from renderer.camera import View, make_view
+from renderer.drawing import Fill, build_drawing, visibility_scale
 from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
+from renderer.gl.item_buffer import ItemPool
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import LimitExceeded, RenderError
@@ -20,19 +22,35 @@ from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
 from renderer.prepared import LRU, PreparedMesh
 from renderer.provenance import provenance
+from renderer.svg import Drawing, write_svg
+from renderer.svg_fill import fill_request, palette, piecewise_constant, tone_index, tone_regions
 from renderer.types import Image
 
 
-@dataclass(frozen=True, eq=False)
 class RenderResult:
-    image: Image  # (h, w, 4) uint8 RGBA, row 0 the top, straight (not premultiplied) alpha
-    provenance: dict[str, Any]
+    """One render: the raster ``image``, its ``provenance`` and, for ``output.format = svg``,
+    the vector ``drawing``. An SVG render makes its raster image only when asked for it."""
+
+    def __init__(self, image: Image | Callable[[], Image], provenance: dict[str, Any],
+                 drawing: Drawing | None = None) -> None:
+        self._image = image
+        self.provenance = provenance
+        self.drawing = drawing
+
+    @property
+    def image(self) -> Image:
+        """(h, w, 4) uint8 RGBA, row 0 the top, straight (not premultiplied) alpha."""
+        if callable(self._image):
+            self._image = self._image()
+        return self._image
 
     def png(self, *, level: int = 1) -> bytes:
         return encode_png(self.image, text={"inkmesh": provenance_json(self.provenance)}, level=level)
 
     def svg(self) -> bytes:
-        raise RenderError("SVG output is not implemented yet; request output.format 'png'")
+        if self.drawing is None:
+            raise RenderError("this render has no vector drawing; request output.format 'svg'")
+        return write_svg(self.drawing)
 
     def encode(self, *, level: int = 1) -> tuple[bytes, str]:
         """The bytes the request's ``output.format`` asks for, and their media type."""
@@ -60,6 +78,7 @@ class Renderer:
         self.meshes: LRU[str, PreparedMesh] = LRU(cache_size)
         self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
         self.targets = TargetPool(self.ctx)
+        self.items = ItemPool(self.ctx)
 
     def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
         """Parse and prepare ``data``; the same bytes again come from the cache."""
@@ -79,31 +98,54 @@ class Renderer:
         )
 
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
-        self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
+        if out.format == "svg":
+            return self._render_svg(prepared, request, view)
+        return RenderResult(self._raster(prepared, request, view), provenance(request, view, self.info))
+
+    def _raster(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> Image:
+        out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
         target = self.targets.get(out.width, out.height, sampling)
         draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view), target)
         image = target.read()
         if out.background == "transparent":
             image = unpremultiply(image)
-        return RenderResult(image, provenance(request, view, self.info))
+        return image
 
-    def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
-        wire = request.lines.wireframe
-        faces = len(prepared.mesh.faces)
-        if wire.enabled and wire.method == "stencil" and faces > self.stencil_max_faces:
-            raise LimitExceeded(
-                f"the stencil wireframe draws one polygon at a time and is limited to "
-                f"{self.stencil_max_faces:,} faces on this server; this mesh has {faces:,}. "
-                "Use lines.wireframe.method 'polygon_offset' or 'texture', which draw the "
-                "same lines in one pass"
-            )
+    def _render_svg(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> RenderResult:
+        """Item buffer -> visible runs -> layers; the fill pass for ``svg_fill``."""
+        out = request.output
+        prov = provenance(request, view, self.info)
+        items = None
+        scale = visibility_scale(out.width, out.height)
+        if request.lines.hidden.mode != "show":
+            target = self.items.get(out.width * scale, out.height * scale)
+            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp)
+        drawing = build_drawing(prepared, request, view, items, scale, provenance_json(prov),
+                                self._svg_fill(prepared, request))
+        png_request = request.model_copy(update={"output": out.model_copy(update={"format": "png"})})
+        return RenderResult(lambda: self._raster(prepared, png_request, view), prov, drawing)
+
+    def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
+        mode = request.output.svg_fill
+        fill_only = fill_request(request, vector=mode == "vector") if mode != "none" else None
+        if fill_only is None:
+            return Fill()
+        o = fill_only.output
+        view = make_view(fill_only.camera, prepared.center, prepared.radius, o.width, o.height)
+        image = self._raster(prepared, fill_only, view)
+        if mode == "raster":
+            return Fill(raster=encode_png(image))
+        colors = palette(piecewise_constant(request.fill))  # type: ignore[arg-type]
+        scale = o.width // request.output.width
+        return Fill(vector=tone_regions(tone_index(image, colors), colors, scale))
 
     def close(self) -> None:
         self.gpu.clear()
         self.targets.release()
+        self.items.release()
         self.programs.release()
         release_context(self.ctx)
 

@@ -40,6 +40,13 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
        for mode, frag in _FILLS.items()},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
+    "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
+    # Silhouette passes (renderer/passes/silhouette*.py, image_space.py).
+    "silhouette_texture": ProgramSpec("surface.vert", "silhouette_texture.frag"),
+    "silhouette_hull": ProgramSpec("silhouette_hull.vert", "silhouette_hull.frag"),
+    "image_space_gbuffer": ProgramSpec("surface.vert", "image_space_gbuffer.frag"),
+    "image_space_cracks": ProgramSpec("fullscreen.vert", "image_space_cracks.frag"),
+    "image_space_ink": ProgramSpec("fullscreen.vert", "image_space_ink.frag"),
 }
 
 

@@ -1,0 +1,82 @@
+"""Item buffer: the face seen at each pixel (id + 1, 0 = background), for SVG visibility.
+
+One R32UI colour renderbuffer with a depth renderbuffer, no multisampling (ids must not
+blend), kept per size because allocating per frame costs time.
+"""
+
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+from numpy.typing import NDArray
+
+from renderer.gl.buffers import GpuMesh
+from renderer.types import Matrix4
+
+ItemImage = NDArray[np.uint32]  # (h, w) face id + 1 per pixel, 0 = background, row 0 the top
+
+
+class ItemTarget:
+    """An R32UI + depth framebuffer of ``size`` pixels."""
+
+    def __init__(self, ctx: moderngl.Context, width: int, height: int) -> None:
+        self.ctx = ctx
+        self.size = (width, height)
+        self._color = ctx.renderbuffer(self.size, 1, dtype="u4")
+        self._depth = ctx.depth_renderbuffer(self.size)
+        self.fbo = ctx.framebuffer(color_attachments=[self._color], depth_attachment=self._depth)
+
+    def draw(self, program: moderngl.Program, gpu: GpuMesh, mvp: Matrix4) -> ItemImage:
+        """Rasterise every face of ``gpu`` with ``mvp``; the nearest face wins each pixel.
+
+        Returns
+        -------
+        (h, w) uint32, row 0 at the top.
+        """
+        ctx = self.ctx
+        self.fbo.use()
+        ctx.viewport = (0, 0, *self.size)
+        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
+        ctx.depth_func = "<"
+        ctx.polygon_offset = (0.0, 0.0)
+        program["u_mvp"].write(mvp.T.astype("f4").tobytes())
+        gpu.surface_vao(program).render(moderngl.TRIANGLES)
+        data = self.fbo.read(components=1, dtype="u4", alignment=1)
+        w, h = self.size
+        return np.frombuffer(data, dtype=np.uint32).reshape(h, w)[::-1]
+
+    def release(self) -> None:
+        self.fbo.release()
+        self._color.release()
+        self._depth.release()
+
+
+class ItemPool:
+    """Item targets of recent sizes (most recent last); binds a 1×1 framebuffer before
+    releasing one, as :class:`renderer.gl.targets.TargetPool` does."""
+
+    def __init__(self, ctx: moderngl.Context, capacity: int = 2) -> None:
+        self.ctx = ctx
+        self.capacity = capacity
+        self._idle_color = ctx.renderbuffer((1, 1), 4)
+        self._idle = ctx.framebuffer(color_attachments=[self._idle_color])
+        self._targets: dict[tuple[int, int], ItemTarget] = {}
+
+    def get(self, width: int, height: int) -> ItemTarget:
+        key = (width, height)
+        target = self._targets.pop(key, None) or ItemTarget(self.ctx, width, height)
+        self._targets[key] = target
+        while len(self._targets) > self.capacity:
+            self._idle.use()
+            self._targets.pop(next(iter(self._targets))).release()
+        return target
+
+    def release(self) -> None:
+        self._idle.use()
+        for target in self._targets.values():
+            target.release()
+        self._targets.clear()
+        self._idle.release()
+        self._idle_color.release()

@@ -1,0 +1,156 @@
+"""SVG writer: a :class:`Drawing` -> SVG 1.1 bytes, one ``<g>`` layer per line type.
+
+Layers are Inkscape layers (``inkscape:groupmode="layer"``, ``inkscape:label``), which plotter
+tools (vpype, AxiDraw's Inkscape extension) also read as pens. Bottom to top: the fill,
+hidden lines, then the line types in drawing order (silhouettes last). A layer's stroke
+style sits on its ``<g>``; each polyline is one ``<path>`` (``Z`` closes loops).
+
+With a halo every line is preceded by a wider background-coloured stroke (shortened at open
+ends), lines sorted far to near within their layer, so nearer strokes cut farther ones;
+across layers, the layer order decides, as pens do.
+
+Output depends only on the drawing: coordinates rounded to ``DECIMALS`` places, trailing
+zeros dropped, no dates, attributes and elements in a fixed order.
+"""
+
+from __future__ import annotations
+
+import base64
+from dataclasses import dataclass
+from xml.sax.saxutils import escape, quoteattr
+
+import numpy as np
+
+from renderer.polylines import Polylines
+from renderer.svg_fill import Region
+
+DECIMALS = 2
+_NS = ('xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
+       'xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape"')
+
+
+@dataclass(frozen=True)
+class Stroke:
+    color: str  # CSS hex: #rgb, #rrggbb or #rrggbbaa
+    width: float  # pixels
+    dash: float = 0.0  # dash and gap length in pixels; 0 = solid
+
+
+@dataclass(frozen=True, eq=False)
+class Halo:
+    """Background-coloured strokes under the lines: ``lines[i]`` lies under ``of_line[i]``."""
+
+    lines: Polylines
+    of_line: np.ndarray  # (h,) int64
+    stroke: Stroke
+
+
+@dataclass(frozen=True, eq=False)
+class LineLayer:
+    name: str  # the <g> id and Inkscape label
+    stroke: Stroke
+    lines: Polylines
+    halo: Halo | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Drawing:
+    width: int
+    height: int
+    title: str
+    metadata: str  # JSON text for <metadata id="inkmesh">
+    background: str | None  # CSS hex, None = transparent
+    layers: list[LineLayer]
+    raster_fill: bytes | None = None  # PNG of the fill pass
+    vector_fill: list[Region] | None = None  # stacked tone regions, bottom first
+
+
+def write_svg(d: Drawing) -> bytes:
+    out = [
+        '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n',
+        f'<svg {_NS} version="1.1" width="{d.width}" height="{d.height}" '
+        f'viewBox="0 0 {d.width} {d.height}">\n',
+        f"<title>{escape(d.title)}</title>\n",
+        f'<metadata id="inkmesh">{escape(d.metadata)}</metadata>\n',
+    ]
+    if d.background is not None:
+        out.append(f'<rect id="background" x="0" y="0" width="{d.width}" height="{d.height}" '
+                   f"{_paint('fill', d.background)}/>\n")
+    if d.raster_fill is not None:
+        href = "data:image/png;base64," + base64.b64encode(d.raster_fill).decode("ascii")
+        out.append(_layer_open("fill", ""))
+        out.append(f'<image x="0" y="0" width="{d.width}" height="{d.height}" '
+                   f'preserveAspectRatio="none" xlink:href="{href}"/>\n</g>\n')
+    if d.vector_fill is not None:
+        out.append(_layer_open("fill", 'stroke="none" fill-rule="evenodd"'))
+        for region in d.vector_fill:
+            r, g, b, a = region.color
+            paint = _paint("fill", f"#{r:02x}{g:02x}{b:02x}{a:02x}")
+            out.append(f'<path {paint} d="{" ".join(path_data(region.rings))}"/>\n')
+        out.append("</g>\n")
+    for layer in d.layers:
+        out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke)))
+        out.extend(_layer_paths(layer))
+        out.append("</g>\n")
+    out.append("</svg>\n")
+    return "".join(out).encode("utf-8")
+
+
+def _layer_open(name: str, attrs: str) -> str:
+    label = quoteattr(name)
+    return (f"<g id={label} inkscape:groupmode=\"layer\" inkscape:label={label}"
+            + (f" {attrs}" if attrs else "") + ">\n")
+
+
+def _stroke_attrs(s: Stroke) -> str:
+    attrs = (f'fill="none" {_paint("stroke", s.color)} stroke-width="{_num(s.width)}" '
+             'stroke-linecap="round" stroke-linejoin="round"')
+    if s.dash > 0:
+        attrs += f' stroke-dasharray="{_num(s.dash)} {_num(s.dash)}"'
+    return attrs
+
+
+def _layer_paths(layer: LineLayer) -> list[str]:
+    lines = [f'<path d="{d}"/>\n' for d in path_data(layer.lines)]
+    if layer.halo is None or len(layer.halo.lines) == 0:
+        return lines
+    s = layer.halo.stroke
+    style = f'{_paint("stroke", s.color)} stroke-width="{_num(s.width)}"'
+    halos = [f'<path {style} d="{d}"/>\n' for d in path_data(layer.halo.lines)]
+    # Each line right after its own halo: order by (line, halo before line).
+    key = np.concatenate([layer.halo.of_line * 2, np.arange(len(lines)) * 2 + 1])
+    both = halos + lines
+    return [both[i] for i in np.argsort(key, kind="stable")]
+
+
+def _paint(prop: str, color: str) -> str:
+    """``fill``/``stroke`` colour and opacity: SVG 1.1 has no #rrggbbaa."""
+    hexes = color.lstrip("#").lower()
+    if len(hexes) == 3:
+        hexes = "".join(c * 2 for c in hexes)
+    attrs = f'{prop}="#{hexes[:6]}"'
+    if len(hexes) == 8 and hexes[6:] != "ff":
+        attrs += f' {prop}-opacity="{_num(int(hexes[6:], 16) / 255, 3)}"'
+    return attrs
+
+
+def _num(x: float, decimals: int = DECIMALS) -> str:
+    text = f"{round(float(x), decimals) + 0.0:.{decimals}f}"
+    return text.rstrip("0").rstrip(".") if "." in text else text
+
+
+def path_data(lines: Polylines) -> list[str]:
+    """One SVG path ``d`` per polyline: ``M x y L x y ...`` (``Z`` instead of a closed
+    loop's repeated last point)."""
+    if len(lines) == 0:
+        return []
+    xy = np.round(lines.points[:, :2], DECIMALS) + 0.0  # + 0.0: no "-0"
+    text = np.char.mod(f"%.{DECIMALS}f", xy)
+    text = np.char.rstrip(np.char.rstrip(text, "0"), ".")
+    pairs = np.char.add(np.char.add(text[:, 0], " "), text[:, 1]).tolist()
+    out = []
+    for a, b, closed in zip(lines.offsets[:-1].tolist(), lines.offsets[1:].tolist(),
+                            lines.closed.tolist()):
+        rest = pairs[a + 1:b - 1 if closed else b]
+        out.append("M" + pairs[a] + ("L" + "L".join(rest) if rest else "") + ("Z" if closed else ""))
+    return out

@@ -1,0 +1,150 @@
+"""The surface under an SVG's lines: an embedded PNG of the fill pass, or its tone regions
+traced as vector shapes.
+
+Both come from the ordinary raster renderer asked for the fill alone (lines off, transparent
+background). For ``vector`` the fill is made piecewise constant first: toon with ``nearest``
+bands as it is, flat as one region, lambert and gooch posterized into ``POSTER_BANDS`` toon
+bands; it is rendered at ``VECTOR_SCALE`` × the output size without antialiasing, and each
+pixel gets the index of its tone (exact colours, or the nearest where the linear specular
+ramp blends).
+
+Regions are *stacked*, not tiled: layer ``k`` fills every pixel whose tone index is ``>= k``
+(nested sets), traced by marching squares (contourpy) on that binary mask and painted in
+tone ``k``'s colour over layer ``k - 1``. Each band then shows where it should, and no hole
+or sliver can open between two bands, since the lower layer runs on under the upper one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import contourpy
+import numpy as np
+from numpy.typing import NDArray
+
+from api_schemas.fill import FlatFill, GoochFill, LambertFill, NoFill, Specular, ToonFill
+from api_schemas.lines import Boundary, Crease, Lines, ObjectSpace
+from api_schemas.request import RenderRequest
+from renderer.polylines import Polylines, simplify
+from renderer.style import rgba, tone_colors
+from renderer.types import Image
+
+VECTOR_SCALE = 2  # tone buffer pixels per output pixel
+POSTER_BANDS = 8  # bands of a posterized lambert or gooch fill
+TRACE_TOLERANCE = 0.2  # output pixels: simplification of the traced outlines
+
+
+@dataclass(frozen=True, eq=False)
+class Region:
+    """Pixels of tone ``>= k``: outer and hole rings (even-odd), output pixels."""
+
+    color: tuple[int, int, int, int]  # RGBA 0..255
+    rings: Polylines
+
+
+def fill_request(request: RenderRequest, *, vector: bool) -> RenderRequest | None:
+    """The fill alone as a PNG request (``None`` for fill ``none``: nothing to show)."""
+    fill = request.fill
+    if isinstance(fill, NoFill):
+        return None
+    out = request.output.model_copy(update={"format": "png", "background": "transparent"})
+    if vector:
+        fill = piecewise_constant(fill)
+        out = out.model_copy(update={"antialias": 1, "width": out.width * VECTOR_SCALE,
+                                     "height": out.height * VECTOR_SCALE})
+    no_lines = Lines(silhouette=ObjectSpace(enabled=False), crease=Crease(enabled=False),
+                     boundary=Boundary(enabled=False))
+    return request.model_copy(update={"output": out, "fill": fill, "lines": no_lines,
+                                      "preset": None})
+
+
+def piecewise_constant(fill: FlatFill | LambertFill | ToonFill | GoochFill) -> FlatFill | ToonFill:
+    """A fill of few exact colours that looks like ``fill``."""
+    if isinstance(fill, FlatFill):
+        return fill
+    if isinstance(fill, ToonFill):
+        return fill.model_copy(update={"ramp_filter": "nearest"})
+    mid = (np.arange(POSTER_BANDS) + 0.5) / POSTER_BANDS  # diffuse term at each band's centre
+    if isinstance(fill, LambertFill):
+        base = np.array(rgba(fill.color))
+        rgb = base[None, :3] * np.minimum(mid + fill.ambient, 1.0)[:, None]
+        alpha = base[3]
+    else:
+        color = np.array(rgba(fill.color)[:3])
+        cool = np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * color, 0, 1)
+        warm = np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * color, 0, 1)
+        k = 0.5 * (1.0 + mid)[:, None]
+        rgb = cool * (1 - k) + warm * k
+        alpha = rgba(fill.color)[3]
+    tones = [_hex(np.r_[c, alpha]) for c in rgb]
+    return ToonFill(tones=tones, ramp_filter="nearest", specular=Specular(enabled=False))
+
+
+def _hex(c: NDArray[np.float64]) -> str:
+    return "#" + "".join(f"{int(round(float(v) * 255)):02x}" for v in c)
+
+
+def palette(fill: FlatFill | ToonFill) -> NDArray[np.uint8]:
+    """(k, 4) uint8 RGBA colours of the tone indices 0..k-1 (the specular tone last)."""
+    if isinstance(fill, FlatFill):
+        return np.round(np.array([rgba(fill.color)]) * 255).astype(np.uint8)
+    colors = tone_colors(fill.tones)
+    if fill.specular.enabled:
+        spec = np.round(np.array(rgba(fill.specular.color)) * 255).astype(np.uint8)
+        spec[3] = colors[-1, 3]
+        colors = np.vstack([colors, spec[None]])
+    return colors
+
+
+def tone_index(image: Image, colors: NDArray[np.uint8]) -> NDArray[np.int16]:
+    """(h, w) int16: index into ``colors`` (k, 4) of each pixel, -1 where alpha is 0.
+
+    Exact RGB matches by a sorted lookup; the rest (blends at the specular ramp, rounding
+    of un-premultiplied alpha) by the nearest colour in RGB.
+    """
+    covered = image[..., 3] > 0
+    key = _pack(image[..., :3])
+    pal = _pack(colors[:, :3])
+    order = np.argsort(pal, kind="stable")
+    at = np.clip(np.searchsorted(pal[order], key), 0, len(pal) - 1)
+    exact = pal[order][at] == key
+    index = np.where(exact, order[at], -1).astype(np.int16)
+    odd = covered & ~exact
+    if odd.any():
+        diff = image[odd][:, None, :3].astype(np.int32) - colors[None, :, :3].astype(np.int32)
+        index[odd] = np.argmin((diff * diff).sum(axis=-1), axis=1)
+    index[~covered] = -1
+    return index
+
+
+def _pack(rgb: NDArray[np.uint8]) -> NDArray[np.int64]:
+    rgb = rgb.astype(np.int64)
+    packed: NDArray[np.int64] = (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
+    return packed
+
+
+def tone_regions(index: NDArray[np.int16], colors: NDArray[np.uint8], scale: int) -> list[Region]:
+    """Stacked regions ``index >= k`` for each tone present, bottom first, in output pixels."""
+    present = np.unique(index[index >= 0])
+    regions = []
+    for i, k in enumerate(present):  # at most 17 tones: one trace per tone
+        mask = index >= (k if i else 0)
+        rings = trace(mask, scale)
+        if len(rings):
+            color = colors[k]
+            regions.append(Region((int(color[0]), int(color[1]), int(color[2]), int(color[3])), rings))
+    return regions
+
+
+def trace(mask: NDArray[np.bool_], scale: int) -> Polylines:
+    """Closed outlines of ``mask`` (h, w) at the 0.5 level between pixel centres, in output
+    pixels (``scale`` mask pixels each), simplified within ``TRACE_TOLERANCE``."""
+    padded = np.pad(mask, 1).astype(np.float64)  # a border of zeros closes every ring
+    gen = contourpy.contour_generator(z=padded, line_type="ChunkCombinedOffset", name="serial")
+    points, offsets = gen.lines(0.5)  # type: ignore[misc]
+    if points[0] is None:
+        return Polylines.empty()
+    xy = (np.asarray(points[0], np.float64) - 1.0 + 0.5) / scale  # padded index -> pixels
+    offs = np.asarray(offsets[0], np.int64)
+    rings = Polylines(np.hstack([xy, np.zeros((len(xy), 1))]), offs, np.ones(len(offs) - 1, bool))
+    return simplify(rings, TRACE_TOLERANCE)

@@ -1,0 +1,224 @@
+"""Projected edges sampled against the item buffer: which parts of each edge are seen.
+
+Each edge is projected to pixels and sampled every ``step`` output pixels (cell centres of
+``n = ceil(length / step)`` equal cells). At each sample the item buffer names the nearest
+face there. The sample is *visible* when
+
+- no face is there (background; a silhouette sits on the rim of its own surface), or
+- the face is one of the edge's own faces, or
+- that face's plane, evaluated exactly at the sample's sub-pixel position, is not nearer than
+  the sample by more than a tolerance: its depth slope times one buffer pixel, plus
+  ``DEPTH_EPS``. The slope term absorbs the buffer's pixel quantisation (a neighbouring face
+  seen at the pixel centre, a silhouette's own rim).
+
+A face nearer than that hides the sample. A silhouette edge lies exactly on a depth
+discontinuity: its pixels show its own face, the background or a farther surface, all of
+which count as visible, so it is never dropped, and it is one edge, so never doubled.
+
+Samples off screen or behind the eye are *off* (drawn in neither layer). Consecutive samples
+of one edge with one state form a run; runs of at most ``MAX_FLICKER`` samples between two
+runs of the other state, or at an edge's end beside a longer run, are flipped (quantisation
+noise along contours and at contour vertices, under half a pixel).
+
+NDC depth is affine along a projected segment (a projective map keeps lines straight), so
+sample depths interpolate linearly in screen space, under perspective too.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from renderer.camera import View
+from renderer.types import Edges, Faces, Points
+
+DEPTH_EPS = 1e-5  # NDC depth: equal within rounding
+MAX_FLICKER = 2  # samples: shorter interruptions of a run are quantisation noise
+HIDDEN, VISIBLE, OFF = 0, 1, 2
+
+Floats = NDArray[np.float64]
+Ints = NDArray[np.int64]
+
+
+@dataclass(frozen=True, eq=False)
+class Screen:
+    """A mesh projected for one view.
+
+    Attributes
+    ----------
+    points : (n, 3) float64
+        Pixel x, pixel y (row 0 at the top), NDC depth in [-1, 1], per vertex.
+    in_front : (n,) bool
+        Vertices in front of the eye (clip w > 0); edges touching others are off.
+    faces : (f, 3) int32
+    """
+
+    points: Floats
+    in_front: NDArray[np.bool_]
+    faces: Faces
+
+    @staticmethod
+    def project(vertices: Points, faces: Faces, view: View) -> Screen:
+        homo = np.hstack([vertices.astype(np.float64), np.ones((len(vertices), 1))]) @ view.mvp.T
+        w = homo[:, 3]
+        in_front = w > 1e-12
+        safe = np.where(in_front, w, 1.0)[:, None]
+        ndc = homo[:, :3] / safe
+        x = (ndc[:, 0] * 0.5 + 0.5) * view.width
+        y = (0.5 - ndc[:, 1] * 0.5) * view.height
+        return Screen(np.stack([x, y, ndc[:, 2]], axis=1), in_front, faces)
+
+
+@dataclass(frozen=True, eq=False)
+class Runs:
+    """Maximal pieces of edges with one visibility state.
+
+    Attributes
+    ----------
+    edge : (r,) int64
+        Row of the edge list each run lies on; runs in edge order, then along the edge.
+    t0, t1 : (r,) float64
+        Start and end as fractions of the edge from its first vertex (0 and 1 at vertices).
+    visible : (r,) bool
+    """
+
+    edge: Ints
+    t0: Floats
+    t1: Floats
+    visible: NDArray[np.bool_]
+
+    def select(self, visible: bool) -> Runs:
+        keep = self.visible == visible
+        return Runs(self.edge[keep], self.t0[keep], self.t1[keep], self.visible[keep])
+
+
+def edge_faces_of(edges: Edges, all_edges: Edges, all_edge_faces: NDArray[np.int32]) -> NDArray[np.int32]:
+    """(k, 2) int32: the faces of each row of ``edges`` (a subset of ``all_edges``, which is
+    sorted lexicographically, as :class:`renderer.features.MeshFeatures` keeps it)."""
+    n = int(all_edges.max()) + 1 if len(all_edges) else 1
+    keys = all_edges[:, 0].astype(np.int64) * n + all_edges[:, 1]
+    rows = np.searchsorted(keys, edges[:, 0].astype(np.int64) * n + edges[:, 1])
+    return all_edge_faces[np.clip(rows, 0, max(len(keys) - 1, 0))]
+
+
+def sample_states(
+    screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
+    scale: int, *, step: float = 0.25,
+) -> tuple[Ints, Ints, Ints, NDArray[np.int8]]:
+    """Sample every edge and classify each sample.
+
+    Parameters
+    ----------
+    items : (H, W) uint32
+        Face id + 1 per buffer pixel (0 = background), row 0 the top, ``scale`` buffer
+        pixels per output pixel.
+    step : float
+        Output pixels between samples.
+
+    Returns
+    -------
+    edge : (s,) int64, cell : (s,) int64, cells : (k,) int64, state : (s,) int8
+        Sample ``i`` is the centre of cell ``cell[i]`` of ``cells[edge[i]]`` on its edge;
+        ``state`` is HIDDEN, VISIBLE or OFF.
+    """
+    p = screen.points
+    a, b = p[edges[:, 0]], p[edges[:, 1]]
+    length = np.hypot(*(b - a)[:, :2].T)
+    usable = screen.in_front[edges[:, 0]] & screen.in_front[edges[:, 1]] & np.isfinite(length)
+    cells = np.where(usable, np.maximum(1, np.ceil(np.nan_to_num(length) / step)), 0).astype(np.int64)
+    edge = np.repeat(np.arange(len(edges)), cells)
+    cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
+    t = (cell + 0.5) / cells[edge]
+    pos = a[edge] + (b - a)[edge] * t[:, None]
+
+    h, w = items.shape
+    px = np.floor(pos[:, 0] * scale).astype(np.int64)
+    py = np.floor(pos[:, 1] * scale).astype(np.int64)
+    inside = (px >= 0) & (px < w) & (py >= 0) & (py < h)
+    state = np.full(len(edge), OFF, np.int8)
+    idx = np.flatnonzero(inside)
+    face = items[py[idx], px[idx]].astype(np.int64) - 1  # -1: background
+    own = (face == edge_faces[edge[idx], 0]) | (face == edge_faces[edge[idx], 1])
+    seen = (face < 0) | own
+    other = np.flatnonzero(~seen)
+    seen[other] = _not_nearer(screen, face[other], pos[idx[other]], 1.0 / scale)
+    state[idx] = np.where(seen, VISIBLE, HIDDEN)
+    return edge, cell, cells, state
+
+
+def _not_nearer(screen: Screen, face: Ints, pos: Floats, pixel: float) -> NDArray[np.bool_]:
+    """(m,) bool: the plane of ``face`` at ``pos`` (x, y) is not nearer than ``pos`` (z).
+
+    The plane through the projected corners ``a, b, c`` (x, y, NDC z) has normal
+    ``n = (b - a) × (c - a)``; ``z(x, y) = a_z - (n_x (x - a_x) + n_y (y - a_y)) / n_z`` and
+    its slope is ``|(n_x, n_y)| / |n_z|`` per pixel. Edge-on faces (n_z ≈ 0) hide nothing.
+    """
+    tri = screen.points[screen.faces[face]]
+    a = tri[:, 0]
+    n = np.cross(tri[:, 1] - a, tri[:, 2] - a)
+    flat = np.abs(n[:, 2]) > 1e-12
+    nz = np.where(flat, n[:, 2], 1.0)
+    z = a[:, 2] - (n[:, 0] * (pos[:, 0] - a[:, 0]) + n[:, 1] * (pos[:, 1] - a[:, 1])) / nz
+    slope = np.hypot(n[:, 0], n[:, 1]) / np.abs(nz)
+    return ~flat | (z >= pos[:, 2] - slope * pixel - DEPTH_EPS)
+
+
+def runs_from_states(edge: Ints, cell: Ints, cells: Ints, state: NDArray[np.int8]) -> Runs:
+    """Split the samples into runs, flip flicker, drop off runs."""
+    starts, run_state = _run_starts(edge, state)
+    lengths = np.diff(np.append(starts, len(edge)))
+    same_edge_prev = np.r_[False, edge[starts[1:]] == edge[starts[:-1]]]
+    same_edge_next = np.r_[same_edge_prev[1:], False]
+    prev_state = np.r_[-1, run_state[:-1]]
+    next_state = np.r_[run_state[1:], -1]
+    short = lengths <= MAX_FLICKER
+    # Between two runs of one other state, or at an edge's end next to a longer run of the
+    # other state (a vertex on a contour: the plane tolerance spills past it).
+    between = same_edge_prev & same_edge_next & (prev_state == next_state)
+    at_start = ~same_edge_prev & same_edge_next & np.r_[~short[1:], False]
+    at_end = same_edge_prev & ~same_edge_next & np.r_[False, ~short[:-1]]
+    flicker = short & (run_state != OFF) & (
+        (between & (prev_state != run_state) & (prev_state != OFF))
+        | (at_start & (next_state != OFF)) | (at_end & (prev_state != OFF))
+    )
+    target = np.where(at_start, next_state, prev_state)
+    if flicker.any():
+        state = state.copy()
+        run_of = np.repeat(np.arange(len(starts)), lengths)
+        flip = flicker[run_of]
+        state[flip] = target[run_of[flip]]
+        starts, run_state = _run_starts(edge, state)
+    ends = np.append(starts[1:], len(edge)) - 1
+    keep = run_state != OFF
+    starts, ends = starts[keep], ends[keep]
+    run_edge = edge[starts]
+    t0 = cell[starts] / cells[run_edge]
+    t1 = (cell[ends] + 1) / cells[run_edge]
+    return Runs(run_edge, t0, t1, run_state[keep] == VISIBLE)
+
+
+def _run_starts(edge: Ints, state: NDArray[np.int8]) -> tuple[Ints, NDArray[np.int8]]:
+    change = np.ones(len(edge), bool)
+    change[1:] = (edge[1:] != edge[:-1]) | (state[1:] != state[:-1])
+    starts = np.flatnonzero(change)
+    return starts, state[starts]
+
+
+def edge_runs(
+    screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
+    scale: int, *, step: float = 0.25,
+) -> Runs:
+    """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``."""
+    if len(edges) == 0:
+        empty = np.zeros(0, np.int64)
+        return Runs(empty, empty.astype(np.float64), empty.astype(np.float64), empty.astype(bool))
+    return runs_from_states(*sample_states(screen, edges, edge_faces, items, scale, step=step))
+
+
+def all_visible(screen: Screen, edges: Edges) -> Runs:
+    """Every usable edge whole and visible (``hidden.mode = show``: no removal)."""
+    keep = np.flatnonzero(screen.in_front[edges[:, 0]] & screen.in_front[edges[:, 1]])
+    ones = np.ones(len(keep))
+    return Runs(keep.astype(np.int64), ones * 0.0, ones, np.ones(len(keep), bool))

@@ -1,0 +1,113 @@
+"""Chaining, simplification and trimming of polylines, on hand-made segment graphs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from renderer.polylines import Polylines, chain, chain_runs, simplify, trim
+from renderer.visibility import Runs
+
+
+def _nodes(xy: list[tuple[float, float]]) -> np.ndarray:
+    return np.array([[x, y, 0.0] for x, y in xy])
+
+
+def _lines(p: Polylines) -> list[list[tuple[float, float]]]:
+    return [[tuple(q) for q in p.points[a:b, :2].tolist()] for a, b in zip(p.offsets[:-1], p.offsets[1:])]
+
+
+def _cyclic_key(pts: list[tuple[float, float]]) -> tuple[tuple[float, float], ...]:
+    ring = pts[:-1]
+    turns = [ring[i:] + ring[:i] for i in range(len(ring))]
+    return min(tuple(t) for t in turns + [list(reversed(t)) for t in turns])
+
+
+def test_a_loop_is_one_closed_polyline_in_any_segment_order() -> None:
+    square = _nodes([(0, 0), (1, 0), (1, 1), (0, 1)])
+    seg = np.array([[0, 1], [1, 2], [2, 3], [3, 0]])
+    loops = set()
+    for perm in ([0, 1, 2, 3], [2, 0, 3, 1], [3, 2, 1, 0]):
+        out = chain(seg[perm], square)
+        assert len(out) == 1 and out.closed.tolist() == [True]
+        pts = _lines(out)[0]
+        assert len(pts) == 5 and pts[0] == pts[-1]
+        loops.add(_cyclic_key(pts))
+        again = chain(seg[perm], square)
+        assert np.array_equal(again.points, out.points), "same segments, different output"
+    assert loops == {((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0))}
+
+
+def test_paths_end_at_junctions_and_free_ends() -> None:
+    # A T: arms 0-1-2 and 3-4-1 meeting at node 1 (degree 3), plus a detached path 5-6-7.
+    nodes = _nodes([(0, 0), (1, 0), (2, 0), (1, 2), (1, 1), (5, 5), (6, 5), (7, 5)])
+    seg = np.array([[0, 1], [1, 2], [3, 4], [4, 1], [6, 5], [6, 7]])
+    out = chain(seg, nodes)
+    assert len(out) == 4 and not out.closed.any()
+    shapes = sorted(sorted([line[0], line[-1]]) for line in _lines(out))
+    assert shapes == sorted([sorted([(0.0, 0.0), (1.0, 0.0)]), sorted([(1.0, 0.0), (2.0, 0.0)]),
+                             sorted([(1.0, 2.0), (1.0, 0.0)]), sorted([(5.0, 5.0), (7.0, 5.0)])])
+    assert sorted(out.sizes.tolist()) == [2, 2, 3, 3]
+
+
+def test_long_cycle_chains_in_log_passes() -> None:
+    n = 5000
+    angle = np.linspace(0, 2 * np.pi, n, endpoint=False)
+    nodes = np.stack([np.cos(angle), np.sin(angle), np.zeros(n)], axis=1) * 100
+    seg = np.stack([np.arange(n), (np.arange(n) + 1) % n], axis=1)
+    rng = np.random.default_rng(1)
+    seg = seg[rng.permutation(n)]
+    flip = rng.random(n) < 0.5
+    seg[flip] = seg[flip, ::-1]
+    out = chain(seg, nodes)
+    assert len(out) == 1 and out.closed[0] and out.sizes[0] == n + 1
+    steps = np.hypot(*np.diff(out.points[:, :2], axis=0).T)
+    assert np.allclose(steps, steps[0])  # consecutive ring points: the walk follows the ring
+
+
+def test_partial_runs_end_at_their_own_nodes_and_whole_runs_join() -> None:
+    points = _nodes([(0, 0), (10, 0), (20, 0)])
+    edges = np.array([[0, 1], [1, 2]], np.int32)
+    runs = Runs(np.array([0, 1]), np.array([0.5, 0.0]), np.array([1.0, 0.25]), np.array([True, True]))
+    out = chain_runs(runs, edges, points)
+    assert _lines(out) in ([[(5.0, 0.0), (10.0, 0.0), (12.5, 0.0)]], [[(12.5, 0.0), (10.0, 0.0), (5.0, 0.0)]])
+
+
+def test_simplify_drops_collinear_points_and_keeps_corners() -> None:
+    x = np.linspace(0, 10, 11)
+    line = np.concatenate([np.stack([x, np.zeros(11)], 1), np.stack([np.full(10, 10.0), x[1:]], 1)])
+    wiggle = line + 0.05 * (np.arange(21) % 2)[:, None]
+    p = Polylines(np.hstack([wiggle, np.zeros((21, 1))]), np.array([0, 21]), np.array([False]))
+    out = simplify(p, 0.25)
+    assert _lines(out) == [[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0)]]
+    assert _lines(simplify(p, 0.01)) == _lines(p)
+
+
+def test_simplify_keeps_a_closed_loop_closed() -> None:
+    angle = np.linspace(0, 2 * np.pi, 200)
+    ring = np.stack([np.cos(angle) * 50, np.sin(angle) * 50, np.zeros(200)], 1)
+    ring[-1] = ring[0]
+    out = simplify(Polylines(ring, np.array([0, 200]), np.array([True])), 0.1)
+    pts = out.points
+    assert 10 < len(pts) < 100 and np.array_equal(pts[0], pts[-1])
+    r = np.hypot(pts[:, 0], pts[:, 1])
+    assert np.allclose(r, 50)
+
+
+@pytest.mark.parametrize("cut", [0.0, 1.5, 4.0])
+def test_trim_shortens_open_lines_at_both_ends(cut: float) -> None:
+    pts = _nodes([(0, 0), (3, 0), (3, 4), (10, 4)])
+    p = Polylines(pts, np.array([0, 4]), np.array([False]))
+    out, which = trim(p, cut)
+    assert which.tolist() == [0]
+    length = np.hypot(*np.diff(out.points[:, :2], axis=0).T).sum()
+    assert length == pytest.approx(14.0 - 2 * cut)
+    assert out.points[0, :2].tolist() == ([cut, 0.0] if cut <= 3 else [3.0, cut - 3])
+
+
+def test_trim_drops_short_lines_and_keeps_loops() -> None:
+    short = _nodes([(0, 0), (2, 0)])
+    loop = _nodes([(0, 0), (5, 0), (5, 5), (0, 0)])
+    p = Polylines(np.vstack([short, loop]), np.array([0, 2, 6]), np.array([False, True]))
+    out, which = trim(p, 1.5)
+    assert which.tolist() == [1] and len(out) == 1 and out.closed.tolist() == [True] and len(out.points) == 4
