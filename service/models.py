@@ -63,9 +63,9 @@ class Health(_Out):
 class WorkerState(_Out):
     index: int
     state: Literal["starting", "ready", "busy", "restarting", "failed", "stopped"]
-    renderer: str | None = Field(None, description="GL renderer string of its context.")
+    renderer: str | None = Field(default=None, description="GL renderer string of its context.")
     restarts: int
-    detail: str | None = Field(None, description="Why the last start failed, if it did.")
+    detail: str | None = Field(default=None, description="Why the last start failed, if it did.")
 
 
 class Readiness(_Out):

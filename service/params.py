@@ -24,7 +24,7 @@ MEDIA_TYPES = {"png": "image/png", "svg": "image/svg+xml"}
 def parse_params(text: str | None) -> RenderRequest:
     """The ``params`` part (JSON object, or absent for all defaults) as a RenderRequest."""
     if text is None or not text.strip():
-        return RenderRequest()
+        return RenderRequest.model_validate({})
     try:
         data: Any = json.loads(text)
     except json.JSONDecodeError as exc:

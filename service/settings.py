@@ -31,45 +31,45 @@ class Settings(BaseSettings):
 
     model_config = SettingsConfigDict(env_prefix="INKMESH_", extra="forbid", frozen=True)
 
-    host: str = Field("127.0.0.1", description="Address `inkmesh serve` binds.")
-    port: int = Field(8000, ge=0, le=65535, description="Port `inkmesh serve` binds (0: any free port).")
+    host: str = Field(default="127.0.0.1", description="Address `inkmesh serve` binds.")
+    port: int = Field(default=8000, ge=0, le=65535, description="Port `inkmesh serve` binds (0: any free port).")
     workers: int = Field(default_factory=_cpu_count, ge=1, le=256,
                          description="Render worker processes (default: the CPU count).")
-    queue_depth: int = Field(64, ge=0, description="Requests that may wait for a free worker; "
+    queue_depth: int = Field(default=64, ge=0, description="Requests that may wait for a free worker; "
                              "one more is answered 503 with Retry-After.")
-    retry_after_s: int = Field(1, ge=1, description="Retry-After seconds on a 503.")
-    render_timeout_s: Positive = Field(30.0, description="Deadline for one job in a worker "
+    retry_after_s: int = Field(default=1, ge=1, description="Retry-After seconds on a 503.")
+    render_timeout_s: Positive = Field(default=30.0, description="Deadline for one job in a worker "
                                        "(parse or render); past it the worker is killed and "
                                        "the request gets 504. Also the longest wait in the queue.")
-    max_upload_bytes: int = Field(64 * 2**20, ge=1, description="Largest request body (mesh "
+    max_upload_bytes: int = Field(default=64 * 2**20, ge=1, description="Largest request body (mesh "
                                   "upload plus params), bytes; larger is refused with 413.")
-    max_faces: int = Field(2_000_000, ge=1, description="Most triangles a mesh may have (413).")
-    max_width: int = Field(4096, ge=1, le=4096, description="Widest output image, pixels (422).")
-    max_height: int = Field(4096, ge=1, le=4096, description="Tallest output image, pixels (422).")
+    max_faces: int = Field(default=2_000_000, ge=1, description="Most triangles a mesh may have (413).")
+    max_width: int = Field(default=4096, ge=1, le=4096, description="Widest output image, pixels (422).")
+    max_height: int = Field(default=4096, ge=1, le=4096, description="Tallest output image, pixels (422).")
     store_dir: Path = Field(default_factory=_store_dir,
                             description="Directory of the uploaded-mesh store.")
-    store_max_bytes: int = Field(2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
+    store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
                                  "least recently used meshes are evicted past it.")
-    worker_cache_size: int = Field(16, ge=1, description="Prepared meshes (features and GPU "
+    worker_cache_size: int = Field(default=16, ge=1, description="Prepared meshes (features and GPU "
                                    "buffers) each worker keeps, least recently used dropped.")
-    worker_memory_mb: int = Field(4096, ge=0, description="Data-segment limit per worker "
+    worker_memory_mb: int = Field(default=4096, ge=0, description="Data-segment limit per worker "
                                   "(RLIMIT_DATA), MiB; a parse needing more is refused "
                                   "with 413. 0: no limit.")
-    egl_device: int | None = Field(None, ge=0, description="EGL device index every worker's "
+    egl_device: int | None = Field(default=None, ge=0, description="EGL device index every worker's "
                                    "context is pinned to (multi-GPU hosts); unset: the default.")
-    llvmpipe_threads: int | None = Field(None, ge=1, le=64, description="Rasterizer threads per "
+    llvmpipe_threads: int | None = Field(default=None, ge=1, le=64, description="Rasterizer threads per "
                                          "worker when the GL driver is Mesa's llvmpipe (sets "
                                          "LP_NUM_THREADS in the worker); unset: Mesa's default, one "
                                          "per CPU. 1 suits workers = CPU count under full load.")
-    png_level: int = Field(1, ge=0, le=9, description="zlib level of PNG output (speed over size).")
+    png_level: int = Field(default=1, ge=0, le=9, description="zlib level of PNG output (speed over size).")
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS, "
                                     'as JSON (`["https://app.example"]`); `["*"]` for any; '
                                     "empty: CORS off.")
-    cache_max_age_s: int = Field(86400, ge=0, description="Cache-Control max-age of rendered "
+    cache_max_age_s: int = Field(default=86400, ge=0, description="Cache-Control max-age of rendered "
                                  "images, seconds.")
-    shutdown_grace_s: Positive = Field(10.0, description="On SIGTERM/SIGINT, how long in-flight "
+    shutdown_grace_s: Positive = Field(default=10.0, description="On SIGTERM/SIGINT, how long in-flight "
                                        "renders may finish before workers are killed.")
-    log_level: LogLevel = Field("info", description="Log level of the service and uvicorn.")
-    fault_injection: bool = Field(False, description="Test only: honour the "
+    log_level: LogLevel = Field(default="info", description="Log level of the service and uvicorn.")
+    fault_injection: bool = Field(default=False, description="Test only: honour the "
                                   "`X-Inkmesh-Fault` request header (crash, hang, sleep:S). "
                                   "Never enable in production.")

@@ -57,9 +57,7 @@ class Worker:
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
                                  max_faces=config.max_faces)
-        self.meshes: LRU[str, PreparedMesh] = LRU(
-            config.cache_size, on_evict=lambda p: self.renderer.gpu.pop(p.mesh.content_hash)
-        )
+        self.meshes: LRU[str, PreparedMesh] = LRU(config.cache_size, on_evict=self._evicted)
         warm_up(self.renderer)
 
     def handle(self, job: Job) -> Reply:
@@ -93,6 +91,9 @@ class Worker:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
         mesh = load_mesh(job.data, job.fmt, max_faces=self.config.max_faces, max_bytes=self.config.max_bytes)
         return PreparedMesh.build(mesh)
+
+    def _evicted(self, prepared: PreparedMesh) -> None:
+        self.renderer.gpu.pop(prepared.mesh.content_hash)  # its GPU buffers go with it
 
     def held(self) -> tuple[str, ...]:
         return tuple(self.meshes._items)

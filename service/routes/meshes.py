@@ -99,7 +99,7 @@ async def render_mesh(
     """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
     absent for all defaults. The worker that already holds the mesh is preferred."""
     info = _info(store, mesh_id)
-    request = finalize(params or RenderRequest(), accept=accept, settings=settings, loc=("body",))
+    request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
     etag = etag_of(mesh_id, request)
     if matches(if_none_match, etag):
         return not_modified(etag, settings.cache_max_age_s)
