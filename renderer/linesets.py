@@ -43,5 +43,5 @@ def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> lis
         out.append(LineSet("boundary", lines.boundary, features.boundary_edges, ("boundary",)))
     silhouette = lines.silhouette
     if silhouette.enabled and isinstance(silhouette, ObjectSpace):
-        out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view)))
+        out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view, prepared.manifold)))
     return out

@@ -11,7 +11,7 @@ import numpy as np
 
 from renderer.features import MeshFeatures, compute_features
 from renderer.mesh import Mesh
-from renderer.types import Points
+from renderer.types import Edges, Points
 
 K = TypeVar("K")
 V = TypeVar("V")
@@ -26,12 +26,16 @@ class PreparedMesh:
     centroids: Points  # (f, 3) float32 face centroids, for per-face view vectors
     center: np.ndarray  # (3,) float64 bounding-sphere center
     radius: float
+    manifold: tuple[Edges, np.ndarray]  # manifold edges (k, 2) and their two faces (k, 2)
 
     @staticmethod
     def build(mesh: Mesh) -> PreparedMesh:
         center, radius = mesh.bounding_sphere()
         centroids = mesh.vertices[mesh.faces].mean(axis=1).astype(np.float32)
-        return PreparedMesh(mesh, compute_features(mesh), centroids, center, radius)
+        features = compute_features(mesh)
+        mask = features.edge_face_count == 2
+        manifold = (features.edges[mask], features.edge_faces[mask])
+        return PreparedMesh(mesh, features, centroids, center, radius, manifold)
 
 
 @dataclass

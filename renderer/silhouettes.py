@@ -22,14 +22,22 @@ def front_facing(features: MeshFeatures, centroids: Points, view: View) -> np.nd
     return np.einsum("ij,ij->i", features.face_normals, toward_eye) > 0
 
 
-def silhouette_edges(features: MeshFeatures, centroids: Points, view: View) -> Edges:
+def silhouette_edges(
+    features: MeshFeatures, centroids: Points, view: View,
+    manifold: tuple[Edges, np.ndarray] | None = None,
+) -> Edges:
     """Manifold edges between one front- and one back-facing face.
+
+    ``manifold``: the manifold edges (k, 2) and their two faces (k, 2), when the caller
+    keeps them (PreparedMesh does), so a frame does not select them again.
 
     Returns
     -------
     (k, 2) int32, rows sorted.
     """
-    manifold = features.edge_face_count == 2
-    faces = features.edge_faces[manifold]
+    if manifold is None:
+        mask = features.edge_face_count == 2
+        manifold = (features.edges[mask], features.edge_faces[mask])
+    edges, faces = manifold
     facing = front_facing(features, centroids, view)
-    return features.edges[manifold][facing[faces[:, 0]] != facing[faces[:, 1]]]
+    return edges[facing[faces[:, 0]] != facing[faces[:, 1]]]
