@@ -11,6 +11,7 @@ import io
 import json
 import struct
 from pathlib import Path
+from xml.etree import ElementTree
 
 import httpx
 import numpy as np
@@ -40,13 +41,23 @@ def test_every_preset_renders_a_png_of_the_requested_size(client: httpx.Client, 
     assert (pixels[..., :3] != 255).any(), "the mesh is not in the picture"
 
 
-def test_svg_by_accept_header_is_an_svg_of_the_requested_size(client: httpx.Client) -> None:
-    r = post(client, CUBE, "cube.obj", SMALL, headers={"Accept": "image/svg+xml"})
-    if r.status_code == 500 and "not implemented" in r.json()["detail"]:
-        pytest.xfail("the renderer does not write SVG yet: " + r.json()["detail"])
+@pytest.mark.parametrize("preset", list(PRESETS))
+def test_every_preset_renders_an_svg_of_the_requested_size(client: httpx.Client, meshes_dir: Path, preset: str) -> None:
+    mesh = (meshes_dir / "suzanne.obj").read_bytes()
+    r = post(client, mesh, "suzanne.obj", {"preset": preset, "output": {"format": "svg", "width": 160, "height": 120}})
     assert r.status_code == 200, r.text
     assert r.headers["content-type"].startswith("image/svg+xml")
-    assert b'width="64"' in r.content and b'height="48"' in r.content
+    root = ElementTree.fromstring(r.content)
+    assert root.tag.endswith("svg")
+    assert (float(root.get("width", "0").rstrip("px")), float(root.get("height", "0").rstrip("px"))) == (160, 120)
+
+
+def test_the_accept_header_picks_svg_when_params_do_not_say(client: httpx.Client) -> None:
+    r = post(client, CUBE, "cube.obj", SMALL, headers={"Accept": "image/svg+xml"})
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"].startswith("image/svg+xml")
+    png = post(client, CUBE, "cube.obj", SMALL, headers={"Accept": "image/png"})
+    assert png.headers["content-type"] == "image/png" and png.headers["etag"] != r.headers["etag"]
 
 
 def test_render_carries_etag_cache_control_and_the_gl_renderer(client: httpx.Client) -> None:
