@@ -101,6 +101,15 @@ class Target:
         self.path = f"/v1/meshes/{mesh_id}/render"
         self.burst(4 * workers)
 
+    def worker_seconds(self) -> tuple[float, float]:
+        """(sum, count) of inkmesh_render_seconds{kind="render"}: time spent inside workers."""
+        text = self.client.get("/metrics").text
+        values = {}
+        for key in ("sum", "count"):
+            line = next(ln for ln in text.splitlines() if ln.startswith(f'inkmesh_render_seconds_{key}{{kind="render"}}'))
+            values[key] = float(line.rsplit(" ", 1)[1])
+        return values["sum"], values["count"]
+
     def render(self) -> None:
         self.client.post(self.path, json=PARAMS).raise_for_status()
 
@@ -138,10 +147,13 @@ def main() -> None:
         for _ in range(3):
             local()
         lat: dict[str, list[float]] = {"in-process": [], "HTTP, 1 worker": [], "HTTP, 2 workers": []}
+        before = one.worker_seconds()
         for _ in range(args.runs):
             lat["in-process"].append(timed(local))
             lat["HTTP, 1 worker"].append(timed(one.render))
             lat["HTTP, 2 workers"].append(timed(two.render))
+        after = one.worker_seconds()
+        overhead = statistics.mean(lat["HTTP, 1 worker"]) - (after[0] - before[0]) / (after[1] - before[1])
         tput: dict[str, list[float]] = {"in-process": [], "HTTP, 1 worker": [], "HTTP, 2 workers": []}
         for _ in range(args.rounds):
             tput["in-process"].append(args.requests / sum(timed(local) for _ in range(args.requests)))
@@ -162,6 +174,7 @@ def main() -> None:
     ratio = statistics.median(tput["HTTP, 2 workers"]) / statistics.median(tput["HTTP, 1 worker"])
     print(f"\nHTTP p50 / in-process p50, 1 worker: {percentile(lat['HTTP, 1 worker'], 0.5) / base:.2f} (target <= 1.15)")
     print(f"throughput 2 workers / 1 worker: {ratio:.2f} (target >= 1.7)")
+    print(f"HTTP overhead, 1 worker (client time minus worker time, mean): {1e3 * overhead:.1f} ms")
 
 
 if __name__ == "__main__":
