@@ -15,7 +15,7 @@ from pathlib import Path
 
 import httpx
 
-from conftest import CUBE, SMALL
+from liveserver import CUBE, SMALL
 
 
 def free_port() -> int:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import httpx
 
-from conftest import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
 
 
 def render(live: LiveServer, *, fault: str | None = None, mesh: bytes = CUBE,

@@ -11,7 +11,7 @@ from pathlib import Path
 import httpx
 import uvicorn
 
-from conftest import CUBE, SMALL, LiveServer, assert_problem, base_settings, stop_server
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, stop_server
 from service.app import create_app
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import httpx
 
 from api_schemas.presets import PRESETS
-from conftest import LiveServer
+from liveserver import LiveServer
 
 
 def test_healthz_is_ok(client: httpx.Client) -> None:

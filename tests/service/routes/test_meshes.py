@@ -10,7 +10,7 @@ from pathlib import Path
 import httpx
 from PIL import Image
 
-from conftest import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
 from meshgen import open_box_obj
 
 

@@ -6,7 +6,7 @@ import httpx
 
 from api_schemas.presets import PRESETS
 from api_schemas.request import RenderRequest, preset_request
-from conftest import assert_problem
+from liveserver import assert_problem
 
 
 def test_the_list_has_every_preset_as_a_full_request(client: httpx.Client) -> None:

@@ -19,7 +19,7 @@ import pytest
 from PIL import Image
 
 from api_schemas.presets import PRESETS
-from conftest import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
 from meshgen import stl_binary_bytes, two_cubes_glb, uv_sphere_obj
 
 
