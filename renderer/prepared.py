@@ -62,6 +62,10 @@ class LRU(Generic[K, V]):
                 self.on_evict(old)
         return value
 
+    def keys(self) -> list[K]:
+        """Keys, least recently used first."""
+        return list(self._items)
+
     def __contains__(self, key: object) -> bool:
         return key in self._items
 

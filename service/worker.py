@@ -96,7 +96,7 @@ class Worker:
         self.renderer.gpu.pop(prepared.mesh.content_hash)  # its GPU buffers go with it
 
     def held(self) -> tuple[str, ...]:
-        return tuple(self.meshes._items)
+        return tuple(self.meshes.keys())
 
     def close(self) -> None:
         self.meshes.clear()
