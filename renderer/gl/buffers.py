@@ -46,6 +46,20 @@ class GpuMesh:
             self._surface_vaos[key] = vao
         return vao
 
+    def _smooth_normals(self, vertex_normals: np.ndarray) -> tuple[moderngl.Buffer, moderngl.Buffer]:
+        if self._smooth is None:
+            normals = self.ctx.buffer(np.ascontiguousarray(vertex_normals, dtype=np.float32).tobytes())
+            index = self.ctx.buffer(np.ascontiguousarray(self.faces, dtype=np.int32).tobytes())
+            self._smooth = (normals, index)
+            self.nbytes += normals.size + index.size
+        return self._smooth
+
+    def _smooth_content(self, program: moderngl.Program, normals: moderngl.Buffer) -> list[tuple[moderngl.Buffer, str, str]]:
+        content = [(self.points, "3f", "in_position")]
+        if "in_normal" in program:
+            content.append((normals, "3f", "in_normal"))
+        return content
+
     def smooth_vao(self, program: moderngl.Program, vertex_normals: np.ndarray) -> moderngl.VertexArray:
         """An indexed VAO of the faces over ``points`` with smooth per-vertex normals.
 
@@ -53,21 +67,24 @@ class GpuMesh:
         (``MeshFeatures.vertex_normals``), uploaded on first use; binds ``in_position`` and
         ``in_normal`` where ``program`` has them (cached per program).
         """
-        if self._smooth is None:
-            normals = self.ctx.buffer(np.ascontiguousarray(vertex_normals, dtype=np.float32).tobytes())
-            index = self.ctx.buffer(np.ascontiguousarray(self.faces, dtype=np.int32).tobytes())
-            self._smooth = (normals, index)
-            self.nbytes += normals.size + index.size
+        normals, index = self._smooth_normals(vertex_normals)
         key = program.glo
         vao = self._smooth_vaos.get(key)
         if vao is None:
-            normals, index = self._smooth
-            content = [(self.points, "3f", "in_position")]
-            if "in_normal" in program:
-                content.append((normals, "3f", "in_normal"))
-            vao = self.ctx.vertex_array(program, content, index_buffer=index, index_element_size=4)
+            vao = self.ctx.vertex_array(program, self._smooth_content(program, normals),
+                                        index_buffer=index, index_element_size=4)
             self._smooth_vaos[key] = vao
         return vao
+
+    def smooth_faces_vao(
+        self, program: moderngl.Program, vertex_normals: np.ndarray, faces: Faces
+    ) -> tuple[moderngl.VertexArray, moderngl.Buffer]:
+        """As :meth:`smooth_vao`, drawing only ``faces`` (k, 3); release both after use."""
+        normals, _ = self._smooth_normals(vertex_normals)
+        index = self.ctx.buffer(np.ascontiguousarray(faces, dtype=np.int32).tobytes())
+        vao = self.ctx.vertex_array(program, self._smooth_content(program, normals),
+                                    index_buffer=index, index_element_size=4)
+        return vao, index
 
     def line_vao(self, program: moderngl.Program, edges: Edges) -> tuple[moderngl.VertexArray, moderngl.Buffer]:
         """A VAO drawing ``edges`` (k, 2) as GL_LINES over ``points``; release both after use."""

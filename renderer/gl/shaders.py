@@ -42,7 +42,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/passes/silhouette*.py, image_space.py).
-    "silhouette_texture": ProgramSpec("surface.vert", "silhouette_texture.frag"),
+    "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),
     "silhouette_hull": ProgramSpec("silhouette_hull.vert", "silhouette_hull.frag"),
     "image_space_gbuffer": ProgramSpec("surface.vert", "image_space_gbuffer.frag"),
     "image_space_cracks": ProgramSpec("fullscreen.vert", "image_space_cracks.frag"),

@@ -1,0 +1,171 @@
+"""Image-space silhouettes and creases: discontinuities of rendered normal and depth buffers.
+
+Beyond the lecture. Three steps, in buffers of the target's own framebuffer size:
+
+1. G-buffer: the surface into an RGBA32F texture, ``xyz`` the view-space *face* normal
+   (from screen derivatives of the position, so crease-split shading normals play no part)
+   and ``w`` the view depth as a fraction of the bounding-sphere diameter; the clear value
+   ``w = -1`` marks the background.
+2. Cracks: between each pixel and its right and upper neighbours, a discontinuity is a
+   depth jump over ``depth_threshold``, a normal turn over ``normal_threshold`` degrees, or
+   object against background. One RG8 texel per pixel flags the two cracks.
+3. Ink: each target pixel takes the distance to the nearest flagged crack (unit segments
+   between pixels) within ``width / 2`` and blends ``color`` with a one-pixel ramp, so the
+   line is centred on the discontinuity, ``width`` wide and antialiased.
+
+Trade-off: sees only what is rendered (no hidden lines, no SVG), needs no mesh topology
+(works on polygon soup), finds creases and occluding contours at once; a surface seen at a
+grazing angle jumps in depth between pixels and can be taken for a contour.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass
+
+import moderngl
+import numpy as np
+
+from api_schemas.lines import ImageSpace
+from renderer.camera import View
+from renderer.gl.buffers import GpuMesh
+from renderer.gl.targets import set_write_masks
+from renderer.passes.fill import FillContext
+from renderer.prepared import LRU, PreparedMesh
+from renderer.style import rgba
+
+_BUFFER_CACHE = 2  # sizes kept per context
+# The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
+# crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3).
+_SKIP_LEVELS = 3
+
+
+@dataclass(eq=False)
+class ImageBuffers:
+    """G-buffer and crack buffer of one size."""
+
+    gbuffer: moderngl.Texture  # RGBA16F: view-space face normal, depth fraction (-1 = none)
+    depth: moderngl.Renderbuffer
+    g_fbo: moderngl.Framebuffer
+    cracks: moderngl.Texture  # RG8: crack to the right (r), crack above (g); mipmapped
+    c_fbo: moderngl.Framebuffer
+
+    @staticmethod
+    def make(ctx: moderngl.Context, size: tuple[int, int]) -> ImageBuffers:
+        gbuffer = ctx.texture(size, 4, dtype="f2")
+        depth = ctx.depth_renderbuffer(size)
+        cracks = ctx.texture(size, 2, dtype="f1")
+        for texture in (gbuffer, cracks):
+            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        cracks.build_mipmaps(0, _SKIP_LEVELS)
+        g_fbo = ctx.framebuffer(color_attachments=[gbuffer], depth_attachment=depth)
+        c_fbo = ctx.framebuffer(color_attachments=[cracks])
+        return ImageBuffers(gbuffer, depth, g_fbo, cracks, c_fbo)
+
+    def release(self) -> None:
+        """Release (the caller has bound another framebuffer)."""
+        for obj in (self.g_fbo, self.c_fbo, self.gbuffer, self.depth, self.cracks):
+            obj.release()
+
+
+_buffers: weakref.WeakKeyDictionary[moderngl.Context, LRU[tuple[int, int], ImageBuffers]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def _image_buffers(fc: FillContext) -> ImageBuffers:
+    cache = _buffers.get(fc.ctx)
+    if cache is None:
+        cache = _buffers[fc.ctx] = LRU(_BUFFER_CACHE, on_evict=ImageBuffers.release)
+    return cache.get_or_make(fc.size, lambda: ImageBuffers.make(fc.ctx, fc.size))
+
+
+def screen_box(view: View, prepared: PreparedMesh, size: tuple[int, int], margin: int) -> tuple[int, int, int, int] | None:
+    """Framebuffer rectangle (x, y, w, h), GL's lower-left origin, covering the projected
+    bounding box of the mesh plus ``margin`` pixels; None (whole frame) if a corner lies
+    behind the eye."""
+    lo, hi = prepared.mesh.vertices.min(axis=0), prepared.mesh.vertices.max(axis=0)
+    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])]) @ view.mvp.T
+    if (corners[:, 3] <= 1e-9).any():
+        return None
+    ndc = corners[:, :2] / corners[:, 3:4]
+    px = (ndc * 0.5 + 0.5) * np.array(size)
+    x0, y0 = np.maximum(np.floor(px.min(axis=0)).astype(int) - margin, 0)
+    x1, y1 = np.minimum(np.ceil(px.max(axis=0)).astype(int) + margin, np.array(size))
+    return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))
+
+
+def _fullscreen(ctx: moderngl.Context, program: moderngl.Program) -> None:
+    """One viewport-covering triangle (fullscreen.vert makes its corners)."""
+    vao = ctx.vertex_array(program, [])
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    vao.release()
+
+
+def draw_image_space(
+    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: ImageSpace
+) -> None:
+    """Blend image-space edges of ``style.width`` output px into ``fc.fbo`` (re-bound after)."""
+    ctx = fc.ctx
+    programs = fc.programs
+    buffers = _image_buffers(fc)  # made while fc.fbo is bound: moderngl re-binds it
+    depth_writes = fc.fbo.depth_mask
+    center = (view.view @ np.append(prepared.center, 1.0))[2]
+    diameter = 2.0 * max(prepared.radius, 1e-12)
+
+    # 1. G-buffer.
+    g = programs["image_space_gbuffer"]
+    g["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
+    g["u_view"].write(view.view.T.astype("f4").tobytes())
+    g["u_depth_near"].value = float(-center - diameter / 2)
+    g["u_depth_scale"].value = float(1.0 / diameter)
+    g["u_orthographic"].value = view.orthographic
+    # Everything later passes read lies within the crack box plus two pixels.
+    half = style.width * fc.scale / 2
+    reach = int(math.ceil(half + 0.5))
+    crack_box = screen_box(view, prepared, fc.size, 2 * reach + 2)
+    clear_box = screen_box(view, prepared, fc.size, 2 * reach + 4)
+    buffers.g_fbo.use()
+    buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
+    ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
+    ctx.enable(moderngl.DEPTH_TEST)
+    ctx.depth_func = "<"
+    ctx.polygon_offset = (0.0, 0.0)
+    gpu.surface_vao(g).render(moderngl.TRIANGLES)
+
+    # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
+    # the ink reads is of this frame).
+    ctx.disable(moderngl.DEPTH_TEST)
+    ctx.scissor = crack_box
+    c = programs["image_space_cracks"]
+    c["u_gbuffer"].value = 0
+    c["u_depth_threshold"].value = style.depth_threshold
+    c["u_cos_normal"].value = math.cos(math.radians(style.normal_threshold))
+    buffers.gbuffer.use(location=0)
+    buffers.c_fbo.use()
+    _fullscreen(ctx, c)
+    skip = max(0, math.ceil(math.log2(2 * reach + 1)))
+    if skip <= _SKIP_LEVELS:
+        buffers.cracks.build_mipmaps(0, skip)
+
+    # 3. Ink into the target.
+    ink = programs["image_space_ink"]
+    ink["u_cracks"].value = 0
+    ink["u_half_width"].value = half
+    ink["u_reach"].value = reach
+    ink["u_skip_level"].value = skip if skip <= _SKIP_LEVELS else -1
+    ink["u_color"].value = rgba(style.color)
+    buffers.cracks.use(location=0)
+    fc.fbo.use()
+    ctx.scissor = screen_box(view, prepared, fc.size, reach + 1)
+    set_write_masks(fc.fbo, color=True, depth=False)
+    ctx.enable(moderngl.BLEND)
+    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    _fullscreen(ctx, ink)
+    ctx.scissor = None
+    ctx.disable(moderngl.BLEND)
+    ctx.enable(moderngl.DEPTH_TEST)
+    set_write_masks(fc.fbo, color=True, depth=depth_writes)

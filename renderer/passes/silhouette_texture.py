@@ -1,0 +1,143 @@
+"""Silhouette by sphere-map texture (the lecture's "renderização direta com textura").
+
+The surface is drawn again over the fill with a texture indexed by the view-space normal:
+a sphere map whose rim, ``n·v → 0``, is dark. Where the sphere map is sampled matters less
+than *which mip level*: every level holds a dark ring ``width`` texels wide of its own
+resolution, and the hardware picks the level whose texels match the screen rate at which the
+normal turns. On a sphere of screen radius ``R`` px the map coordinate moves ``1 / 2R`` per
+pixel, the level of ``2R`` texels is chosen, and ``width`` texels there are ``width`` pixels:
+the line width stays even across sizes and distances (the lecture's "uso de mipmapping").
+
+The normals are the smooth, position-merged vertex normals: at an outline edge they average
+the front and the back face, so ``n·v`` passes through 0 there even on hard-edged meshes.
+
+Trade-off (the method's nature): the width is even only while the normal turns at a steady
+rate across the ring. Flat regions seen edge-on (fandisk's planes) turn no normal and go
+dark in a broad smear; where the normal turns faster than ``MAX_NV`` allows (ears, bumps
+of a scan, the facets of a coarse mesh) the line thins and breaks and bumps get dark
+flecks; the finest level (the framebuffer's size) caps how flat a region may be before its
+ring widens. The ring lies on the surface, inside the outline, not across it.
+"""
+
+from __future__ import annotations
+
+import weakref
+
+import moderngl
+import numpy as np
+
+from api_schemas.lines import Offset, TextureSilhouette
+from renderer.camera import View
+from renderer.gl.buffers import GpuMesh
+from renderer.gl.targets import set_write_masks
+from renderer.passes.fill import FillContext
+from renderer.prepared import LRU, PreparedMesh
+from renderer.style import rgba
+from renderer.types import Faces
+
+# The ring never reaches beyond this n·v. Where the normal turns so fast that a ring of
+# ``width`` pixels would (small bumps, noisy scans, thin parts), coarse levels keep their
+# ring at this n·v and the line thins, rather than every bump going dark.
+MAX_NV = 0.7
+_RIM_REACH = 1.0 - float(np.sqrt(1.0 - MAX_NV**2))  # the same bound as 1 − ρ
+_FACE_MARGIN = 0.1
+
+# Sphere maps kept per context, by (size, ring width in texels): building one costs ~20 ms.
+_RING_CACHE = 4
+_rings: weakref.WeakKeyDictionary[moderngl.Context, LRU[tuple[int, float], moderngl.Texture]] = (
+    weakref.WeakKeyDictionary()
+)
+
+
+def ring_level(size: int, width: float) -> np.ndarray:
+    """(size, size) uint8 ink of one mip level: 255 within ``width`` texels of the rim.
+
+    Texel centre ``(i + ½) / size`` is the map coordinate ``st``; ``ρ = |2 st − 1|`` is
+    ``sin`` of the angle between normal and view vector, and the rim lies
+    ``(1 − ρ) · size / 2`` texels away (outside the disc, ρ > 1, is all ink: bilinear
+    filtering at the rim reads it). The ring is ``width`` texels, at most ``_RIM_REACH`` of
+    the radius; a half-texel ramp either side antialiases it.
+    """
+    c = (np.arange(size, dtype=np.float32) + 0.5) / size * 2.0 - 1.0
+    rho = np.sqrt(c[:, None] ** 2 + c[None, :] ** 2)
+    ring = min(width, _RIM_REACH * size / 2.0)
+    ink = np.clip(ring + 0.5 - (1.0 - rho) * (size / 2.0), 0.0, 1.0)
+    return np.round(ink * 255.0).astype(np.uint8)
+
+
+def texture_size(fbo_size: tuple[int, int]) -> int:
+    """Finest level: a power of two covering the framebuffer, so a sphere filling the frame
+    still samples a level as fine as its pixels."""
+    return 1 << max(4, int(np.ceil(np.log2(max(fbo_size)))))
+
+
+def _make_ring(ctx: moderngl.Context, size: int, width: float) -> moderngl.Texture:
+    texture = ctx.texture((size, size), 1, dtype="f1")
+    texture.build_mipmaps()  # allocates the chain; each level is then written with its ring
+    for level in range(size.bit_length()):
+        texture.write(ring_level(size >> level, width).tobytes(), level=level)
+    texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture
+
+
+def sphere_map(ctx: moderngl.Context, size: int, width: float) -> moderngl.Texture:
+    cache = _rings.get(ctx)
+    if cache is None:
+        cache = _rings[ctx] = LRU(_RING_CACHE, on_evict=lambda t: t.release())
+    return cache.get_or_make((size, round(width, 3)), lambda: _make_ring(ctx, size, width))
+
+
+def ring_faces(prepared: PreparedMesh, view: View) -> Faces:
+    """(k, 3) int32: the faces that can show ink, those with a corner whose smooth normal is
+    within ``MAX_NV`` (+ a margin for the ring's ramp and the per-fragment view vector) of
+    tangent to the view. The interpolated, renormalised normal of a face is no nearer to
+    tangent than its nearest corner, so the others draw nothing; faces wholly turned away
+    are hidden. Near a third of the bunny's faces from the default view.
+    """
+    vertices = prepared.mesh.vertices
+    toward = -view.forward[None, :] if view.orthographic else view.eye[None, :] - vertices
+    toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
+    nv = np.einsum("ij,ij->i", prepared.features.vertex_normals, toward)[prepared.mesh.faces]
+    near = (nv.min(axis=1) < MAX_NV + _FACE_MARGIN) & (nv.max(axis=1) > -MAX_NV - _FACE_MARGIN)
+    faces: Faces = prepared.mesh.faces[near]
+    return faces
+
+
+def draw_texture_silhouette(
+    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: TextureSilhouette,
+    offset: Offset,
+) -> None:
+    """Blend the sphere-map ink over the filled surface.
+
+    The faces near the outline (:func:`ring_faces`) are drawn again, depth test ``<=`` with
+    the fill's polygon offset less one unit (the fill's factor is at least
+    ``offset.factor``), so exactly the visible surface passes; no depth is written.
+    ``style.width`` is output pixels (× ``fc.scale``).
+    """
+    faces = ring_faces(prepared, view)
+    if len(faces) == 0:
+        return
+    ctx = fc.ctx
+    program = fc.programs["silhouette_texture"]
+    program["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
+    program["u_view"].write(view.view.T.astype("f4").tobytes())
+    program["u_color"].value = rgba(style.color)
+    program["u_orthographic"].value = view.orthographic
+    program["u_sphere"].value = 0
+    sphere_map(ctx, texture_size(fc.size), style.width * fc.scale).use(location=0)
+    depth_writes = fc.fbo.depth_mask
+    set_write_masks(fc.fbo, color=True, depth=False)
+    ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
+    ctx.depth_func = "<="
+    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    ctx.polygon_offset = (offset.factor, offset.units - 1.0)
+    vao, index = gpu.smooth_faces_vao(program, prepared.features.vertex_normals, faces)
+    vao.render(moderngl.TRIANGLES)
+    vao.release()
+    index.release()
+    ctx.polygon_offset = (0.0, 0.0)
+    ctx.depth_func = "<"
+    ctx.disable(moderngl.BLEND)
+    set_write_masks(fc.fbo, color=True, depth=depth_writes)
