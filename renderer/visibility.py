@@ -7,11 +7,16 @@ face there. The sample is *visible* when
 - no face is there (background; a silhouette sits on the rim of its own surface), or
 - the face is one of the edge's own faces, or
 - that face's plane, evaluated exactly at the sample's sub-pixel position, is not nearer than
-  the sample by more than a tolerance: its depth slope times one buffer pixel, plus
-  ``DEPTH_EPS``. The slope term absorbs the buffer's pixel quantisation (a neighbouring face
-  seen at the pixel centre, a silhouette's own rim).
+  the sample by more than a tolerance: the depth slopes of the plane and of the edge times
+  one buffer pixel, plus ``DEPTH_EPS``. The slope terms absorb the buffer's pixel
+  quantisation (a face seen at the pixel centre that just misses the sample, a silhouette
+  edge receding along its own rim).
 
-A face nearer than that hides the sample. A silhouette edge lies exactly on a depth
+Where faces seen in the 3×3 pixels around the sample cover its exact position, the
+nearest of them (other than the edge's own) decides instead, with no slope tolerance:
+this is exact wherever faces are at least a buffer pixel wide. Where none does, a sample
+on a contour edge (boundary, or faces facing opposite ways on screen) is on its sheet's
+rim and visible; elsewhere the plane test above stands for the sheet of sub-pixel faces. A silhouette edge lies exactly on a depth
 discontinuity: its pixels show its own face, the background or a farther surface, all of
 which count as visible, so it is never dropped, and it is one edge, so never doubled.
 
@@ -35,6 +40,7 @@ from renderer.camera import View
 from renderer.types import Edges, Faces, Points
 
 DEPTH_EPS = 1e-5  # NDC depth: equal within rounding
+COVER_EPS = 1e-6  # barycentric: a triangle covers points this far outside its edges
 MAX_FLICKER = 2  # samples: shorter interruptions of a run are quantisation noise
 HIDDEN, VISIBLE, OFF = 0, 1, 2
 
@@ -143,13 +149,26 @@ def sample_states(
     own = (face == edge_faces[edge[idx], 0]) | (face == edge_faces[edge[idx], 1])
     seen = (face < 0) | own
     other = np.flatnonzero(~seen)
-    seen[other] = _not_nearer(screen, face[other], pos[idx[other]], 1.0 / scale)
+    # Exact where the buffer allows: the faces around the sample's pixel that cover its
+    # sub-pixel position decide, by their depth there (the pixel's own face may just miss it).
+    sample = idx[other]
+    covered, nearest = _nearest_cover(screen, items, px[sample], py[sample], pos[sample],
+                                      edge_faces[edge[sample]])
+    # Uncovered: on a contour edge the sample is on the rim of its sheet (visible); elsewhere
+    # the pixel's face plane, extrapolated with the slope tolerance, stands for its sheet.
+    edge_slope = np.abs(b[:, 2] - a[:, 2]) / np.maximum(length, 1e-9)  # NDC depth per pixel
+    guess = _not_nearer(screen, face[other], pos[sample], 1.0 / scale, edge_slope[edge[sample]] / scale)
+    guess |= contour_edges(screen, edge_faces)[edge[sample]]
+    seen[other] = np.where(covered, nearest >= pos[sample, 2] - DEPTH_EPS, guess)
     state[idx] = np.where(seen, VISIBLE, HIDDEN)
     return edge, cell, cells, state
 
 
-def _not_nearer(screen: Screen, face: Ints, pos: Floats, pixel: float) -> NDArray[np.bool_]:
-    """(m,) bool: the plane of ``face`` at ``pos`` (x, y) is not nearer than ``pos`` (z).
+def _not_nearer(
+    screen: Screen, face: Ints, pos: Floats, pixel: float, slack: Floats
+) -> NDArray[np.bool_]:
+    """(m,) bool: the plane of ``face`` at ``pos`` (x, y) is not nearer than ``pos`` (z),
+    within the plane's slope over one ``pixel`` plus ``slack`` (m,) (NDC depth).
 
     The plane through the projected corners ``a, b, c`` (x, y, NDC z) has normal
     ``n = (b - a) × (c - a)``; ``z(x, y) = a_z - (n_x (x - a_x) + n_y (y - a_y)) / n_z`` and
@@ -162,7 +181,62 @@ def _not_nearer(screen: Screen, face: Ints, pos: Floats, pixel: float) -> NDArra
     nz = np.where(flat, n[:, 2], 1.0)
     z = a[:, 2] - (n[:, 0] * (pos[:, 0] - a[:, 0]) + n[:, 1] * (pos[:, 1] - a[:, 1])) / nz
     slope = np.hypot(n[:, 0], n[:, 1]) / np.abs(nz)
-    return ~flat | (z >= pos[:, 2] - slope * pixel - DEPTH_EPS)
+    return ~flat | (z >= pos[:, 2] - slope * pixel - slack - DEPTH_EPS)
+
+
+def contour_edges(screen: Screen, edge_faces: NDArray[np.int32]) -> NDArray[np.bool_]:
+    """(k,) bool: boundary edges and edges whose two faces face opposite ways on screen
+    (signed projected area: the rasteriser's own front/back test)."""
+    tri = screen.points[screen.faces]
+    area = ((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+            - (tri[:, 1, 1] - tri[:, 0, 1]) * (tri[:, 2, 0] - tri[:, 0, 0]))
+    f0, f1 = edge_faces[:, 0], edge_faces[:, 1]
+    one = f1 < 0
+    flips: NDArray[np.bool_] = one | (np.sign(area[f0]) != np.sign(area[np.where(one, f0, f1)]))
+    return flips
+
+
+def _nearest_cover(
+    screen: Screen, items: NDArray[np.uint32], px: Ints, py: Ints, pos: Floats,
+    own: NDArray[np.int32],
+) -> tuple[NDArray[np.bool_], Floats]:
+    """Among the faces seen in the 3×3 buffer pixels around each sample, those other than
+    ``own`` (m, 2) whose projected triangle covers the sample's (x, y) exactly.
+
+    Returns
+    -------
+    covered : (m,) bool, one such face or more; nearest : (m,) float64 NDC depth of the
+    nearest one at (x, y) (+inf where none).
+    """
+    h, w = items.shape
+    nearest = np.full(len(px), np.inf)
+    for dy in (-1, 0, 1):  # nine fixed offsets, each vectorised over every sample
+        for dx in (-1, 0, 1):
+            face = items[np.clip(py + dy, 0, h - 1), np.clip(px + dx, 0, w - 1)].astype(np.int64) - 1
+            cand = np.flatnonzero((face >= 0) & (face != own[:, 0]) & (face != own[:, 1]))
+            tri = screen.points[screen.faces[face[cand]]]
+            z = _cover_depth(tri, pos[cand])
+            nearest[cand] = np.minimum(nearest[cand], z)
+    return np.isfinite(nearest), nearest
+
+
+def _cover_depth(tri: Floats, pos: Floats) -> Floats:
+    """(m,) NDC depth at ``pos`` (m, 3) of triangles ``tri`` (m, 3, 3) that cover it
+    (barycentrics ``>= -COVER_EPS``), +inf elsewhere and for edge-on triangles."""
+    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+    area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    ok = np.abs(area) > 1e-9
+    area = np.where(ok, area, 1.0)
+
+    def edge(p: Floats, q: Floats) -> Floats:  # twice the signed area of (p, q, pos)
+        e: Floats = (q[:, 0] - p[:, 0]) * (pos[:, 1] - p[:, 1]) - (q[:, 1] - p[:, 1]) * (pos[:, 0] - p[:, 0])
+        return e
+
+    wa, wb, wc = edge(b, c) / area, edge(c, a) / area, edge(a, b) / area
+    inside = ok & (wa >= -COVER_EPS) & (wb >= -COVER_EPS) & (wc >= -COVER_EPS)
+    z = wa * a[:, 2] + wb * b[:, 2] + wc * c[:, 2]
+    out: Floats = np.where(inside, z, np.inf)
+    return out
 
 
 def runs_from_states(edge: Ints, cell: Ints, cells: Ints, state: NDArray[np.int8]) -> Runs:
