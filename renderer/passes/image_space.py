@@ -127,7 +127,10 @@ def draw_image_space(
     reach = int(math.ceil(half + 0.5))
     crack_box = screen_box(view, prepared, fc.size, 2 * reach + 2)
     clear_box = screen_box(view, prepared, fc.size, 2 * reach + 4)
+    # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
+    # after binding its framebuffer and reset to None after drawing.
     buffers.g_fbo.use()
+    ctx.scissor = None
     buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
     ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
     ctx.enable(moderngl.DEPTH_TEST)
@@ -138,14 +141,15 @@ def draw_image_space(
     # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
     # the ink reads is of this frame).
     ctx.disable(moderngl.DEPTH_TEST)
-    ctx.scissor = crack_box
     c = programs["image_space_cracks"]
     c["u_gbuffer"].value = 0
     c["u_depth_threshold"].value = style.depth_threshold
     c["u_cos_normal"].value = math.cos(math.radians(style.normal_threshold))
     buffers.gbuffer.use(location=0)
     buffers.c_fbo.use()
+    ctx.scissor = crack_box
     _fullscreen(ctx, c)
+    ctx.scissor = None
     skip = max(0, math.ceil(math.log2(2 * reach + 1)))
     if skip <= _SKIP_LEVELS:
         buffers.cracks.build_mipmaps(0, skip)

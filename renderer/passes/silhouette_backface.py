@@ -2,8 +2,9 @@
 
 The fill has drawn the front faces; then either
 
-- ``backface_lines`` (alternative 1): every edge of a back face as a line of ``width``,
-  pulled toward the viewer with polygon offset. Only the lines near the outline escape the
+- ``backface_lines`` (alternative 1): the edges of back faces as lines of ``width``,
+  pulled toward the viewer with polygon offset (those of back faces turned well away are
+  hidden by the front faces and skipped, see ``NEAR_TANGENT``). Only the lines near the outline escape the
   front faces: the outer half of each line shows beyond the outline, and inside it as much
   as the offset lets through where the surface turns away. That depends on the depth slope
   there, so the thickness varies (the lecture's "pode variar espessura").
@@ -31,27 +32,46 @@ from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext
 from renderer.passes.lines import LineStroke, LineTarget, draw_edges
 from renderer.prepared import PreparedMesh
-from renderer.silhouettes import front_facing
 from renderer.style import rgba
 from renderer.types import Edges
 
 
-def back_face_edges(features: MeshFeatures, facing: np.ndarray) -> Edges:
-    """Edges of at least one back-facing face.
+# Back faces turned further from the eye than this (|n·v| of the face) lie well inside the
+# outline on screen (a pixel or two from it, |n·v| ≈ sqrt(2 d / R) on a surface of screen
+# radius R px): their lines are hidden by the front faces, so they are not drawn.
+NEAR_TANGENT = 0.5
+
+
+def back_face_edges(features: MeshFeatures, facing: np.ndarray, nv: np.ndarray) -> Edges:
+    """Edges of back faces that can show: silhouette edges (one front face) and edges of a
+    near-tangent back face (``|n·v| < NEAR_TANGENT``).
 
     Parameters
     ----------
     facing : (f,) bool, front-facing faces.
+    nv : (f,) float, face normal · unit view vector (toward the eye).
 
     Returns
     -------
     (k, 2) int32, rows sorted.
     """
     ef = features.edge_faces
-    back = ~facing
-    on_back = (ef >= 0) & back[np.maximum(ef, 0)]  # -1 = no face there
-    edges: Edges = features.edges[on_back.any(axis=1)]
+    f0, f1 = ef[:, 0], ef[:, 1]  # every edge has a first face; -1: no second one
+    second = f1 >= 0
+    f1 = np.where(second, f1, f0)
+    near = ~facing & (np.abs(nv) < NEAR_TANGENT)  # (f,) near-tangent back faces
+    keep = near[f0] | near[f1] | (second & (facing[f0] != facing[f1]))
+    edges: Edges = features.edges[keep]
     return edges
+
+
+def face_view_cosines(prepared: PreparedMesh, view: View) -> np.ndarray:
+    """(f,) float: face normal · unit vector toward the eye (per face, as front_facing)."""
+    toward = (-view.forward[None, :] if view.orthographic
+              else view.eye[None, :] - prepared.centroids)
+    toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
+    nv: np.ndarray = np.einsum("ij,ij->i", prepared.features.face_normals, toward)
+    return nv
 
 
 def draw_backface_lines(
@@ -60,8 +80,8 @@ def draw_backface_lines(
 ) -> None:
     """Back-face edges as lines of ``style.width`` output px, depth-tested ``<=`` and pulled
     toward the viewer by ``offset`` (factor scaled by the line's reach, as the fill's push)."""
-    facing = front_facing(prepared.features, prepared.centroids, view)
-    edges = back_face_edges(prepared.features, facing)
+    nv = face_view_cosines(prepared, view)
+    edges = back_face_edges(prepared.features, nv > 0, nv)  # the sign is front_facing's test
     width = style.width * fc.scale
     reach = width / 2 + 1
     lt = LineTarget(fc.ctx, fc.programs["lines"], gpu, view, fc.size)

@@ -100,6 +100,18 @@ def test_a_method_leaves_the_gl_state_as_it_found_it(scene, method: str) -> None
     assert np.array_equal(before, after)
 
 
+@pytest.mark.parametrize("method", METHODS)
+def test_a_frame_does_not_depend_on_the_frames_before_it(scene, method: str) -> None:  # type: ignore[no-untyped-def]
+    # Cached buffers and per-framebuffer state (scissor, masks) must not carry over.
+    spot, fandisk = scene("spot.obj"), scene("fandisk.obj")
+    request = _request(method, camera={"azimuth": 40.0, "elevation": 25.0})
+    first, _ = spot.render(request)
+    fandisk.render(_request(method, output={"width": 300, "height": 200}))
+    fandisk.render(_request(method))
+    again, _ = spot.render(request)
+    assert np.array_equal(first, again)
+
+
 def test_backface_fill_thickness_grows_with_its_offset(scene) -> None:  # type: ignore[no-untyped-def]
     s = scene(BUNNY)
     mask = _mask(s)
