@@ -16,7 +16,7 @@ from service.request_metrics import RequestMetrics
 from service.pool import RenderPool
 from service.routes import health, meshes, presets, render
 from service.settings import Settings
-from service.store import DiskMeshStore
+from service.store import open_store
 from service.version import package_version
 
 log = logging.getLogger("inkmesh.service")
@@ -30,12 +30,13 @@ def create_app(settings: Settings) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        app.state.store = DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes)
+        app.state.store = open_store(settings)
         metrics.store_bytes.set(app.state.store.total_bytes)
         pool = RenderPool(settings, metrics)
         app.state.pool = pool
         await pool.start()
-        log.info("inkmesh: %d workers starting; mesh store %s", settings.workers, settings.store_dir)
+        log.info("inkmesh: %d workers starting; mesh store %s", settings.workers,
+                 settings.store_dir if settings.mesh_store == "disk" else "Redis")
         try:
             yield
         finally:

@@ -46,6 +46,13 @@ class Settings(BaseSettings):
     max_faces: int = Field(default=2_000_000, ge=1, description="Most triangles a mesh may have (413).")
     max_width: int = Field(default=4096, ge=1, le=4096, description="Widest output image, pixels (422).")
     max_height: int = Field(default=4096, ge=1, le=4096, description="Tallest output image, pixels (422).")
+    mesh_store: str = Field(default="disk", pattern=r"^(disk|(rediss?|unix)://.+)$",
+                            description="Where uploaded meshes live: `disk` (a local directory, "
+                            "INKMESH_STORE_DIR), or a Redis URL shared by every replica "
+                            "(`redis://host:6379/0`, `rediss://` for TLS).")
+    mesh_store_ttl_s: int = Field(default=7 * 86400, ge=0, description="Redis store only: an entry "
+                                  "expires this long after its last upload or use, seconds; 0: "
+                                  "never (Redis maxmemory with an LRU policy bounds it).")
     store_dir: Path = Field(default_factory=_store_dir,
                             description="Directory of the uploaded-mesh store.")
     store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "

@@ -2,7 +2,8 @@
 
 :class:`MeshStore` is the interface the routes use; :class:`DiskMeshStore` is the embedded
 default (one directory, least-recently-used eviction past a byte cap). A store shared by
-several replicas implements the same four methods.
+several replicas implements the same four methods (``service/store_redis.py``);
+:func:`open_store` picks one from the settings.
 
 Layout of a :class:`DiskMeshStore` directory::
 
@@ -26,6 +27,7 @@ from typing import Protocol
 from renderer.errors import LimitExceeded
 from service.exceptions import NotFound
 from service.models import MeshInfo
+from service.settings import Settings
 
 log = logging.getLogger("inkmesh.store")
 
@@ -162,3 +164,13 @@ class DiskMeshStore:
 
     def _meta_path(self, mesh_id: str) -> Path:
         return self.directory / f"{mesh_id}.json"
+
+
+def open_store(settings: Settings) -> MeshStore:
+    """The store ``INKMESH_MESH_STORE`` names: the disk directory, or a shared Redis."""
+    if settings.mesh_store == "disk":
+        return DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes)
+    from service.store_redis import RedisMeshStore  # only deployments that use Redis import it
+
+    return RedisMeshStore(settings.mesh_store, ttl_s=settings.mesh_store_ttl_s,
+                          retry_after_s=settings.retry_after_s)

@@ -1,0 +1,75 @@
+# inkmesh: the HTTP service over headless OpenGL (EGL). Mesa's llvmpipe renders on the CPU;
+# on an NVIDIA host with the NVIDIA Container Toolkit the same image renders on the GPU
+# (glvnd picks the NVIDIA EGL vendor the toolkit mounts). See docs/deploying.md.
+#
+#   docker build -t inkmesh .
+#   docker run --rm -p 8000:8000 inkmesh
+#
+# BASE is any Debian bookworm image; the test suite builds from a locally imported one.
+ARG BASE=debian:bookworm-slim
+
+# ---- build: a virtualenv with the dependencies (one cached layer), then the package -------
+FROM ${BASE} AS build
+ENV DEBIAN_FRONTEND=noninteractive \
+    PIP_NO_CACHE_DIR=1 \
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PYTHONDONTWRITEBYTECODE=1
+SHELL ["/bin/bash", "-o", "pipefail", "-c"]
+# DL3008 (unpinned apt packages), here and below: bookworm's point releases replace old
+# versions in the archive, so a pinned version stops installing; the suite is the pin.
+# hadolint ignore=DL3008
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends ca-certificates python3 python3-venv \
+    && rm -rf /var/lib/apt/lists/*
+# Only pyproject.toml here, so this layer is rebuilt only when the dependencies change.
+WORKDIR /src
+COPY pyproject.toml ./
+RUN python3 -m venv /opt/inkmesh \
+    && python3 -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["project"]["dependencies"]))' \
+       > /tmp/requirements.txt \
+    && /opt/inkmesh/bin/pip install -r /tmp/requirements.txt "setuptools>=68" \
+    && rm /tmp/requirements.txt \
+    && find /opt/inkmesh/lib -depth -type d -name tests -path "*/site-packages/*" -exec rm -rf {} +
+COPY README.md ./
+COPY api_schemas ./api_schemas
+COPY renderer ./renderer
+COPY service ./service
+COPY shaders ./shaders
+RUN /opt/inkmesh/bin/pip install --no-deps --no-build-isolation . \
+    && /opt/inkmesh/bin/pip uninstall -y setuptools pip \
+    && /opt/inkmesh/bin/python -c 'import renderer, service.app, shaders'
+
+# ---- runtime: Python, the GL/EGL libraries, the virtualenv; no compiler, no pip ----------
+FROM ${BASE}
+ENV DEBIAN_FRONTEND=noninteractive
+# libegl1, libgl1, libopengl0: glvnd's dispatch libraries (EGL, GL for moderngl, OpenGL for
+# the raw stencil calls); libegl-mesa0 + libgl1-mesa-dri: Mesa's EGL vendor and llvmpipe.
+# tini: PID 1 that forwards SIGTERM to uvicorn and reaps orphans.
+# DL3008: the suite is the pin (as above).
+# hadolint ignore=DL3008
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends \
+       ca-certificates python3 tini libegl1 libgl1 libopengl0 libegl-mesa0 libgl1-mesa-dri \
+    && rm -rf /var/lib/apt/lists/* /usr/share/man/* /usr/share/locale/* \
+    && find /usr/share/doc -type f ! -name copyright -delete \
+    && groupadd --system --gid 10001 inkmesh \
+    && useradd --system --uid 10001 --gid 10001 --home-dir /var/lib/inkmesh --create-home \
+       --shell /usr/sbin/nologin inkmesh
+COPY --from=build /opt/inkmesh /opt/inkmesh
+ENV PATH=/opt/inkmesh/bin:$PATH \
+    PYTHONUNBUFFERED=1 \
+    PYTHONDONTWRITEBYTECODE=1 \
+    NVIDIA_DRIVER_CAPABILITIES=graphics,compute,utility \
+    INKMESH_HOST=0.0.0.0 \
+    INKMESH_PORT=8000 \
+    INKMESH_STORE_DIR=/var/lib/inkmesh/meshes
+USER 10001:10001
+WORKDIR /var/lib/inkmesh
+EXPOSE 8000
+# uvicorn stops gracefully on SIGTERM: no new connections, in-flight renders get
+# INKMESH_SHUTDOWN_GRACE_S; give the container at least that long to stop.
+STOPSIGNAL SIGTERM
+HEALTHCHECK --interval=30s --timeout=5s --start-period=120s --retries=3 \
+    CMD ["python3", "-c", "import os, urllib.request; urllib.request.urlopen('http://127.0.0.1:' + os.environ.get('INKMESH_PORT', '8000') + '/healthz', timeout=4)"]
+ENTRYPOINT ["/usr/bin/tini", "--", "inkmesh"]
+CMD ["serve"]

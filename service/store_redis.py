@@ -1,0 +1,180 @@
+"""A mesh store in Redis, shared by every replica: upload to one, render from another.
+
+Selected by ``INKMESH_MESH_STORE=redis://[user:password@]host:port/db`` (``rediss://`` for
+TLS, ``unix:///path/to/socket?db=0`` for a socket). One Redis hash per mesh::
+
+    inkmesh:mesh:<id>   info -> the MeshInfo JSON    data -> the uploaded bytes
+
+One key per entry, so Redis evicts a mesh whole. Bounded two ways, both documented in
+``docs/deploying.md``:
+
+- a sliding TTL (``INKMESH_MESH_STORE_TTL_S``): every upload and every use pushes the
+  entry's expiry back, so meshes nobody renders expire;
+- Redis's own ``maxmemory`` with ``maxmemory-policy allkeys-lru`` (or ``volatile-lru``):
+  past the memory cap Redis drops the least recently used meshes. With Redis's default
+  ``noeviction`` a full Redis refuses uploads; the store warns at start when it sees that.
+
+A render of an expired or evicted id is a 404 (upload again), as with the disk store.
+Redis unreachable (or refusing writes) is :class:`StoreUnavailable`, a 503 problem+json
+with ``Retry-After``; the client reconnects by itself, so the service recovers as soon as
+Redis answers again. Commands time out after ``SOCKET_TIMEOUT_S``, so an outage costs a
+request at most that long.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from urllib.parse import urlsplit
+
+import redis
+from redis.backoff import NoBackoff
+from redis.retry import Retry
+
+from service.exceptions import NotFound, Unavailable
+from service.models import MeshInfo
+
+log = logging.getLogger("inkmesh.store")
+
+KEY_PREFIX = "inkmesh:mesh:"
+CONNECT_TIMEOUT_S = 1.0
+SOCKET_TIMEOUT_S = 5.0
+STATS_EVERY_S = 5.0
+
+
+class StoreUnavailable(Unavailable):
+    """The shared mesh store cannot be reached or refuses the write (503, Retry-After)."""
+
+
+def redacted(url: str) -> str:
+    """``url`` without its password, for logs and error messages."""
+    parts = urlsplit(url)
+    if parts.password is None:
+        return url
+    netloc = f"{parts.username or ''}:***@{parts.hostname}" + (f":{parts.port}" if parts.port else "")
+    return parts._replace(netloc=netloc).geturl()
+
+
+class RedisMeshStore:
+    """:class:`~service.store.MeshStore` over a Redis server shared by several replicas.
+
+    ``ttl_s`` : int, seconds; 0 keeps entries until Redis evicts them (``maxmemory``).
+    """
+
+    def __init__(self, url: str, *, ttl_s: int, retry_after_s: int) -> None:
+        self.url = redacted(url)
+        self.ttl_s = ttl_s
+        self.retry_after_s = retry_after_s
+        # One retry, no backoff: a pooled connection that died with a restarted Redis is
+        # replaced at once; a Redis that is down fails fast instead of stalling requests.
+        self._redis = redis.Redis.from_url(
+            url, socket_connect_timeout=CONNECT_TIMEOUT_S, socket_timeout=SOCKET_TIMEOUT_S,
+            retry=Retry(NoBackoff(), 1), retry_on_error=[redis.ConnectionError, redis.TimeoutError],
+            health_check_interval=30, client_name="inkmesh",
+        )
+        self._stats_lock = threading.Lock()
+        self._used_bytes = 0
+        self._stats_at = float("-inf")
+        self._check_policy()
+
+    @property
+    def total_bytes(self) -> int:
+        """Redis's ``used_memory`` (bytes), refreshed at most every few seconds; the last
+        known value while Redis is unreachable (this feeds a metric, it never fails)."""
+        with self._stats_lock:
+            if time.monotonic() - self._stats_at >= STATS_EVERY_S:
+                self._stats_at = time.monotonic()
+                try:
+                    self._used_bytes = int(self._redis.info("memory")["used_memory"])
+                except redis.RedisError:
+                    pass
+            return self._used_bytes
+
+    def get(self, mesh_id: str) -> MeshInfo | None:
+        raw = self._fetch(mesh_id, "info")
+        if raw is None:
+            return None
+        try:
+            return MeshInfo.model_validate_json(raw)
+        except ValueError:
+            log.warning("mesh store: ignoring unreadable entry %s in %s", mesh_id, self.url)
+            return None
+
+    def read(self, mesh_id: str) -> bytes:
+        data = self._fetch(mesh_id, "data")
+        if data is None:
+            raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, "
+                           "expired or evicted); upload it with POST /v1/meshes")
+        return data
+
+    def put(self, info: MeshInfo, data: bytes) -> None:
+        key = KEY_PREFIX + info.id
+        with self._errors("store the mesh"):
+            pipe = self._redis.pipeline(transaction=True)
+            pipe.hset(key, mapping={"info": info.model_dump_json(), "data": data})
+            if self.ttl_s:
+                pipe.expire(key, self.ttl_s)
+            pipe.execute()
+        self._stats_at = float("-inf")
+
+    def delete(self, mesh_id: str) -> bool:
+        with self._errors("delete the mesh"):
+            removed = int(self._redis.delete(KEY_PREFIX + mesh_id))
+        self._stats_at = float("-inf")
+        return removed > 0
+
+    def close(self) -> None:
+        self._redis.close()
+
+    def _fetch(self, mesh_id: str, field: str) -> bytes | None:
+        """One field of the entry, its expiry pushed back (a use)."""
+        key = KEY_PREFIX + mesh_id
+        with self._errors("read the mesh"):
+            pipe = self._redis.pipeline(transaction=False)
+            pipe.hget(key, field)
+            if self.ttl_s:
+                pipe.expire(key, self.ttl_s)
+            value = pipe.execute()[0]
+        return None if value is None else bytes(value)
+
+    @contextmanager
+    def _errors(self, what: str) -> Iterator[None]:
+        """Redis failures as :class:`StoreUnavailable`, with a detail saying what to do."""
+        try:
+            yield
+        except redis.RedisError as exc:
+            if isinstance(exc, (redis.ConnectionError, redis.TimeoutError)):
+                message = (f"the mesh store (Redis at {self.url}) is unreachable, so the service "
+                           f"cannot {what}: {exc}. Retry in {self.retry_after_s} s; renders with "
+                           "the mesh in the request (POST /v1/render) do not need the store")
+            elif isinstance(exc, redis.OutOfMemoryError):
+                message = (f"the mesh store (Redis at {self.url}) is full and evicts nothing: {exc}. "
+                           "Its operator should set maxmemory-policy allkeys-lru")
+            else:
+                message = f"the mesh store (Redis at {self.url}) failed to {what}: {exc}"
+            log.warning("%s", message)
+            raise StoreUnavailable(message, retry_after_s=self.retry_after_s) from exc
+
+    def _check_policy(self) -> None:
+        """Warn when nothing bounds the store; never fail (CONFIG may be disabled)."""
+        try:
+            config = {_text(k): _text(v) for k, v in self._redis.config_get("maxmemory*").items()}
+            policy = config["maxmemory-policy"]
+            maxmemory = int(config["maxmemory"])
+        except (redis.RedisError, KeyError, ValueError):
+            log.info("mesh store: Redis at %s (its memory policy could not be read)", self.url)
+            return
+        log.info("mesh store: Redis at %s, TTL %s, maxmemory %d, policy %s", self.url,
+                 f"{self.ttl_s} s" if self.ttl_s else "none", maxmemory, policy)
+        if maxmemory == 0 or policy == "noeviction":
+            log.warning("mesh store: Redis at %s evicts nothing when full (maxmemory %d, policy %s): "
+                        "set maxmemory and maxmemory-policy allkeys-lru", self.url, maxmemory,
+                        policy)
+
+
+
+def _text(value: object) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)

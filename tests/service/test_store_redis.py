@@ -1,0 +1,242 @@
+"""RedisMeshStore against a real redis-server (started here on a loopback port, no mocks):
+the store contract, TTL and LRU bounds, two replicas sharing one Redis, and an outage."""
+
+from __future__ import annotations
+
+import json
+import socket
+import subprocess
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+import redis
+
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, start_server, stop_server
+from service.exceptions import NotFound
+from service.models import MeshInfo
+from service.store_redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
+from sysdeps import ensure_apt
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port: int = s.getsockname()[1]
+        return port
+
+
+class RedisServer:
+    """A throwaway redis-server: no persistence, 64 MiB, allkeys-lru; stop() and start()
+    again on the same port to simulate an outage."""
+
+    def __init__(self, workdir: Path) -> None:
+        self.workdir = workdir
+        self.port = free_port()
+        self.url = f"redis://127.0.0.1:{self.port}/0"
+        self.proc: subprocess.Popen[bytes] | None = None
+
+    def start(self) -> None:
+        self.proc = subprocess.Popen(
+            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
+             "--appendonly", "no", "--dir", str(self.workdir), "--maxmemory", "64mb",
+             "--maxmemory-policy", "allkeys-lru", "--daemonize", "no", "--loglevel", "warning"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+        )
+        end = time.monotonic() + 20
+        while True:
+            try:
+                with redis.Redis(port=self.port, socket_connect_timeout=0.5) as probe:
+                    if probe.ping():
+                        return
+            except redis.ConnectionError:
+                pass
+            if self.proc.poll() is not None or time.monotonic() > end:
+                raise AssertionError(f"redis-server on port {self.port} did not start")
+            time.sleep(0.05)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            self.proc.wait(10)
+        self.proc = None
+
+    def client(self) -> redis.Redis:
+        return redis.Redis(port=self.port)
+
+
+@pytest.fixture(scope="module")
+def redis_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RedisServer]:
+    ensure_apt(["redis-server"], purpose="the Redis mesh-store tests")
+    server = RedisServer(tmp_path_factory.mktemp("redis"))
+    server.start()
+    yield server
+    server.stop()
+
+
+@pytest.fixture
+def fresh(redis_server: RedisServer) -> Iterator[RedisServer]:
+    """The server, running, emptied, with its start-up memory settings."""
+    if redis_server.proc is None:
+        redis_server.start()
+    r = redis_server.client()
+    r.flushall()
+    yield redis_server
+    if redis_server.proc is None:
+        redis_server.start()
+    r = redis_server.client()
+    r.config_set("maxmemory", "64mb")
+    r.config_set("maxmemory-policy", "allkeys-lru")
+
+
+def info(n: int, size: int) -> MeshInfo:
+    return MeshInfo(id=f"{n:064x}", format="obj", bytes=size, vertices=3, faces=1,
+                    bounds=[[0, 0, 0], [1, 1, 0]], boundary_edges=3, non_manifold_edges=0,
+                    crease_edges=0, watertight=False)
+
+
+def store_for(server: RedisServer, ttl_s: int = 3600) -> RedisMeshStore:
+    return RedisMeshStore(server.url, ttl_s=ttl_s, retry_after_s=2)
+
+
+def test_put_get_read_delete_round_trip(fresh: RedisServer) -> None:
+    store = store_for(fresh)
+    store.put(info(1, 5), b"hel\0lo")
+    assert store.get(info(1, 5).id) == info(1, 5)
+    assert store.read(info(1, 5).id) == b"hel\0lo"
+    assert store.total_bytes > 0
+    assert store.delete(info(1, 5).id)
+    assert not store.delete(info(1, 5).id)
+    assert store.get(info(1, 5).id) is None
+    with pytest.raises(NotFound, match="POST /v1/meshes"):
+        store.read(info(1, 5).id)
+
+
+def test_an_entry_is_one_key_whose_ttl_slides_on_use(fresh: RedisServer) -> None:
+    store = store_for(fresh, ttl_s=100)
+    r = fresh.client()
+    store.put(info(2, 3), b"abc")
+    assert r.keys(KEY_PREFIX + "*") == [(KEY_PREFIX + info(2, 3).id).encode()]
+    r.expire(KEY_PREFIX + info(2, 3).id, 10)
+    store.get(info(2, 3).id)
+    assert 90 < r.ttl(KEY_PREFIX + info(2, 3).id) <= 100
+    r.expire(KEY_PREFIX + info(2, 3).id, 10)
+    store.read(info(2, 3).id)
+    assert 90 < r.ttl(KEY_PREFIX + info(2, 3).id) <= 100
+
+
+def test_ttl_zero_keeps_entries_until_evicted(fresh: RedisServer) -> None:
+    store = store_for(fresh, ttl_s=0)
+    store.put(info(3, 3), b"abc")
+    store.get(info(3, 3).id)
+    assert fresh.client().ttl(KEY_PREFIX + info(3, 3).id) == -1
+
+
+def test_an_expired_entry_is_gone(fresh: RedisServer) -> None:
+    store = store_for(fresh, ttl_s=1)
+    store.put(info(4, 3), b"abc")
+    time.sleep(1.3)
+    assert store.get(info(4, 3).id) is None
+
+
+def test_past_maxmemory_the_least_recently_used_meshes_are_evicted(fresh: RedisServer) -> None:
+    r = fresh.client()
+    used = int(r.info("memory")["used_memory"])
+    r.config_set("maxmemory", str(used + 3 * 2**20))  # room for about 3 MiB of meshes
+    store = store_for(fresh, ttl_s=0)
+    for n in range(12):  # 6 MiB in 512 KiB meshes
+        store.put(info(n, 2**19), bytes([n]) * 2**19)
+    kept = [n for n in range(12) if store.get(info(n, 2**19).id) is not None]
+    assert 11 in kept and 0 not in kept, kept
+    assert len(kept) < 12
+    assert int(r.info("memory")["used_memory"]) <= used + 4 * 2**20
+
+
+def test_a_full_redis_that_evicts_nothing_refuses_with_advice(fresh: RedisServer) -> None:
+    r = fresh.client()
+    r.config_set("maxmemory-policy", "noeviction")
+    r.config_set("maxmemory", str(int(r.info("memory")["used_memory"]) + 2**20))
+    store = store_for(fresh)
+    with pytest.raises(StoreUnavailable, match="allkeys-lru") as caught:
+        for n in range(8):
+            store.put(info(n, 2**19), b"x" * 2**19)
+    assert caught.value.retry_after_s == 2
+
+
+def test_unreachable_redis_fails_fast_and_the_metric_never_raises() -> None:
+    store = RedisMeshStore(f"redis://127.0.0.1:{free_port()}/0", ttl_s=60, retry_after_s=3)
+    t0 = time.monotonic()
+    with pytest.raises(StoreUnavailable, match="unreachable") as caught:
+        store.get(info(1, 1).id)
+    assert time.monotonic() - t0 < 3
+    assert caught.value.retry_after_s == 3
+    assert store.total_bytes == 0
+
+
+def test_the_password_never_reaches_logs_or_messages() -> None:
+    assert redacted("redis://user:s3cret@cache:6380/2") == "redis://user:***@cache:6380/2"
+    assert redacted("redis://:s3cret@cache/0") == "redis://:***@cache/0"
+    assert redacted("redis://cache:6379/0") == "redis://cache:6379/0"
+
+
+# ---- two replicas, one Redis ---------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def replicas(redis_server: RedisServer, tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[LiveServer, LiveServer]]:
+    """Two service instances (one worker each) whose mesh store is the same Redis."""
+    servers = [start_server(base_settings(tmp_path_factory.mktemp(f"unused-{name}"), workers=1,
+                                          mesh_store=redis_server.url, retry_after_s=2))
+               for name in "ab"]
+    yield servers[0], servers[1]
+    for s in servers:
+        stop_server(s)
+
+
+def upload(client: httpx.Client, data: bytes = CUBE, name: str = "cube.obj") -> httpx.Response:
+    return client.post("/v1/meshes", files={"mesh": (name, data)})
+
+
+def test_a_mesh_uploaded_to_one_replica_renders_on_the_other(fresh: RedisServer, replicas: tuple[LiveServer, LiveServer]) -> None:
+    a, b = replicas
+    with a.client() as ca, b.client() as cb:
+        r = upload(ca)
+        assert r.status_code == 201, r.text
+        mesh_id = r.json()["id"]
+        assert cb.get(f"/v1/meshes/{mesh_id}").json() == r.json()
+        assert upload(cb).status_code == 200  # B knows these bytes already: not parsed again
+        img = cb.post(f"/v1/meshes/{mesh_id}/render", json=SMALL)
+        assert img.status_code == 200, img.text
+        assert img.content.startswith(b"\x89PNG\r\n\x1a\n")
+        assert img.headers["X-Inkmesh-Renderer"]
+        assert cb.delete(f"/v1/meshes/{mesh_id}").status_code == 204
+        assert_problem(ca.post(f"/v1/meshes/{mesh_id}/render", json=SMALL), 404, "upload it")
+
+
+def test_redis_down_is_a_503_problem_and_service_recovers(fresh: RedisServer, replicas: tuple[LiveServer, LiveServer]) -> None:
+    a, b = replicas
+    with a.client() as ca, b.client() as cb:
+        mesh_id = upload(ca).json()["id"]
+        fresh.stop()
+        try:
+            for r in (upload(ca),
+                      cb.get(f"/v1/meshes/{mesh_id}"),
+                      cb.post(f"/v1/meshes/{mesh_id}/render", json=SMALL),
+                      cb.delete(f"/v1/meshes/{mesh_id}")):
+                body = assert_problem(r, 503, "mesh store", "Redis", "unreachable")
+                assert body["type"] == "urn:inkmesh:problem:unavailable"
+                assert r.headers["Retry-After"] == "2" and body["retry_after_s"] == 2
+                assert fresh.url.split("//")[1].split("/")[0] in str(body["detail"])
+            # what does not need the store keeps working
+            inline = ca.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(SMALL)})
+            assert inline.status_code == 200, inline.text
+            assert ca.get("/readyz").status_code == 200
+            assert cb.get("/metrics").status_code == 200
+        finally:
+            fresh.start()
+        r = upload(ca)  # Redis came back empty (no persistence): upload again
+        assert r.status_code == 201, r.text
+        img = cb.post(f"/v1/meshes/{r.json()['id']}/render", json=SMALL)
+        assert img.status_code == 200, img.text
