@@ -67,7 +67,8 @@ class Screen:
 
     @staticmethod
     def project(vertices: Points, faces: Faces, view: View) -> Screen:
-        homo = np.hstack([vertices.astype(np.float64), np.ones((len(vertices), 1))]) @ view.mvp.T
+        m = view.mvp
+        homo = vertices.astype(np.float64) @ m[:, :3].T + m[:, 3]
         w = homo[:, 3]
         in_front = w > 1e-12
         safe = np.where(in_front, w, 1.0)[:, None]
@@ -158,7 +159,7 @@ def sample_states(
     # the pixel's face plane, extrapolated with the slope tolerance, stands for its sheet.
     edge_slope = np.abs(b[:, 2] - a[:, 2]) / np.maximum(length, 1e-9)  # NDC depth per pixel
     guess = _not_nearer(screen, face[other], pos[sample], 1.0 / scale, edge_slope[edge[sample]] / scale)
-    guess |= contour_edges(screen, edge_faces)[edge[sample]]
+    guess |= contour_edges(screen, edge_faces[edge[sample]])
     seen[other] = np.where(covered, nearest >= pos[sample, 2] - DEPTH_EPS, guess)
     state[idx] = np.where(seen, VISIBLE, HIDDEN)
     return edge, cell, cells, state
@@ -187,13 +188,18 @@ def _not_nearer(
 def contour_edges(screen: Screen, edge_faces: NDArray[np.int32]) -> NDArray[np.bool_]:
     """(k,) bool: boundary edges and edges whose two faces face opposite ways on screen
     (signed projected area: the rasteriser's own front/back test)."""
-    tri = screen.points[screen.faces]
-    area = ((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
-            - (tri[:, 1, 1] - tri[:, 0, 1]) * (tri[:, 2, 0] - tri[:, 0, 0]))
-    f0, f1 = edge_faces[:, 0], edge_faces[:, 1]
-    one = f1 < 0
-    flips: NDArray[np.bool_] = one | (np.sign(area[f0]) != np.sign(area[np.where(one, f0, f1)]))
+    one = edge_faces[:, 1] < 0
+    f1 = np.where(one, edge_faces[:, 0], edge_faces[:, 1])
+    area0, area1 = _signed_area(screen, edge_faces[:, 0]), _signed_area(screen, f1)
+    flips: NDArray[np.bool_] = one | (np.sign(area0) != np.sign(area1))
     return flips
+
+
+def _signed_area(screen: Screen, face: NDArray[np.int32] | Ints) -> Floats:
+    tri = screen.points[screen.faces[face]]
+    area: Floats = ((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
+                    - (tri[:, 1, 1] - tri[:, 0, 1]) * (tri[:, 2, 0] - tri[:, 0, 0]))
+    return area
 
 
 def _nearest_cover(
@@ -210,13 +216,16 @@ def _nearest_cover(
     """
     h, w = items.shape
     nearest = np.full(len(px), np.inf)
+    centre = items[py, px].astype(np.int64) - 1
     for dy in (-1, 0, 1):  # nine fixed offsets, each vectorised over every sample
         for dx in (-1, 0, 1):
             face = items[np.clip(py + dy, 0, h - 1), np.clip(px + dx, 0, w - 1)].astype(np.int64) - 1
-            cand = np.flatnonzero((face >= 0) & (face != own[:, 0]) & (face != own[:, 1]))
-            tri = screen.points[screen.faces[face[cand]]]
-            z = _cover_depth(tri, pos[cand])
-            nearest[cand] = np.minimum(nearest[cand], z)
+            cand = (face >= 0) & (face != own[:, 0]) & (face != own[:, 1])
+            if dx or dy:  # the centre's face again: done once
+                cand &= face != centre
+            at = np.flatnonzero(cand)
+            z = _cover_depth(screen.points[screen.faces[face[at]]], pos[at])
+            nearest[at] = np.minimum(nearest[at], z)
     return np.isfinite(nearest), nearest
 
 

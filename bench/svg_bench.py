@@ -1,0 +1,107 @@
+"""SVG generation time, split by stage, against the PNG render of the same request.
+
+    .venv/bin/python bench/svg_bench.py [--size 1024] [--repeat 7] [--meshes stanford-bunny fandisk]
+
+Stages (medians over ``--repeat`` runs, mesh already loaded and on the GPU):
+  visibility buffer  item buffer drawn and read back (``scale`` × the output size)
+  edge sampling      line sets for the view, every edge sampled against it, runs
+  chaining           runs -> chained polylines -> simplified (visible and hidden)
+  writing            the SVG text
+  end to end         ``Renderer.render(...).svg()``, as the service calls it
+  png                ``Renderer.render(...).png()`` of the same request in PNG
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from api_schemas.request import RenderRequest
+from renderer import Renderer
+from renderer.camera import make_view
+from renderer.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
+from renderer.polylines import chain_runs, simplify
+from renderer.svg import write_svg
+from renderer.visibility import Screen, edge_faces_of, edge_runs
+
+MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+
+
+def median_ms(fn: Callable[[], Any], repeat: int) -> float:
+    fn()  # warm: caches, targets, JIT of llvmpipe shaders
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times) * 1000
+
+
+def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]) -> dict[str, float]:
+    path = MESHES / f"{name}.obj"
+    prepared = r.load(path.read_bytes(), path.name)
+    request = RenderRequest.model_validate({**params, "output": {**params.get("output", {}),
+                                                                 "format": "svg", "width": size, "height": size}})
+    view = make_view(request.camera, prepared.center, prepared.radius, size, size)
+    scale = visibility_scale(size, size)
+    gpu = r._gpu(prepared)
+    features = prepared.features
+    state: dict[str, Any] = {}
+
+    def items() -> None:
+        state["items"] = r.items.get(size * scale, size * scale).draw(r.programs["item"], gpu, view.mvp)
+
+    def sampling() -> None:
+        screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
+        sets = svg_line_sets(prepared, request, view)
+        state["screen"], state["sets"] = screen, sets
+        state["runs"] = [edge_runs(screen, s.edges, edge_faces_of(s.edges, features.edges, features.edge_faces),
+                                   state["items"], scale) for s in sets]
+
+    def chaining() -> None:
+        state["lines"] = [simplify(chain_runs(runs.select(v), s.edges, state["screen"].points), SIMPLIFY_TOLERANCE)
+                          for s, runs in zip(state["sets"], state["runs"]) for v in (True, False)]
+
+    def writing() -> None:
+        drawing = build_drawing(prepared, request, view, state["items"], scale, "{}", Fill())
+        state["svg"] = write_svg(drawing)
+
+    out = {"visibility buffer": median_ms(items, repeat), "edge sampling": median_ms(sampling, repeat),
+           "chaining": median_ms(chaining, repeat)}
+    drawing = build_drawing(prepared, request, view, state["items"], scale, "{}", Fill())
+    out["writing"] = median_ms(lambda: write_svg(drawing), repeat)
+    out["end to end"] = median_ms(lambda: r.render(prepared, request).svg(), repeat)
+    png_request = request.model_copy(update={"output": request.output.model_copy(update={"format": "png"})})
+    out["png"] = median_ms(lambda: r.render(prepared, png_request).png(), repeat)
+    svg = r.render(prepared, request).svg()
+    out["paths"] = svg.count(b"<path")
+    out["kB"] = len(svg) / 1000
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--size", type=int, default=1024)
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--meshes", nargs="+", default=["stanford-bunny", "fandisk"])
+    parser.add_argument("--hidden", default="off", choices=["off", "dashed"])
+    args = parser.parse_args()
+    r = Renderer()
+    print(f"{r.info.renderer}; {args.size}x{args.size}, median of {args.repeat}, hidden={args.hidden}")
+    params = {"lines": {"hidden": {"mode": args.hidden}}}
+    rows = {name: bench(r, name, args.size, args.repeat, params) for name in args.meshes}
+    keys = list(next(iter(rows.values())))
+    print("| stage (ms) | " + " | ".join(rows) + " |")
+    print("|---|" + "---|" * len(rows))
+    for k in keys:
+        print(f"| {k} | " + " | ".join(f"{rows[n][k]:.1f}" for n in rows) + " |")
+    print("| svg / png | " + " | ".join(f"{rows[n]['end to end'] / rows[n]['png']:.2f}" for n in rows) + " |")
+    r.close()
+
+
+if __name__ == "__main__":
+    main()
