@@ -98,6 +98,7 @@ class Renderer:
         )
 
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
+        self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         if out.format == "svg":
@@ -141,6 +142,18 @@ class Renderer:
         colors = palette(piecewise_constant(request.fill))  # type: ignore[arg-type]
         scale = o.width // request.output.width
         return Fill(vector=tone_regions(tone_index(image, colors), colors, scale))
+
+    def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
+        wire = request.lines.wireframe
+        faces = len(prepared.mesh.faces)
+        raster = request.output.format == "png" or request.output.svg_fill != "none"
+        if raster and wire.enabled and wire.method == "stencil" and faces > self.stencil_max_faces:
+            raise LimitExceeded(
+                f"the stencil wireframe draws one polygon at a time and is limited to "
+                f"{self.stencil_max_faces:,} faces on this server; this mesh has {faces:,}. "
+                "Use lines.wireframe.method 'polygon_offset' or 'texture', which draw the "
+                "same lines in one pass"
+            )
 
     def close(self) -> None:
         self.gpu.clear()
