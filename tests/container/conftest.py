@@ -45,11 +45,14 @@ def free_port() -> int:
 
 @pytest.fixture(scope="module")
 def container(image: Image) -> Iterator[Container]:
-    """The image running with one worker, on host networking at a free loopback port."""
+    """The image running with one worker, on host networking at a free loopback port, with a
+    read-only root file system as in the Kubernetes manifests."""
     name = f"inkmesh-test-{uuid.uuid4().hex[:8]}"
     port = free_port()
     harness.podman(
-        "run", "-d", "--name", name, "--network=host",
+        # read-only root, writable tmpfs where the pod has emptyDirs (deploy/k8s/deployment.yaml)
+        "run", "-d", "--name", name, "--network=host", "--read-only",
+        "--tmpfs", "/var/lib/inkmesh:rw,size=64m,U",  # U: owned by the image's user
         "-e", "INKMESH_HOST=127.0.0.1", "-e", f"INKMESH_PORT={port}", "-e", "INKMESH_WORKERS=1",
         "-e", "INKMESH_SHUTDOWN_GRACE_S=5", "-e", "INKMESH_LOG_LEVEL=info",
         image.tag,
