@@ -6,6 +6,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 apt_packages=(libegl1 libgl1 libgl1-mesa-dri libegl-mesa0)
+# --- deployment (issue 6) -------------------------------------------------------------
+# libopengl0: glvnd's libOpenGL.so.0, which renderer/gl/raw.py loads for the stencil calls;
+# a fresh bookworm does not get it with the four packages above (the image installs it too).
+# podman, buildah, runc, debootstrap and redis-server are not installed here: the tests
+# that need them install them on first use (tests/sysdeps.py), so serve.sh never pulls them.
+apt_packages+=(libopengl0)
+# --------------------------------------------------------------------------------------
 missing=()
 for pkg in "${apt_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
