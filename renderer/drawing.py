@@ -24,6 +24,7 @@ from renderer.svg_fill import Region
 from renderer.visibility import Screen, all_visible, edge_faces_of, edge_runs
 
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
+SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)
 MAX_VISIBILITY_SIDE = 8192  # item buffer pixels per side
 HALO_COLOR_ON_TRANSPARENT = "#ffffff"
 
@@ -68,10 +69,11 @@ def build_drawing(
         else:
             faces = edge_faces_of(s.edges, features.edges, features.edge_faces)
             runs = edge_runs(screen, s.edges, faces, items, scale)
-        seen = simplify(chain_runs(runs.select(True), s.edges, screen.points), SIMPLIFY_TOLERANCE)
+        seen = chain_runs(runs.select(True), s.edges, screen.points, snap=SNAP)
+        seen = simplify(seen, SIMPLIFY_TOLERANCE)
         layers.append(LineLayer(s.kind, Stroke(s.style.color, s.style.width), seen))
         if hidden_mode in ("dashed", "faint"):
-            behind = chain_runs(runs.select(False), s.edges, screen.points)
+            behind = chain_runs(runs.select(False), s.edges, screen.points, snap=SNAP)
             hidden.append(simplify(behind, SIMPLIFY_TOLERANCE))
     if lines.halo.width > 0:
         background = request.output.background

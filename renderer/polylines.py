@@ -2,7 +2,8 @@
 
 Chaining is a graph walk done with arrays. Every segment gives two darts (directed copies,
 ``2i`` forward and ``2i + 1`` backward). At a node of degree 2 the dart arriving there is
-followed by the other segment's dart leaving it; nodes of any other degree end chains.
+followed by the other segment's dart leaving it; at junctions darts are paired by angle
+(straight on), and unpaired darts end chains.
 Cycles are cut before their lowest segment; then Wyllie's pointer jumping (``O(log n)`` array
 passes) gives every dart its chain's last dart and its distance to it. Each chain exists
 in both directions; the one whose last dart is lower than the reverse of its first dart is
@@ -16,6 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from renderer.types import Edges
 from renderer.visibility import Runs
@@ -115,8 +119,33 @@ def _jump_to_end(nxt: Ints, steps: int) -> tuple[Ints, Ints]:
     return last, dist
 
 
+def _junction_pairs(src: Ints, dst: Ints, nodes: Floats) -> tuple[Ints, Ints]:
+    """Pairs of darts leaving one node that a chain passes through (in by one, out by the
+    other): both at a degree-2 node; at a degree-3 node the two most nearly opposite (a T
+    keeps its bar); at degree ``2k`` darts ``r`` and ``r + k`` in angular order (straight on
+    through a crossing or a mesh vertex of a wireframe); other odd degrees end chains."""
+    order = np.lexsort((np.arctan2(*(nodes[dst] - nodes[src])[:, 1::-1].T), src))
+    node = src[order]
+    first = np.flatnonzero(np.r_[True, node[1:] != node[:-1]])
+    deg = np.diff(np.append(first, len(order)))
+    angle = np.arctan2(*(nodes[dst] - nodes[src])[:, 1::-1].T)[order]
+    even = np.flatnonzero(deg % 2 == 0)
+    k = deg[even] // 2
+    start = np.repeat(first[even], k) + (np.arange(k.sum()) - np.repeat(np.cumsum(k) - k, k))
+    o1, o2 = order[start], order[start + np.repeat(k, k)]
+    three = first[deg == 3]
+    # Of the three pairs (0,1), (1,2), (0,2): the one whose directions differ most from π.
+    a = angle[three[:, None] + np.arange(3)]
+    gap = np.abs(np.pi - np.abs(a[:, [0, 1, 0]] - a[:, [1, 2, 2]]))
+    best = np.argmin(gap, axis=1)
+    i = np.array([0, 1, 0])[best]
+    j = np.array([1, 2, 2])[best]
+    return np.r_[o1, order[three + i]], np.r_[o2, order[three + j]]
+
+
 def chain(seg: Ints, nodes: Floats) -> Polylines:
-    """Chain segments ``seg`` (s, 2) node ids into polylines through degree-2 nodes."""
+    """Chain segments ``seg`` (s, 2) node ids into polylines through their nodes (see
+    :func:`_junction_pairs` for which way a chain goes on at a junction)."""
     s = len(seg)
     if s == 0:
         return Polylines.empty()
@@ -124,12 +153,7 @@ def chain(seg: Ints, nodes: Floats) -> Polylines:
     dst = seg[:, ::-1].ravel()
     d = 2 * s
     steps = int(np.ceil(np.log2(d + 1))) + 1
-    deg = np.bincount(src, minlength=len(nodes))
-    # The two darts leaving each degree-2 node: the dart arriving by one leaves by the other.
-    by_src = np.argsort(src, kind="stable")
-    first = np.flatnonzero(np.r_[True, src[by_src][1:] != src[by_src][:-1]])
-    pair = first[deg[src[by_src[first]]] == 2]
-    o1, o2 = by_src[pair], by_src[pair + 1]
+    o1, o2 = _junction_pairs(src, dst, nodes)
     succ = np.full(d, -1, np.int64)
     succ[o1 ^ 1], succ[o2 ^ 1] = o2, o1
     pred = np.full(d, -1, np.int64)
@@ -167,9 +191,35 @@ def chain(seg: Ints, nodes: Floats) -> Polylines:
     return Polylines(nodes[node_of], offsets, closed)
 
 
-def chain_runs(runs: Runs, edges: Edges, points: Floats) -> Polylines:
-    """Runs (one state) on ``edges`` with vertex positions ``points`` -> chained polylines."""
-    return chain(*run_segments(runs, edges, points))
+def snap_ends(seg: Ints, nodes: Floats, radius: float) -> tuple[Ints, Floats]:
+    """Free ends (degree-1 nodes) within ``radius`` pixels of each other made one node.
+
+    Visible runs of a contour that folds behind itself end inside edges, a fraction of a
+    pixel from where the contour goes on (on another edge); joining those ends keeps the
+    contour one stroke. Segments whose two ends meet (shorter than ``radius``) are dropped.
+    """
+    deg = np.bincount(seg.ravel(), minlength=len(nodes))
+    free = np.flatnonzero(deg == 1)
+    if len(free) < 2 or radius <= 0:
+        return seg, nodes
+    pairs = cKDTree(nodes[free, :2]).query_pairs(radius, output_type="ndarray")
+    if len(pairs) == 0:
+        return seg, nodes
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(free), len(free)))
+    _, label = connected_components(graph, directed=False)
+    # Each group of ends becomes its lowest node id.
+    lowest = np.full(label.max() + 1, len(nodes), np.int64)
+    np.minimum.at(lowest, label, free)
+    target = np.arange(len(nodes))
+    target[free] = lowest[label]
+    seg = target[seg]
+    return seg[seg[:, 0] != seg[:, 1]], nodes
+
+
+def chain_runs(runs: Runs, edges: Edges, points: Floats, *, snap: float = 0.0) -> Polylines:
+    """Runs (one state) on ``edges`` with vertex positions ``points`` -> chained polylines,
+    free ends within ``snap`` pixels joined."""
+    return chain(*snap_ends(*run_segments(runs, edges, points), snap))
 
 
 def simplify(lines: Polylines, tolerance: float) -> Polylines:

@@ -38,16 +38,33 @@ def test_a_loop_is_one_closed_polyline_in_any_segment_order() -> None:
     assert loops == {((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0))}
 
 
-def test_paths_end_at_junctions_and_free_ends() -> None:
-    # A T: arms 0-1-2 and 3-4-1 meeting at node 1 (degree 3), plus a detached path 5-6-7.
+def _ends(p: Polylines) -> list[list[tuple[float, float]]]:
+    return sorted(sorted([line[0], line[-1]]) for line in _lines(p))
+
+
+def test_a_t_junction_keeps_its_bar_and_ends_its_stem() -> None:
+    # Bar 0-1-2, stem 3-4-1 meeting it at node 1 (degree 3), and a detached path 5-6-7.
     nodes = _nodes([(0, 0), (1, 0), (2, 0), (1, 2), (1, 1), (5, 5), (6, 5), (7, 5)])
     seg = np.array([[0, 1], [1, 2], [3, 4], [4, 1], [6, 5], [6, 7]])
     out = chain(seg, nodes)
-    assert len(out) == 4 and not out.closed.any()
-    shapes = sorted(sorted([line[0], line[-1]]) for line in _lines(out))
-    assert shapes == sorted([sorted([(0.0, 0.0), (1.0, 0.0)]), sorted([(1.0, 0.0), (2.0, 0.0)]),
-                             sorted([(1.0, 2.0), (1.0, 0.0)]), sorted([(5.0, 5.0), (7.0, 5.0)])])
-    assert sorted(out.sizes.tolist()) == [2, 2, 3, 3]
+    assert len(out) == 3 and not out.closed.any()
+    assert _ends(out) == [[(0.0, 0.0), (2.0, 0.0)], [(1.0, 0.0), (1.0, 2.0)], [(5.0, 5.0), (7.0, 5.0)]]
+    assert sorted(out.sizes.tolist()) == [3, 3, 3]
+
+
+def test_crossings_go_straight_on_and_odd_junctions_end_chains() -> None:
+    # An X through node 0 (degree 4) and a five-armed star through node 5 (degree 5).
+    x = _nodes([(0, 0), (1, 1), (-1, -1), (1, -1), (-1, 1)])
+    star = _nodes([(10, 0)] + [(10 + np.cos(a), np.sin(a)) for a in np.linspace(0, 2 * np.pi, 5, endpoint=False)])
+    nodes = np.vstack([x, star])
+    seg = np.array([[0, 1], [0, 2], [0, 3], [0, 4]] + [[5, 6 + i] for i in range(5)])
+    out = chain(seg, nodes)
+    lines = _lines(out)
+    assert len(lines) == 2 + 5
+    assert sorted(len(line) for line in lines) == [2, 2, 2, 2, 2, 3, 3]
+    straight = [line for line in lines if len(line) == 3]
+    assert _ends(chain(seg[:4], x)) == [[(-1.0, -1.0), (1.0, 1.0)], [(-1.0, 1.0), (1.0, -1.0)]]
+    assert all(line[1] == (0.0, 0.0) for line in straight)
 
 
 def test_long_cycle_chains_in_log_passes() -> None:
