@@ -40,3 +40,24 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
     .venv/bin/pip install -q -e ".[test]"
     touch "$stamp"
 fi
+
+# ---- web front end: Chromium, Node.js and web/'s packages --------------------------------
+# The service serves the committed build in web/dist; the tests rebuild it from web/'s
+# sources (npm, Vite) to check it is current, and drive Debian's Chromium with
+# playwright-core (never a downloaded browser). See docs/web.md.
+web_missing=()
+[ -x /usr/bin/chromium ] || web_missing+=(chromium)
+command -v npm >/dev/null 2>&1 || web_missing+=(nodejs npm)
+if [ ${#web_missing[@]} -gt 0 ]; then
+    web_sudo=""
+    [ "$(id -u)" -eq 0 ] || web_sudo="sudo"
+    echo "setup: installing ${web_missing[*]}"
+    $web_sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $web_sudo apt-get install -y -qq --no-install-recommends "${web_missing[@]}"
+fi
+web_stamp=web/node_modules/.inkmesh-installed
+if [ ! -f "$web_stamp" ] || [ web/package-lock.json -nt "$web_stamp" ] || [ web/package.json -nt "$web_stamp" ]; then
+    echo "setup: installing web/'s packages (npm ci)"
+    (cd web && npm ci --no-audit --no-fund --loglevel=error)
+    touch "$web_stamp"
+fi

@@ -9,12 +9,12 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
-from service import errors, openapi
+from service import errors, openapi, webui
 from service.metrics import Metrics
 from service.body_limit import BodyLimit
 from service.request_metrics import RequestMetrics
 from service.pool import RenderPool
-from service.routes import health, meshes, presets, render
+from service.routes import health, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store
 from service.version import package_version
@@ -47,8 +47,9 @@ def create_app(settings: Settings) -> FastAPI:
                   separate_input_output_schemas=False)
     app.state.settings = settings
     app.state.metrics = metrics
-    for module in (render, meshes, presets, health):
+    for module in (render, meshes, presets, health, samples):
         app.include_router(module.router)
+    webui.install(app, settings.web_dir)
     errors.install(app)
     openapi.install(app)
     app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)

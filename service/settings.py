@@ -76,6 +76,11 @@ class Settings(BaseSettings):
                                  "images, seconds.")
     shutdown_grace_s: Positive = Field(default=10.0, description="On SIGTERM/SIGINT, how long in-flight "
                                        "renders may finish before workers are killed.")
+    web_dir: Path | None = Field(default_factory=lambda: Path(__file__).resolve().parents[1] / "web" / "dist",
+                                 description="The built web front end served at `/` (unset or "
+                                 "without index.html: no front end).")
+    samples_dir: Path | None = Field(default=None, description="Directory of sample meshes the web "
+                                     "front end offers (GET /samples); unset: none.")
     log_level: LogLevel = Field(default="info", description="Log level of the service and uvicorn.")
     fault_injection: bool = Field(default=False, description="Test only: honour the "
                                   "`X-Inkmesh-Fault` request header (crash, hang, sleep:S). "

@@ -1,0 +1,121 @@
+"""The web front end in a real browser (Debian's Chromium, driven by playwright-core)
+against the real service: upload, render, re-render on change, errors, downloads, copies,
+the comparison, and screenshots at 1280×800 and 390×844 (kept in the test's temp dir)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from conftest import WebServer
+
+SCENARIO = Path(__file__).with_name("ui_scenario.mjs")
+TIMEOUT_S = 420
+
+
+@pytest.fixture(scope="module")
+def seen(web_server: WebServer, meshes_dir: Path, node: str, chromium: Path,
+         tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    """What the browser saw, step by step (ui_scenario.mjs), and where its screenshots are."""
+    out = tmp_path_factory.mktemp("web-ui")
+    proc = subprocess.run([node, str(SCENARIO), web_server.url, str(meshes_dir / "fandisk.obj"),
+                           str(chromium), str(out)], capture_output=True, text=True, timeout=TIMEOUT_S)
+    results_file = out / "results.json"
+    if not results_file.is_file():
+        pytest.fail(f"ui_scenario.mjs wrote no results (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
+    results: dict[str, Any] = json.loads(results_file.read_text())
+    results["out"] = out
+    print(f"web UI screenshots in {out}")
+    return results
+
+
+def step(seen: dict[str, Any], name: str) -> Any:
+    if name not in seen:
+        failed = seen.get("failed", {})
+        pytest.fail(f"the browser never finished step {name!r}; it failed at {failed.get('step')!r}:\n"
+                    f"{failed.get('error')}\n(screenshot in {seen['out']})")
+    return seen[name]
+
+
+def test_the_page_loads_with_presets_samples_and_a_label_on_every_control(seen: dict[str, Any]) -> None:
+    loaded = step(seen, "loaded")
+    assert "inkmesh" in loaded["title"]
+    assert {"toon", "hidden_line", "technical"} <= set(loaded["presets"])
+    assert "fandisk.obj" in loaded["samples"]
+    assert loaded["unlabelled"] == []
+
+
+def test_an_uploaded_mesh_is_rendered_and_the_gl_renderer_shown(seen: dict[str, Any]) -> None:
+    first = step(seen, "first_render")
+    assert first["image"]["type"] == "image/png"
+    assert (first["image"]["width"], first["image"]["height"]) == (800, 800)
+    assert first["timing"].startswith("Rendered in ")
+    assert "GL renderer:" in first["renderer"] and first["renderer"].strip() != "· GL renderer: unknown"
+    assert "fandisk.obj" in first["mesh_info"] and "faces" in first["mesh_info"]
+
+
+def test_changing_the_crease_angle_renders_a_different_image(seen: dict[str, Any]) -> None:
+    crease = step(seen, "crease")
+    assert crease["before"] != crease["after"]
+    assert crease["label"] == "20°"
+    assert crease["request"]["lines"]["crease"]["angle"] == 20
+
+
+def test_the_camera_orbits_with_the_arrow_keys_and_by_dragging(seen: dict[str, Any]) -> None:
+    assert step(seen, "keyboard_orbit")["azimuth"] == "40"
+    dragged = step(seen, "drag_orbit")
+    assert dragged["azimuth"] == "60" and dragged["elevation"] == "30"
+
+
+def test_a_422_is_shown_in_plain_words_beside_the_control_and_cleared(seen: dict[str, Any]) -> None:
+    error = step(seen, "field_error")
+    assert error["text"].startswith("Width must be at most 2048"), error["text"]
+    assert error["invalid"] == "true" and error["cleared"] is True
+
+
+def test_svg_output_is_shown_and_downloaded_as_svg(seen: dict[str, Any]) -> None:
+    svg = step(seen, "svg")
+    assert svg["shown"] == "image/svg+xml"
+    assert svg["download"]["name"] == "fandisk.svg"
+    assert "<svg" in svg["download"]["head"] or svg["download"]["head"].startswith("<?xml")
+    png = step(seen, "png_download")
+    assert png["name"] == "fandisk.png" and png["head"].startswith("\x89PNG")
+
+
+def test_copy_as_json_and_curl_give_the_current_request(seen: dict[str, Any]) -> None:
+    request = step(seen, "copy_json")
+    assert request["preset"] == "toon"
+    assert request["lines"]["crease"]["angle"] == 20 and request["output"]["format"] == "svg"
+    curl = step(seen, "copy_curl")
+    assert "-F mesh=@'fandisk.obj'" in curl and "/v1/meshes/" in curl and "/render -o 'fandisk.svg'" in curl
+
+
+def test_the_comparison_renders_every_silhouette_method_labelled(seen: dict[str, Any]) -> None:
+    figures = step(seen, "compare")
+    assert len(figures) == 5 and all(f["loaded"] for f in figures)
+    captions = " ".join(f["caption"] for f in figures)
+    for label in ("object space", "texture", "back faces", "inverted hull", "image space"):
+        assert label in captions
+
+
+def test_a_bad_upload_shows_the_services_reason_and_keeps_the_last_mesh(seen: dict[str, Any]) -> None:
+    bad = step(seen, "bad_upload")
+    assert bad["text"].startswith("broken.obj: This file is not a mesh the service can use"), bad["text"]
+    assert bad["text"].endswith("Still showing fandisk.obj."), bad["text"]
+
+
+def test_a_sample_mesh_from_the_service_can_be_chosen(seen: dict[str, Any]) -> None:
+    sample = step(seen, "sample")
+    assert sample["mesh_info"].startswith("spot.obj: ") and sample["error_hidden"] is True
+
+
+def test_the_narrow_layout_has_no_horizontal_scroll_and_nothing_logged(seen: dict[str, Any]) -> None:
+    narrow = step(seen, "narrow")
+    assert narrow["scrollWidth"] <= narrow["innerWidth"]
+    for name in ("wide-1280x800.png", "compare-silhouettes-1280x800.png", "narrow-390x844.png"):
+        assert (seen["out"] / name).stat().st_size > 10_000
+    assert seen["console_errors"] == []

@@ -1,0 +1,192 @@
+// The browser half of test_web_ui.py: drives Debian's Chromium through the front end with
+// playwright-core (from web/node_modules) and writes what it saw to OUT/results.json, plus
+// screenshots. Stops at the first failing step, recording its error and a screenshot.
+//
+//   node ui_scenario.mjs URL MESH_PATH CHROMIUM OUT_DIR
+
+import { createRequire } from "node:module";
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, resolve, dirname } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const require = createRequire(resolve(here, "../../web/package.json"));
+const { chromium } = require("playwright-core");
+
+const [url, meshPath, executablePath, out] = process.argv.slice(2);
+const results = { steps: [], console_errors: [] };
+const FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+  "--enable-unsafe-swiftshader"];
+const WAIT = { timeout: 60_000 };
+
+const userDataDir = mkdtempSync(join(tmpdir(), "inkmesh-chromium-"));
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath, headless: true, args: FLAGS, viewport: { width: 1280, height: 800 },
+  acceptDownloads: true, permissions: ["clipboard-read", "clipboard-write"],
+});
+const page = context.pages()[0] ?? (await context.newPage());
+page.on("console", (msg) => {
+  // a 4xx the page handles is logged by Chromium as a failed resource load: expected here
+  if (msg.type() === "error" && !/Failed to load resource/.test(msg.text())) results.console_errors.push(msg.text());
+});
+page.on("pageerror", (err) => results.console_errors.push(String(err)));
+
+/** Render count of the single view (#view) or of the comparison (#compare). */
+const renders = (sel = "#view") => page.$eval(sel, (el) => Number(el.dataset.renders));
+async function waitRender(after, sel = "#view") {
+  await page.waitForFunction(([s, n]) => {
+    const el = document.querySelector(s);
+    return Number(el.dataset.renders) > n && el.dataset.status === "done";
+  }, [sel, after], WAIT);
+}
+/** sha-256 and media type of the image on screen (its blob: URL). */
+const shown = () => page.$eval("#image", async (img) => {
+  const blob = await (await fetch(img.src)).blob();
+  const digest = await crypto.subtle.digest("SHA-256", await blob.arrayBuffer());
+  return { type: blob.type, sha256: [...new Uint8Array(digest)].map((b) => b.toString(16).padStart(2, "0")).join(""),
+           width: img.naturalWidth, height: img.naturalHeight };
+});
+async function downloadOf(button) {
+  const [download] = await Promise.all([page.waitForEvent("download", WAIT), page.click(button)]);
+  const path = await download.path();
+  return { name: download.suggestedFilename(), head: readFileSync(path).subarray(0, 64).toString("latin1") };
+}
+
+async function step(name, fn) {
+  const t0 = Date.now();
+  try {
+    results[name] = (await fn()) ?? true;
+    results.steps.push({ name, ms: Date.now() - t0 });
+  } catch (err) {
+    results.failed = { step: name, error: String(err?.stack ?? err) };
+    await page.screenshot({ path: join(out, `failed-${name}.png`) }).catch(() => {});
+    throw err;
+  }
+}
+
+try {
+  await step("loaded", async () => {
+    await page.goto(url + "/");
+    await page.waitForSelector("body[data-ready=true]", WAIT);
+    return {
+      title: await page.title(),
+      presets: await page.$$eval("#preset option", (os) => os.map((o) => o.value)),
+      samples: await page.$$eval("#sample option", (os) => os.map((o) => o.value).filter(Boolean)),
+      unlabelled: await page.$$eval("input, select, button", (els) => els
+        .filter((el) => !el.labels?.length && !el.getAttribute("aria-label") && !(el.tagName === "BUTTON" && el.textContent.trim()))
+        .map((el) => el.id || el.outerHTML.slice(0, 60))),
+    };
+  });
+
+  await step("first_render", async () => {
+    const t0 = Date.now();
+    await page.setInputFiles("#mesh-file", meshPath);
+    await waitRender(0);
+    return { ms: Date.now() - t0, image: await shown(), timing: await page.textContent("#timing"),
+             renderer: await page.textContent("#renderer"), mesh_info: await page.textContent("#mesh-info") };
+  });
+  await page.screenshot({ path: join(out, "wide-1280x800.png") });
+
+  await step("crease", async () => {
+    const before = await shown();
+    const n = await renders();
+    await page.fill("#crease-angle", "20");
+    await waitRender(n);
+    return { before: before.sha256, after: (await shown()).sha256, label: await page.textContent("#crease-angle-value"),
+             request: JSON.parse(await page.textContent("#request-json")) };
+  });
+
+  await step("keyboard_orbit", async () => {
+    const n = await renders();
+    await page.focus("#stage");
+    await page.keyboard.press("ArrowLeft");
+    await waitRender(n);
+    return { azimuth: await page.inputValue("#azimuth") };
+  });
+
+  await step("drag_orbit", async () => {
+    const n = await renders();
+    const box = await page.locator("#stage").boundingBox();
+    const x = box.x + box.width / 2, y = box.y + box.height / 2;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x - 40, y + 20, { steps: 4 });
+    await page.mouse.up();
+    await waitRender(n);
+    return { azimuth: await page.inputValue("#azimuth"), elevation: await page.inputValue("#elevation") };
+  });
+
+  await step("field_error", async () => {
+    await page.fill("#width", "3000");
+    await page.waitForSelector("#width-error:not([hidden])", WAIT);
+    const text = await page.textContent("#width-error");
+    const invalid = await page.getAttribute("#width", "aria-invalid");
+    const n = await renders();
+    await page.fill("#width", "800");
+    await waitRender(n);
+    return { text, invalid, cleared: await page.$eval("#width-error", (el) => el.hidden) };
+  });
+
+  await step("svg", async () => {
+    const n = await renders();
+    await page.selectOption("#format", "svg");
+    await waitRender(n);
+    return { shown: (await shown()).type, download: await downloadOf("#download-svg") };
+  });
+
+  await step("png_download", async () => downloadOf("#download-png"));
+
+  await step("copy_json", async () => {
+    await page.click("#copy-json");
+    await page.waitForFunction(() => document.querySelector("#copied").textContent.startsWith("Copied"), null, WAIT);
+    return JSON.parse(await page.evaluate(() => navigator.clipboard.readText()));
+  });
+
+  await step("copy_curl", async () => {
+    await page.click("#copy-curl");
+    await page.waitForFunction(() => document.querySelector("#copied").textContent.includes("curl"), null, WAIT);
+    return page.evaluate(() => navigator.clipboard.readText());
+  });
+
+  await step("compare", async () => {
+    await page.selectOption("#format", "png");
+    await page.check('input[name="mode"][value="silhouette"]');
+    await waitRender(0, "#compare");
+    return page.$$eval("#compare figure", (figs) => figs.map((f) => ({
+      caption: f.querySelector("figcaption").textContent, loaded: f.querySelector("img").naturalWidth > 0 })));
+  });
+  await page.screenshot({ path: join(out, "compare-silhouettes-1280x800.png") });
+
+  await step("bad_upload", async () => {
+    await page.check('input[name="mode"][value="single"]');
+    await page.setInputFiles("#mesh-file", { name: "broken.obj", mimeType: "text/plain",
+                                             buffer: Buffer.from("this is not a mesh\nv 1 2\n") });
+    await page.waitForSelector("#mesh-error:not([hidden])", WAIT);
+    return { text: await page.textContent("#mesh-error"), timing: await page.textContent("#timing") };
+  });
+  await page.screenshot({ path: join(out, "bad-upload-1280x800.png") });
+
+  await step("narrow", async () => {
+    await page.setViewportSize({ width: 390, height: 844 });
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: join(out, "narrow-390x844.png") });
+    await page.screenshot({ path: join(out, "narrow-390x844-full.png"), fullPage: true });
+    return page.evaluate(() => ({ scrollWidth: document.documentElement.scrollWidth, innerWidth: window.innerWidth }));
+  });
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await step("sample", async () => {
+    const n = await renders();
+    await page.selectOption("#sample", "spot.obj");
+    await waitRender(n);
+    return { mesh_info: await page.textContent("#mesh-info"), error_hidden: await page.$eval("#mesh-error", (el) => el.hidden) };
+  });
+
+} catch {
+  // recorded in results.failed
+} finally {
+  writeFileSync(join(out, "results.json"), JSON.stringify(results, null, 2));
+  await context.close();
+  rmSync(userDataDir, { recursive: true, force: true });
+}

@@ -1,0 +1,114 @@
+// Every control of the form, as data: which RenderRequest field it sets, its label, range
+// and initial value (the schema's default). controls.ts turns these into labelled inputs.
+// Paths starting with "ui." are the page's own state, never sent.
+
+export type Value = string | number | boolean;
+
+export type Field = {
+  id: string;
+  label: string;
+  path: string;
+  kind: "range" | "number" | "select" | "color" | "checkbox";
+  initial: Value;
+  min?: number;
+  max?: number;
+  step?: number;
+  unit?: string;
+  /** select options: [value, label]; numeric selects carry numbers. */
+  options?: [Value, string][];
+  /** Shown only while the field at `path` has one of `values`. */
+  when?: { path: string; values: Value[] };
+  /** Disabled while this checkbox field (a path) is off. */
+  requires?: string;
+  help?: string;
+};
+
+export type Section = { id: string; title: string; fields: Field[] };
+
+const TOON = { path: "fill.mode", values: ["toon"] };
+const COLORED = { path: "fill.mode", values: ["flat", "lambert", "gooch"] };
+
+export const SILHOUETTE_METHODS: [string, string][] = [
+  ["object_space", "object space (edges)"],
+  ["texture", "texture (sphere map)"],
+  ["backface_lines", "back faces as lines"],
+  ["backface_fill", "inverted hull"],
+  ["image_space", "image space (buffers)"],
+];
+
+export const WIREFRAME_METHODS: [string, string][] = [
+  ["polygon_offset", "polygon offset"],
+  ["stencil", "stencil (exact)"],
+  ["texture", "line texture"],
+];
+
+export const SECTIONS: Section[] = [
+  {
+    id: "fill", title: "Fill", fields: [
+      { id: "fill-mode", label: "Fill mode", path: "fill.mode", kind: "select", initial: "toon",
+        options: [["none", "none (lines only)"], ["flat", "flat"], ["lambert", "Lambert"], ["toon", "toon"], ["gooch", "Gooch (cool to warm)"]] },
+      { id: "tone-count", label: "Tones", path: "fill.tones.count", kind: "number", initial: 3, min: 2, max: 16, step: 1, when: TOON },
+      { id: "tone-color", label: "Lightest tone", path: "fill.tones.color", kind: "color", initial: "#f0a040", when: TOON },
+      { id: "tone-dark", label: "Darkest tone brightness", path: "fill.tones.dark", kind: "range", initial: 0.35, min: 0, max: 1, step: 0.05, when: TOON },
+      { id: "tone-custom", label: "Pick each tone", path: "ui.custom_tones", kind: "checkbox", initial: false, when: TOON },
+      { id: "ramp-filter", label: "Ramp filter", path: "fill.ramp_filter", kind: "select", initial: "nearest", when: TOON,
+        options: [["nearest", "nearest (hard bands)"], ["linear", "linear (smoothed)"]] },
+      { id: "spec-on", label: "Specular highlight", path: "fill.specular.enabled", kind: "checkbox", initial: true, when: TOON },
+      { id: "spec-threshold", label: "Highlight threshold (h·n)", path: "fill.specular.threshold", kind: "range", initial: 0.97, min: 0.5, max: 0.995, step: 0.005, when: TOON, requires: "fill.specular.enabled" },
+      { id: "spec-color", label: "Highlight color", path: "fill.specular.color", kind: "color", initial: "#ffffff", when: TOON, requires: "fill.specular.enabled" },
+      { id: "fill-color", label: "Surface color", path: "fill.color", kind: "color", initial: "#d0d0d0", when: COLORED },
+      { id: "fill-ambient", label: "Ambient", path: "fill.ambient", kind: "range", initial: 0.15, min: 0, max: 1, step: 0.05, when: { path: "fill.mode", values: ["lambert"] } },
+      { id: "gooch-cool", label: "Cool color", path: "fill.cool", kind: "color", initial: "#1f3fa8", when: { path: "fill.mode", values: ["gooch"] } },
+      { id: "gooch-warm", label: "Warm color", path: "fill.warm", kind: "color", initial: "#d8b030", when: { path: "fill.mode", values: ["gooch"] } },
+    ],
+  },
+  {
+    id: "silhouette", title: "Silhouette", fields: [
+      { id: "sil-on", label: "Draw silhouettes", path: "lines.silhouette.enabled", kind: "checkbox", initial: true },
+      { id: "sil-method", label: "Silhouette method", path: "lines.silhouette.method", kind: "select", initial: "object_space", options: SILHOUETTE_METHODS, requires: "lines.silhouette.enabled" },
+      { id: "sil-width", label: "Silhouette width", path: "lines.silhouette.width", kind: "range", initial: 2.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.silhouette.enabled" },
+      { id: "sil-color", label: "Silhouette color", path: "lines.silhouette.color", kind: "color", initial: "#000000", requires: "lines.silhouette.enabled" },
+    ],
+  },
+  {
+    id: "crease", title: "Creases and boundaries", fields: [
+      { id: "crease-on", label: "Draw creases", path: "lines.crease.enabled", kind: "checkbox", initial: true },
+      { id: "crease-angle", label: "Crease angle", path: "lines.crease.angle", kind: "range", initial: 60, min: 0, max: 180, step: 1, unit: "°", requires: "lines.crease.enabled",
+        help: "Between the two face normals: 0° = flat, 90° = a cube edge (Blender's value is 180° minus this)." },
+      { id: "crease-width", label: "Crease width", path: "lines.crease.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.crease.enabled" },
+      { id: "boundary-on", label: "Draw boundaries", path: "lines.boundary.enabled", kind: "checkbox", initial: true },
+      { id: "boundary-width", label: "Boundary width", path: "lines.boundary.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.boundary.enabled" },
+    ],
+  },
+  {
+    id: "wireframe", title: "Wireframe, hidden lines, halos", fields: [
+      { id: "wire-on", label: "Draw wireframe", path: "lines.wireframe.enabled", kind: "checkbox", initial: false },
+      { id: "wire-method", label: "Wireframe method", path: "lines.wireframe.method", kind: "select", initial: "polygon_offset", options: WIREFRAME_METHODS, requires: "lines.wireframe.enabled" },
+      { id: "wire-width", label: "Wireframe width", path: "lines.wireframe.width", kind: "range", initial: 1, min: 0.5, max: 8, step: 0.5, unit: "px", requires: "lines.wireframe.enabled" },
+      { id: "hidden-mode", label: "Hidden lines", path: "lines.hidden.mode", kind: "select", initial: "off",
+        options: [["off", "removed"], ["dashed", "dashed"], ["faint", "faint"], ["show", "shown (x-ray)"]] },
+      { id: "halo-width", label: "Halo width", path: "lines.halo.width", kind: "range", initial: 0, min: 0, max: 16, step: 0.5, unit: "px", help: "Gap cut around nearer lines; 0 = off." },
+    ],
+  },
+  {
+    id: "camera", title: "Camera", fields: [
+      { id: "azimuth", label: "Azimuth", path: "camera.azimuth", kind: "range", initial: 35, min: -180, max: 180, step: 1, unit: "°", help: "Or drag on the image, or use the arrow keys on it." },
+      { id: "elevation", label: "Elevation", path: "camera.elevation", kind: "range", initial: 20, min: -90, max: 90, step: 1, unit: "°" },
+      { id: "projection", label: "Projection", path: "camera.projection", kind: "select", initial: "perspective", options: [["perspective", "perspective"], ["orthographic", "orthographic"]] },
+    ],
+  },
+  {
+    id: "output", title: "Output", fields: [
+      { id: "format", label: "Format", path: "output.format", kind: "select", initial: "png", options: [["png", "PNG (raster)"], ["svg", "SVG (vector)"]] },
+      { id: "svg-fill", label: "SVG surface", path: "output.svg_fill", kind: "select", initial: "none", when: { path: "output.format", values: ["svg"] },
+        options: [["none", "none (lines only)"], ["raster", "raster layer"], ["vector", "vector regions"]] },
+      { id: "width", label: "Width", path: "output.width", kind: "number", initial: 800, min: 1, max: 4096, step: 1, unit: "px" },
+      { id: "height", label: "Height", path: "output.height", kind: "number", initial: 800, min: 1, max: 4096, step: 1, unit: "px" },
+      { id: "background", label: "Background", path: "output.background", kind: "color", initial: "#ffffff", requires: "!ui.transparent" },
+      { id: "transparent", label: "Transparent background", path: "ui.transparent", kind: "checkbox", initial: false },
+      { id: "antialias", label: "Antialiasing", path: "output.antialias", kind: "select", initial: 4, options: [[1, "off"], [2, "2 samples"], [4, "4 samples"]] },
+    ],
+  },
+];
+
+export const FIELDS: Field[] = SECTIONS.flatMap((s) => s.fields);
