@@ -41,7 +41,9 @@ class ItemTarget:
         ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
         ctx.depth_func = "<"
         ctx.polygon_offset = (0.0, 0.0)
-        program["u_mvp"].write(mvp.T.astype("f4").tobytes())
+        uniform = program["u_mvp"]
+        assert isinstance(uniform, moderngl.Uniform)
+        uniform.write(mvp.T.astype("f4").tobytes())
         gpu.surface_vao(program).render(moderngl.TRIANGLES)
         data = self.fbo.read(components=1, dtype="u4", alignment=1)
         w, h = self.size
