@@ -102,6 +102,12 @@ def test_the_comparison_renders_every_silhouette_method_labelled(seen: dict[str,
         assert label in captions
 
 
+def test_the_comparison_renders_every_wireframe_method_labelled(seen: dict[str, Any]) -> None:
+    figures = step(seen, "compare_wireframe")
+    assert [f["caption"].split(" · ")[0] for f in figures] == ["polygon offset", "stencil (exact)", "line texture"]
+    assert all(f["loaded"] for f in figures)
+
+
 def test_a_bad_upload_shows_the_services_reason_and_keeps_the_last_mesh(seen: dict[str, Any]) -> None:
     bad = step(seen, "bad_upload")
     assert bad["text"].startswith("broken.obj: This file is not a mesh the service can use"), bad["text"]
