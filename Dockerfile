@@ -8,8 +8,8 @@
 # BASE is any Debian bookworm image; the test suite builds from a locally imported one.
 ARG BASE=debian:bookworm-slim
 
-# ---- build: a virtualenv with the dependencies (one cached layer), then the package -------
-FROM ${BASE} AS build
+# ---- deps: a virtualenv with the dependencies, rebuilt only when pyproject.toml changes --
+FROM ${BASE} AS deps
 ENV DEBIAN_FRONTEND=noninteractive \
     PIP_NO_CACHE_DIR=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1 \
@@ -21,7 +21,6 @@ SHELL ["/bin/bash", "-o", "pipefail", "-c"]
 RUN apt-get update \
     && apt-get install -y --no-install-recommends ca-certificates python3 python3-venv \
     && rm -rf /var/lib/apt/lists/*
-# Only pyproject.toml here, so this layer is rebuilt only when the dependencies change.
 WORKDIR /src
 COPY pyproject.toml ./
 RUN python3 -m venv /opt/inkmesh \
@@ -30,14 +29,25 @@ RUN python3 -m venv /opt/inkmesh \
     && /opt/inkmesh/bin/pip install -r /tmp/requirements.txt "setuptools>=68" \
     && rm /tmp/requirements.txt \
     && find /opt/inkmesh/lib -depth -type d -name tests -path "*/site-packages/*" -exec rm -rf {} +
+# The package itself goes to /opt/inkmesh-app (its own, small layer in the final image),
+# on the virtualenv's path through a .pth file.
+RUN /opt/inkmesh/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])' \
+    | xargs -I{} sh -c 'echo /opt/inkmesh-app > {}/inkmesh-app.pth'
+
+# ---- venv: the same virtualenv without pip and setuptools (an unchanged layer when the
+# dependencies are unchanged, so the final image reuses it) -------------------------------
+FROM deps AS venv
+RUN /opt/inkmesh/bin/python -m pip uninstall -y -q setuptools pip
+
+# ---- build: the package, from the source --------------------------------------------------
+FROM deps AS build
 COPY README.md ./
 COPY api_schemas ./api_schemas
 COPY renderer ./renderer
 COPY service ./service
 COPY shaders ./shaders
-RUN /opt/inkmesh/bin/pip install --no-deps --no-build-isolation . \
-    && /opt/inkmesh/bin/pip uninstall -y setuptools pip \
-    && /opt/inkmesh/bin/python -c 'import renderer, service.app, shaders'
+RUN /opt/inkmesh/bin/pip install -q --no-deps --no-build-isolation --target /opt/inkmesh-app . \
+    && /opt/inkmesh/bin/python -c 'import importlib.metadata as m, renderer, service.app, shaders; print(m.version("inkmesh"))'
 
 # ---- runtime: Python, the GL/EGL libraries, the virtualenv; no compiler, no pip ----------
 FROM ${BASE}
@@ -55,8 +65,9 @@ RUN apt-get update \
     && groupadd --system --gid 10001 inkmesh \
     && useradd --system --uid 10001 --gid 10001 --home-dir /var/lib/inkmesh --create-home \
        --shell /usr/sbin/nologin inkmesh
-COPY --from=build /opt/inkmesh /opt/inkmesh
-ENV PATH=/opt/inkmesh/bin:$PATH \
+COPY --from=venv /opt/inkmesh /opt/inkmesh
+COPY --from=build /opt/inkmesh-app /opt/inkmesh-app
+ENV PATH=/opt/inkmesh-app/bin:/opt/inkmesh/bin:$PATH \
     PYTHONUNBUFFERED=1 \
     PYTHONDONTWRITEBYTECODE=1 \
     NVIDIA_DRIVER_CAPABILITIES=graphics,compute,utility \

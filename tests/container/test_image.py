@@ -34,6 +34,18 @@ def test_image_runs_as_non_root_exposes_8000_and_has_no_build_tools(image: Image
     assert tools.strip() == "", f"build tools in the final image: {tools}"
 
 
+def test_the_source_is_a_small_layer_above_the_dependencies(image: Image) -> None:
+    """A change to the source rebuilds and ships only the package's own layer."""
+    layers = json.loads(harness.podman("history", "--format", "json", image.tag).stdout)
+    sizes = {h["CreatedBy"].rsplit(" in ", 1)[-1].strip(): h["size"] for h in layers if " in /opt/" in h["CreatedBy"]}
+    assert sizes.keys() == {"/opt/inkmesh", "/opt/inkmesh-app"}, sizes
+    assert sizes["/opt/inkmesh-app"] < 10 * 2**20 < sizes["/opt/inkmesh"], sizes
+    order = [h["CreatedBy"] for h in layers]  # newest first
+    app = next(i for i, c in enumerate(order) if c.rstrip().endswith("/opt/inkmesh-app"))
+    deps = next(i for i, c in enumerate(order) if c.rstrip().endswith("/opt/inkmesh"))
+    assert app < deps
+
+
 def test_serves_a_shared_mesh_on_llvmpipe(container: Container, meshes_dir: Path) -> None:
     with container.client() as client:
         ready = client.get("/readyz")
