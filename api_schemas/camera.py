@@ -22,7 +22,7 @@ class Camera(Strict):
     projection: Literal["perspective", "orthographic"] = Field(
         "perspective", description="`orthographic` keeps parallel lines parallel (technical drawings)."
     )
-    fov: Annotated[float, Field(gt=0, lt=180)] = Field(
+    fov: Annotated[float, Field(ge=0.01, lt=180)] = Field(
         35.0, description="Vertical field of view in degrees (perspective only)."
     )
     margin: Annotated[float, Field(ge=1, le=10)] = Field(

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from api_schemas.camera import Camera, Light
+from renderer.errors import CameraError
 from renderer.types import Matrix4
 
 _DEPTH_PAD = 1.05  # near/far sit 5% outside the bounding sphere
@@ -90,6 +91,9 @@ def make_view(
         eye = np.asarray(camera.eye, dtype=np.float64)
         target = np.asarray(camera.target, dtype=np.float64) if camera.target else center
         up = np.asarray(camera.up, dtype=np.float64) if camera.up else np.array([0.0, 1.0, 0.0])
+        if not np.linalg.norm(target - eye) > 0:  # also False for inf - inf = nan
+            raise CameraError(f"camera.eye {camera.eye} is the point looked at (camera.target, by "
+                              "default the mesh's bounding-box center): move the eye or set camera.target")
     view = look_at(eye, target, up)
     depth = -(view @ np.append(center, 1.0))[2]  # view-space distance to the sphere's center
     far = depth + radius * _DEPTH_PAD
@@ -101,6 +105,9 @@ def make_view(
     else:
         proj = perspective(camera.fov, aspect, near, far)
     forward = (target - eye) / np.linalg.norm(target - eye)
+    if not (np.isfinite(view).all() and np.isfinite(proj).all() and np.isfinite(forward).all()):
+        raise CameraError("the camera's view or projection matrix is not finite (camera.eye or "
+                          "camera.target too far from the mesh, in its units): move them nearer")
     return View(view, proj, eye, forward, ortho, width, height)
 
 

@@ -6,6 +6,7 @@
       MeshError            400  bad mesh: empty, unparsable, NaN/inf, no faces, bad indices
         UnsupportedFormat  415  a format trimesh cannot read
       LimitExceeded        413  over a configured limit (faces, size, method face cap)
+      CameraError          422  a camera that sees nothing: eye at the target, coordinates overflowing
       RenderTimeout        504  a render overran its deadline
       RenderError          500  the GL side failed (context, shader, driver)
         ShaderError        500  a shader failed to load, include or compile
@@ -28,6 +29,10 @@ class UnsupportedFormat(MeshError):
 
 class LimitExceeded(InkmeshError):
     """The input is over a configured limit; the message names the limit."""
+
+
+class CameraError(InkmeshError):
+    """The camera cannot be built for this mesh (the request's fault, not the mesh's)."""
 
 
 class RenderTimeout(InkmeshError):

@@ -63,7 +63,8 @@ def fill_offset(offset: Offset, sets: list[LineSet], scale: int) -> Offset:
     half width (+1 px feather): the factor is scaled by that reach, for the widest line.
     """
     reach = max((s.style.width * scale / 2 + 1 for s in sets), default=1.0)
-    return Offset(factor=offset.factor * reach, units=offset.units)
+    # a GL value, no longer a request field: it may pass the request's bound (factor <= 16)
+    return offset.model_copy(update={"factor": offset.factor * reach})
 
 
 def draw_frame(inputs: FrameInputs, target: RenderTarget) -> None:

@@ -44,7 +44,7 @@ def create_app(settings: Settings) -> FastAPI:
             log.info("inkmesh: workers stopped")
 
     app = FastAPI(title="inkmesh", version=package_version(), description=DESCRIPTION, lifespan=lifespan,
-                  separate_input_output_schemas=False)
+                  separate_input_output_schemas=False, generate_unique_id_function=openapi.operation_id)
     app.state.settings = settings
     app.state.metrics = metrics
     for module in (render, meshes, presets, health, samples):

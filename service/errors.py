@@ -8,6 +8,7 @@ detail points at the server log; the traceback goes to the log only.
 from __future__ import annotations
 
 import logging
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -17,7 +18,8 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException
 
 from renderer.errors import (
-    InkmeshError, LimitExceeded, MeshError, RenderError, RenderTimeout, ShaderError, UnsupportedFormat,
+    CameraError, InkmeshError, LimitExceeded, MeshError, RenderError, RenderTimeout, ShaderError,
+    UnsupportedFormat,
 )
 from renderer.mesh import supported_formats
 from service.exceptions import (
@@ -40,6 +42,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (UnsupportedFormat, Kind(415, "unsupported-format", "Unsupported mesh format")),
     (MeshError, Kind(400, "invalid-mesh", "Invalid mesh")),
     (LimitExceeded, Kind(413, "limit-exceeded", "Over a limit")),
+    (CameraError, Kind(422, "invalid-params", "Invalid parameters")),
     (RenderTimeout, Kind(504, "render-timeout", "Render deadline exceeded")),
     (ShaderError, Kind(500, "shader-error", "Shader failure")),
     (RenderError, Kind(500, "render-failed", "Render failed")),
@@ -77,6 +80,8 @@ def problem_for(exc: Exception, instance: str) -> JSONResponse:
         extra["supported_formats"] = list(supported_formats())
     if isinstance(exc, InvalidParams):
         extra["errors"] = exc.errors
+    if isinstance(exc, CameraError):  # found by the worker, with the mesh: no form/body prefix known
+        extra["errors"] = [{"loc": ["camera"], "msg": str(exc), "type": "value_error"}]
     if isinstance(exc, Unavailable):
         headers["Retry-After"] = str(exc.retry_after_s)
         extra["retry_after_s"] = exc.retry_after_s
@@ -115,8 +120,22 @@ async def _http(request: Request, exc: Exception) -> JSONResponse:
     if exc.status_code == 404 and detail == "Not Found":
         detail = f"no route {request.url.path!r}; see /docs for the API"
     title = {404: "Not found", 405: "Method not allowed", 400: "Bad request"}.get(exc.status_code, "HTTP error")
+    headers = dict(exc.headers or {})
+    if exc.status_code == 405:
+        headers["Allow"] = _allowed_methods(request, headers.get("Allow", ""))
     return problem(exc.status_code, "http-" + str(exc.status_code), title, detail,
-                   request.url.path, headers=dict(exc.headers or {}))
+                   request.url.path, headers=headers)
+
+
+def _allowed_methods(request: Request, fallback: str) -> str:
+    """Every documented method of the request's path: Starlette's 405 names only the first
+    matching route's (``GET`` where ``GET`` and ``DELETE`` share a path)."""
+    methods: set[str] = set()
+    for template, item in request.app.openapi().get("paths", {}).items():
+        pattern = re.sub(r"\\\{[^/]*?\\\}", "[^/]+", re.escape(template))
+        if re.fullmatch(pattern, request.url.path):
+            methods |= {method.upper() for method in item}
+    return ", ".join(sorted(methods)) or fallback
 
 
 async def _unexpected(request: Request, exc: Exception) -> JSONResponse:

@@ -56,6 +56,18 @@ class ValidationProblem(Problem):
     errors: list[FieldError]
 
 
+class UnsupportedFormatProblem(Problem):
+    """A 415: the formats this server reads."""
+
+    supported_formats: list[str] = Field(description="Mesh formats accepted, e.g. [\"obj\", \"stl\"].")
+
+
+class UnavailableProblem(Problem):
+    """A 503: no capacity now; retry after ``retry_after_s`` (also the Retry-After header)."""
+
+    retry_after_s: int = Field(description="Seconds to wait before retrying.")
+
+
 class Health(_Out):
     status: Literal["ok"] = "ok"
 

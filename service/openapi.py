@@ -7,10 +7,11 @@ from typing import Any
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
+from fastapi.routing import APIRoute
 
-from api_schemas.presets import PRESETS
+from api_schemas.presets import BASE, PRESETS
 from api_schemas.request import preset_request
-from service.models import Problem, ValidationProblem
+from service.models import Problem, UnavailableProblem, UnsupportedFormatProblem, ValidationProblem
 
 _REF = "#/components/schemas/{model}"
 
@@ -19,12 +20,24 @@ ERRORS: dict[int, tuple[str, str]] = {
     404: ("Problem", "No mesh with this id, or no preset with this name."),
     406: ("Problem", "The Accept header allows neither image/png nor image/svg+xml."),
     413: ("Problem", "Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit)."),
-    415: ("Problem", "Unknown mesh format; `supported_formats` lists those accepted. Also: a compressed request body."),
-    422: ("ValidationProblem", "Invalid params: `errors` gives each field path and reason (malformed JSON too)."),
+    415: ("UnsupportedFormatProblem", "Unknown mesh format; `supported_formats` lists those accepted. Also: a compressed request body."),
+    422: ("ValidationProblem", "Invalid params: `errors` gives each field path and reason (malformed JSON too; "
+                               "a camera whose eye is the point it looks at)."),
     500: ("Problem", "The worker rendering the request crashed (it has been replaced), or the renderer failed."),
-    503: ("Problem", "Queue full or shutting down; retry after the `Retry-After` header's seconds."),
+    503: ("UnavailableProblem", "Queue full or shutting down; retry after the `Retry-After` header's seconds."),
     504: ("Problem", "The render overran INKMESH_RENDER_TIMEOUT_S; the worker was replaced."),
 }
+
+
+# FastAPI names a multipart body model "Body_<operation id>"; these are the names clients see
+FORM_NAMES = {"Body_render": "RenderForm", "Body_upload_mesh": "MeshUploadForm"}
+PROBLEMS = (Problem, ValidationProblem, UnsupportedFormatProblem, UnavailableProblem)
+
+
+def operation_id(route: APIRoute) -> str:
+    """The operation id is the route function's name (``render``, ``get_mesh``, ...): stable
+    and readable, and what the generated clients name their functions."""
+    return route.name
 
 
 def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
@@ -36,7 +49,7 @@ def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
         entry: dict[str, Any] = {"description": description,
                                  "content": {"application/problem+json": content}}
         if code == 503:
-            entry["headers"] = {"Retry-After": {"schema": {"type": "integer"},
+            entry["headers"] = {"Retry-After": {"schema": {"type": "integer"}, "required": True,
                                                 "description": "Seconds to wait before retrying."}}
         out[code] = entry
     return out
@@ -47,7 +60,7 @@ def image(description: str) -> dict[int | str, dict[str, Any]]:
     binary = {"schema": {"type": "string", "format": "binary"}}
     return {
         200: {"description": description,
-              "content": {"image/png": binary, "image/svg+xml": {"schema": {"type": "string"}}},
+              "content": {"image/png": binary, "image/svg+xml": binary},
               "headers": {
                   "ETag": {"schema": {"type": "string"}, "description": "Weak tag of mesh + resolved params."},
                   "Cache-Control": {"schema": {"type": "string"}},
@@ -74,11 +87,14 @@ def install(app: FastAPI) -> None:
         schema = get_openapi(title=app.title, version=app.version, description=app.description,
                              routes=app.routes, separate_input_output_schemas=False)
         components = schema.setdefault("components", {}).setdefault("schemas", {})
-        for model in (Problem, ValidationProblem):
+        for model in PROBLEMS:
             defs = model.model_json_schema(ref_template=_REF)
             for name, sub in defs.pop("$defs", {}).items():
                 components.setdefault(name, sub)
             components[model.__name__] = defs
+        _rename_forms(schema)
+        _const_alternatives(components)
+        _union_tags(components, {"$ref": _REF.format(model="RenderRequest")}, BASE)
         _multipart_params(schema)
         _validation_problems(schema)
         _preset_responses(schema)
@@ -88,8 +104,60 @@ def install(app: FastAPI) -> None:
     app.openapi = build  # type: ignore[method-assign]
 
 
+def _rename_forms(schema: dict[str, Any]) -> None:
+    """``Body_render`` -> ``RenderForm`` (components and the references to them)."""
+    components = schema["components"]["schemas"]
+    for old, new in FORM_NAMES.items():
+        if old in components:
+            components[new] = {**components.pop(old), "title": new}
+    for path in schema.get("paths", {}).values():
+        for op in path.values():
+            for media in op.get("requestBody", {}).get("content", {}).values():
+                ref = media.get("schema", {}).get("$ref", "")
+                old = ref.rsplit("/", 1)[-1]
+                if old in FORM_NAMES:
+                    media["schema"]["$ref"] = _REF.format(model=FORM_NAMES[old])
+
+
+def _const_alternatives(node: Any) -> None:
+    """``{"const": "transparent"}`` as one alternative of an ``anyOf`` becomes the equivalent
+    ``{"enum": ["transparent"]}``: openapi-python-client 0.29 parses a ``const`` alternative
+    without trying the others, so ``background: "#ffffff"`` would fail to read back."""
+    if isinstance(node, dict):
+        for alternative in node.get("anyOf", ()):
+            if isinstance(alternative, dict) and "const" in alternative and "enum" not in alternative:
+                alternative["enum"] = [alternative.pop("const")]
+        for value in node.values():
+            _const_alternatives(value)
+    elif isinstance(node, list):
+        for value in node:
+            _const_alternatives(value)
+
+
+def _union_tags(components: dict[str, Any], prop: dict[str, Any], base: dict[str, Any]) -> None:
+    """A tagged union's tag may be left out only for the variant every request starts from
+    (``BASE``: a toon fill, an object-space silhouette); any other variant is chosen by
+    naming its tag, so the schema requires the tag there (as OpenAPI's discriminator asks).
+    Without this, ``{"normal_threshold": 40}`` would be a valid image-space silhouette to a
+    schema reader, while the server reads it as an object-space one and rejects it."""
+    while "$ref" in prop or len(prop.get("allOf", ())) == 1:
+        prop = components[prop["$ref"].rsplit("/", 1)[-1]] if "$ref" in prop else prop["allOf"][0]
+    discriminator = prop.get("discriminator")
+    if discriminator and discriminator["propertyName"] in base:
+        tag = discriminator["propertyName"]
+        for value, ref in discriminator["mapping"].items():
+            variant = components[ref.rsplit("/", 1)[-1]]
+            if value != base[tag] and tag not in variant.get("required", []):
+                variant["required"] = [*variant.get("required", []), tag]
+        return
+    for key, sub in base.items():
+        if isinstance(sub, dict):
+            _union_tags(components, prop["properties"][key], sub)
+
+
 def _multipart_params(schema: dict[str, Any]) -> None:
-    """``params`` in the multipart render body is a JSON RenderRequest part."""
+    """``params`` in the multipart render body is a JSON RenderRequest part; no part is
+    ``null`` (multipart cannot say null: an optional part is absent or a string)."""
     for path in schema.get("paths", {}).values():
         for op in path.values():
             content = op.get("requestBody", {}).get("content", {}).get("multipart/form-data")
@@ -97,6 +165,11 @@ def _multipart_params(schema: dict[str, Any]) -> None:
                 continue
             name = content["schema"]["$ref"].rsplit("/", 1)[-1]
             body = schema["components"]["schemas"].get(name, {})
+            for part, prop in body.get("properties", {}).items():
+                variants = [v for v in prop.get("anyOf", []) if v != {"type": "null"}]
+                if len(variants) == 1 and len(prop["anyOf"]) == 2:
+                    del prop["anyOf"]
+                    body["properties"][part] = {**variants[0], **prop}
             if "params" in body.get("properties", {}):
                 desc = body["properties"]["params"].get("description", "")
                 body["properties"]["params"] = {"allOf": [{"$ref": _REF.format(model="RenderRequest")}],

@@ -1,0 +1,167 @@
+from http import HTTPStatus
+from typing import Any
+from urllib.parse import quote
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.mesh_info import MeshInfo
+from ...models.problem import Problem
+from ...models.validation_problem import ValidationProblem
+from ...types import Response
+
+
+def _get_kwargs(
+    mesh_id: str,
+) -> dict[str, Any]:
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/v1/meshes/{mesh_id}".format(
+            mesh_id=quote(str(mesh_id), safe=""),
+        ),
+    }
+
+    return _kwargs
+
+
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> MeshInfo | Problem | ValidationProblem | None:
+    if response.status_code == 200:
+        response_200 = MeshInfo.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 404:
+        response_404 = Problem.from_dict(response.json())
+
+        return response_404
+
+    if response.status_code == 422:
+        response_422 = ValidationProblem.from_dict(response.json())
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[MeshInfo | Problem | ValidationProblem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    mesh_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+) -> Response[MeshInfo | Problem | ValidationProblem]:
+    """A stored mesh's stats
+
+    Args:
+        mesh_id (str): The id POST /v1/meshes returned.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[MeshInfo | Problem | ValidationProblem]
+    """
+
+    kwargs = _get_kwargs(
+        mesh_id=mesh_id,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    mesh_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+) -> MeshInfo | Problem | ValidationProblem | None:
+    """A stored mesh's stats
+
+    Args:
+        mesh_id (str): The id POST /v1/meshes returned.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        MeshInfo | Problem | ValidationProblem
+    """
+
+    return sync_detailed(
+        mesh_id=mesh_id,
+        client=client,
+    ).parsed
+
+
+async def asyncio_detailed(
+    mesh_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+) -> Response[MeshInfo | Problem | ValidationProblem]:
+    """A stored mesh's stats
+
+    Args:
+        mesh_id (str): The id POST /v1/meshes returned.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[MeshInfo | Problem | ValidationProblem]
+    """
+
+    kwargs = _get_kwargs(
+        mesh_id=mesh_id,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    mesh_id: str,
+    *,
+    client: AuthenticatedClient | Client,
+) -> MeshInfo | Problem | ValidationProblem | None:
+    """A stored mesh's stats
+
+    Args:
+        mesh_id (str): The id POST /v1/meshes returned.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        MeshInfo | Problem | ValidationProblem
+    """
+
+    return (
+        await asyncio_detailed(
+            mesh_id=mesh_id,
+            client=client,
+        )
+    ).parsed

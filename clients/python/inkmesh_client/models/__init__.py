@@ -1,0 +1,99 @@
+"""Contains all the data models used in inputs/outputs"""
+
+from .backface_fill import BackfaceFill
+from .backface_lines import BackfaceLines
+from .boundary import Boundary
+from .camera import Camera
+from .camera_projection import CameraProjection
+from .crease import Crease
+from .field_error import FieldError
+from .flat_fill import FlatFill
+from .gooch_fill import GoochFill
+from .halo import Halo
+from .health import Health
+from .hidden import Hidden
+from .hidden_mode import HiddenMode
+from .image_space import ImageSpace
+from .lambert_fill import LambertFill
+from .light import Light
+from .light_space import LightSpace
+from .lines import Lines
+from .list_presets_response_list_presets import ListPresetsResponseListPresets
+from .mesh_info import MeshInfo
+from .mesh_upload_form import MeshUploadForm
+from .no_fill import NoFill
+from .object_space import ObjectSpace
+from .offset import Offset
+from .output import Output
+from .output_antialias import OutputAntialias
+from .output_background_type_1 import OutputBackgroundType1
+from .output_format import OutputFormat
+from .output_svg_fill import OutputSvgFill
+from .problem import Problem
+from .readiness import Readiness
+from .readiness_status import ReadinessStatus
+from .render_form import RenderForm
+from .render_request import RenderRequest
+from .render_request_preset_type_0 import RenderRequestPresetType0
+from .specular import Specular
+from .texture_silhouette import TextureSilhouette
+from .tone_count import ToneCount
+from .toon_fill import ToonFill
+from .toon_fill_ramp_filter import ToonFillRampFilter
+from .unavailable_problem import UnavailableProblem
+from .unsupported_format_problem import UnsupportedFormatProblem
+from .validation_problem import ValidationProblem
+from .wireframe import Wireframe
+from .wireframe_method import WireframeMethod
+from .worker_state import WorkerState
+from .worker_state_state import WorkerStateState
+
+__all__ = (
+    "BackfaceFill",
+    "BackfaceLines",
+    "Boundary",
+    "Camera",
+    "CameraProjection",
+    "Crease",
+    "FieldError",
+    "FlatFill",
+    "GoochFill",
+    "Halo",
+    "Health",
+    "Hidden",
+    "HiddenMode",
+    "ImageSpace",
+    "LambertFill",
+    "Light",
+    "LightSpace",
+    "Lines",
+    "ListPresetsResponseListPresets",
+    "MeshInfo",
+    "MeshUploadForm",
+    "NoFill",
+    "ObjectSpace",
+    "Offset",
+    "Output",
+    "OutputAntialias",
+    "OutputBackgroundType1",
+    "OutputFormat",
+    "OutputSvgFill",
+    "Problem",
+    "Readiness",
+    "ReadinessStatus",
+    "RenderForm",
+    "RenderRequest",
+    "RenderRequestPresetType0",
+    "Specular",
+    "TextureSilhouette",
+    "ToneCount",
+    "ToonFill",
+    "ToonFillRampFilter",
+    "UnavailableProblem",
+    "UnsupportedFormatProblem",
+    "ValidationProblem",
+    "Wireframe",
+    "WireframeMethod",
+    "WorkerState",
+    "WorkerStateState",
+)

@@ -1,0 +1,98 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import (
+    Any,
+    Literal,
+    Self,
+    TypeVar,
+    cast,
+)
+
+from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+T = TypeVar("T", bound="GoochFill")
+
+
+@_attrs_define
+class GoochFill:
+    """Cool-to-warm shading (Gooch 1998): mix(cool + alpha·color, warm + beta·color, (1 + n·l)/2).
+
+    Attributes:
+        mode (Literal['gooch']):  Default: 'gooch'.
+        color (str | Unset): Object color mixed into both ends (CSS hex). Default: '#c8c8c8'.
+        cool (str | Unset): Color facing away from the light (CSS hex). Default: '#1f3fa8'.
+        warm (str | Unset): Color facing the light (CSS hex). Default: '#d8b030'.
+        alpha (float | Unset): How much of `color` the cool end takes. Default: 0.35.
+        beta (float | Unset): How much of `color` the warm end takes. Default: 0.45.
+    """
+
+    mode: Literal["gooch"] = "gooch"
+    color: str | Unset = "#c8c8c8"
+    cool: str | Unset = "#1f3fa8"
+    warm: str | Unset = "#d8b030"
+    alpha: float | Unset = 0.35
+    beta: float | Unset = 0.45
+
+    def to_dict(self) -> dict[str, Any]:
+        mode = self.mode
+
+        color = self.color
+
+        cool = self.cool
+
+        warm = self.warm
+
+        alpha = self.alpha
+
+        beta = self.beta
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "mode": mode,
+            }
+        )
+        if color is not UNSET:
+            field_dict["color"] = color
+        if cool is not UNSET:
+            field_dict["cool"] = cool
+        if warm is not UNSET:
+            field_dict["warm"] = warm
+        if alpha is not UNSET:
+            field_dict["alpha"] = alpha
+        if beta is not UNSET:
+            field_dict["beta"] = beta
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        mode = cast(Literal["gooch"], d.pop("mode"))
+        if mode != "gooch":
+            raise ValueError(f"mode must match const 'gooch', got '{mode}'")
+
+        color = d.pop("color", UNSET)
+
+        cool = d.pop("cool", UNSET)
+
+        warm = d.pop("warm", UNSET)
+
+        alpha = d.pop("alpha", UNSET)
+
+        beta = d.pop("beta", UNSET)
+
+        gooch_fill = cls(
+            mode=mode,
+            color=color,
+            cool=cool,
+            warm=warm,
+            alpha=alpha,
+            beta=beta,
+        )
+
+        return gooch_fill

@@ -1,0 +1,88 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from io import BytesIO
+from typing import Any, Self, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from .. import types
+from ..types import UNSET, File, Unset
+
+T = TypeVar("T", bound="MeshUploadForm")
+
+
+@_attrs_define
+class MeshUploadForm:
+    """
+    Attributes:
+        mesh (File): Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names
+            the format.
+        format_ (str | Unset): Mesh format (`obj`, `stl`, ...) when the file name has no usable extension.
+    """
+
+    mesh: File
+    format_: str | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        mesh = self.mesh.to_tuple()
+
+        format_ = self.format_
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "mesh": mesh,
+            }
+        )
+        if format_ is not UNSET:
+            field_dict["format"] = format_
+
+        return field_dict
+
+    def to_multipart(self) -> types.RequestFiles:
+        files: types.RequestFiles = []
+
+        files.append(("mesh", self.mesh.to_tuple()))
+
+        if not isinstance(self.format_, Unset):
+            files.append(("format", (None, str(self.format_).encode(), "text/plain")))
+
+        for prop_name, prop in self.additional_properties.items():
+            files.append((prop_name, (None, str(prop).encode(), "text/plain")))
+
+        return files
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        mesh = File(payload=BytesIO(d.pop("mesh")))
+
+        format_ = d.pop("format", UNSET)
+
+        mesh_upload_form = cls(
+            mesh=mesh,
+            format_=format_,
+        )
+
+        mesh_upload_form.additional_properties = d
+        return mesh_upload_form
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

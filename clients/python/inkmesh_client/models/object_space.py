@@ -1,0 +1,78 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import (
+    Any,
+    Literal,
+    Self,
+    TypeVar,
+    cast,
+)
+
+from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+T = TypeVar("T", bound="ObjectSpace")
+
+
+@_attrs_define
+class ObjectSpace:
+    """Every manifold edge between a front- and a back-facing face, per frame.
+
+    Attributes:
+        enabled (bool | Unset): Draw this line type. Default: True.
+        width (float | Unset): Width in pixels of the output image. Default: 2.5.
+        color (str | Unset): Line color (CSS hex; #rrggbbaa for translucent). Default: '#000000'.
+        method (Literal['object_space'] | Unset):  Default: 'object_space'.
+    """
+
+    enabled: bool | Unset = True
+    width: float | Unset = 2.5
+    color: str | Unset = "#000000"
+    method: Literal["object_space"] | Unset = "object_space"
+
+    def to_dict(self) -> dict[str, Any]:
+        enabled = self.enabled
+
+        width = self.width
+
+        color = self.color
+
+        method = self.method
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if enabled is not UNSET:
+            field_dict["enabled"] = enabled
+        if width is not UNSET:
+            field_dict["width"] = width
+        if color is not UNSET:
+            field_dict["color"] = color
+        if method is not UNSET:
+            field_dict["method"] = method
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        enabled = d.pop("enabled", UNSET)
+
+        width = d.pop("width", UNSET)
+
+        color = d.pop("color", UNSET)
+
+        method = cast(Literal["object_space"] | Unset, d.pop("method", UNSET))
+        if method != "object_space" and not isinstance(method, Unset):
+            raise ValueError(f"method must match const 'object_space', got '{method}'")
+
+        object_space = cls(
+            enabled=enabled,
+            width=width,
+            color=color,
+            method=method,
+        )
+
+        return object_space

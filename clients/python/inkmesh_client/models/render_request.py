@@ -1,0 +1,226 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.render_request_preset_type_0 import (
+    RenderRequestPresetType0,
+    check_render_request_preset_type_0,
+)
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.camera import Camera
+    from ..models.flat_fill import FlatFill
+    from ..models.gooch_fill import GoochFill
+    from ..models.lambert_fill import LambertFill
+    from ..models.light import Light
+    from ..models.lines import Lines
+    from ..models.no_fill import NoFill
+    from ..models.output import Output
+    from ..models.toon_fill import ToonFill
+
+
+T = TypeVar("T", bound="RenderRequest")
+
+
+@_attrs_define
+class RenderRequest:
+    """Everything that decides a render. Every field has a default; a preset's fields sit
+    under the caller's (deep merge), so ``{"preset": "technical", "output": {"width": 512}}``
+    is the technical preset at 512 px wide.
+
+        Attributes:
+            preset (None | RenderRequestPresetType0 | Unset): Named preset applied under the other fields (see GET
+                /v1/presets).
+            output (Output | Unset):
+            camera (Camera | Unset): Orbit camera around the mesh's bounding sphere, or an explicit eye/target/up.
+            light (Light | Unset):
+            fill (FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset): Surface shading; `mode` picks the model.
+            lines (Lines | Unset):
+    """
+
+    preset: None | RenderRequestPresetType0 | Unset = UNSET
+    output: Output | Unset = UNSET
+    camera: Camera | Unset = UNSET
+    light: Light | Unset = UNSET
+    fill: FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset = UNSET
+    lines: Lines | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.flat_fill import FlatFill
+        from ..models.lambert_fill import LambertFill
+        from ..models.no_fill import NoFill
+        from ..models.toon_fill import ToonFill
+
+        preset: None | str | Unset
+        if isinstance(self.preset, Unset):
+            preset = UNSET
+        elif isinstance(self.preset, str):
+            preset = self.preset
+        else:
+            preset = self.preset
+
+        output: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.output, Unset):
+            output = self.output.to_dict()
+
+        camera: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.camera, Unset):
+            camera = self.camera.to_dict()
+
+        light: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.light, Unset):
+            light = self.light.to_dict()
+
+        fill: dict[str, Any] | Unset
+        if isinstance(self.fill, Unset):
+            fill = UNSET
+        elif (
+            isinstance(self.fill, NoFill)
+            or isinstance(self.fill, FlatFill)
+            or isinstance(self.fill, LambertFill)
+            or isinstance(self.fill, ToonFill)
+        ):
+            fill = self.fill.to_dict()
+        else:
+            fill = self.fill.to_dict()
+
+        lines: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.lines, Unset):
+            lines = self.lines.to_dict()
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if preset is not UNSET:
+            field_dict["preset"] = preset
+        if output is not UNSET:
+            field_dict["output"] = output
+        if camera is not UNSET:
+            field_dict["camera"] = camera
+        if light is not UNSET:
+            field_dict["light"] = light
+        if fill is not UNSET:
+            field_dict["fill"] = fill
+        if lines is not UNSET:
+            field_dict["lines"] = lines
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.camera import Camera
+        from ..models.flat_fill import FlatFill
+        from ..models.gooch_fill import GoochFill
+        from ..models.lambert_fill import LambertFill
+        from ..models.light import Light
+        from ..models.lines import Lines
+        from ..models.no_fill import NoFill
+        from ..models.output import Output
+        from ..models.toon_fill import ToonFill
+
+        d = dict(src_dict)
+
+        def _parse_preset(data: object) -> None | RenderRequestPresetType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                preset_type_0 = check_render_request_preset_type_0(data)
+
+                return preset_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | RenderRequestPresetType0 | Unset, data)
+
+        preset = _parse_preset(d.pop("preset", UNSET))
+
+        _output = d.pop("output", UNSET)
+        output: Output | Unset
+        if isinstance(_output, Unset):
+            output = UNSET
+        else:
+            output = Output.from_dict(_output)
+
+        _camera = d.pop("camera", UNSET)
+        camera: Camera | Unset
+        if isinstance(_camera, Unset):
+            camera = UNSET
+        else:
+            camera = Camera.from_dict(_camera)
+
+        _light = d.pop("light", UNSET)
+        light: Light | Unset
+        if isinstance(_light, Unset):
+            light = UNSET
+        else:
+            light = Light.from_dict(_light)
+
+        def _parse_fill(
+            data: object,
+        ) -> FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fill_type_0 = NoFill.from_dict(data)
+
+                return fill_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fill_type_1 = FlatFill.from_dict(data)
+
+                return fill_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fill_type_2 = LambertFill.from_dict(data)
+
+                return fill_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fill_type_3 = ToonFill.from_dict(data)
+
+                return fill_type_3
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            fill_type_4 = GoochFill.from_dict(data)
+
+            return fill_type_4
+
+        fill = _parse_fill(d.pop("fill", UNSET))
+
+        _lines = d.pop("lines", UNSET)
+        lines: Lines | Unset
+        if isinstance(_lines, Unset):
+            lines = UNSET
+        else:
+            lines = Lines.from_dict(_lines)
+
+        render_request = cls(
+            preset=preset,
+            output=output,
+            camera=camera,
+            light=light,
+            fill=fill,
+            lines=lines,
+        )
+
+        return render_request

@@ -1,0 +1,102 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, Self, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="UnavailableProblem")
+
+
+@_attrs_define
+class UnavailableProblem:
+    """A 503: no capacity now; retry after ``retry_after_s`` (also the Retry-After header).
+
+    Attributes:
+        type_ (str): URI naming the kind of problem.
+        title (str): Short summary of the kind of problem.
+        status (int): The HTTP status code.
+        detail (str): What went wrong with this request and what to change.
+        instance (str): The request path.
+        retry_after_s (int): Seconds to wait before retrying.
+    """
+
+    type_: str
+    title: str
+    status: int
+    detail: str
+    instance: str
+    retry_after_s: int
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
+        title = self.title
+
+        status = self.status
+
+        detail = self.detail
+
+        instance = self.instance
+
+        retry_after_s = self.retry_after_s
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "type": type_,
+                "title": title,
+                "status": status,
+                "detail": detail,
+                "instance": instance,
+                "retry_after_s": retry_after_s,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        type_ = d.pop("type")
+
+        title = d.pop("title")
+
+        status = d.pop("status")
+
+        detail = d.pop("detail")
+
+        instance = d.pop("instance")
+
+        retry_after_s = d.pop("retry_after_s")
+
+        unavailable_problem = cls(
+            type_=type_,
+            title=title,
+            status=status,
+            detail=detail,
+            instance=instance,
+            retry_after_s=retry_after_s,
+        )
+
+        unavailable_problem.additional_properties = d
+        return unavailable_problem
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

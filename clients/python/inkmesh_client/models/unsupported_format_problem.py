@@ -1,0 +1,102 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, Self, TypeVar, cast
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="UnsupportedFormatProblem")
+
+
+@_attrs_define
+class UnsupportedFormatProblem:
+    """A 415: the formats this server reads.
+
+    Attributes:
+        type_ (str): URI naming the kind of problem.
+        title (str): Short summary of the kind of problem.
+        status (int): The HTTP status code.
+        detail (str): What went wrong with this request and what to change.
+        instance (str): The request path.
+        supported_formats (list[str]): Mesh formats accepted, e.g. ["obj", "stl"].
+    """
+
+    type_: str
+    title: str
+    status: int
+    detail: str
+    instance: str
+    supported_formats: list[str]
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        type_ = self.type_
+
+        title = self.title
+
+        status = self.status
+
+        detail = self.detail
+
+        instance = self.instance
+
+        supported_formats = self.supported_formats
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "type": type_,
+                "title": title,
+                "status": status,
+                "detail": detail,
+                "instance": instance,
+                "supported_formats": supported_formats,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        d = dict(src_dict)
+        type_ = d.pop("type")
+
+        title = d.pop("title")
+
+        status = d.pop("status")
+
+        detail = d.pop("detail")
+
+        instance = d.pop("instance")
+
+        supported_formats = cast(list[str], d.pop("supported_formats"))
+
+        unsupported_format_problem = cls(
+            type_=type_,
+            title=title,
+            status=status,
+            detail=detail,
+            instance=instance,
+            supported_formats=supported_formats,
+        )
+
+        unsupported_format_problem.additional_properties = d
+        return unsupported_format_problem
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

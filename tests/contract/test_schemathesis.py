@@ -1,0 +1,118 @@
+"""Contract fuzzing: schemathesis against the live server, from the committed openapi.json.
+
+Deterministic (fixed seed, ``deterministic = true``, no example database) and bounded
+(``max-examples``): see ``schemathesis.toml`` beside this file, which lists the checks and
+every exclusion with its reason. Schema-valid ("positive") cases are made *renderable*
+before they are sent, so that they exercise real renders rather than die at the mesh parser:
+see :func:`renderable`.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+import schemathesis
+from schemathesis import Case
+from schemathesis.config import SchemathesisConfig
+
+from liveserver import LiveServer
+from meshgen import cube_obj
+from service.responses import mesh_id_of
+
+HERE = Path(__file__).resolve().parent
+CONFIG = SchemathesisConfig.from_path(HERE / "schemathesis.toml")
+schema = schemathesis.openapi.from_path(HERE.parents[1] / "openapi.json", config=CONFIG)
+
+CUBE = cube_obj()
+CUBE_ID = mesh_id_of("obj", CUBE)
+CUBE_CENTER = [0.0, 0.0, 0.0]
+MAX_SIDE = 64  # fuzzed renders at most 64 x 64 px: cheap on llvmpipe
+FAR = 1e6  # camera coordinates beyond this overflow the matrices: a 422, tested on its own
+
+
+def _camera(camera: dict[str, Any]) -> None:
+    """Drop what breaks camera's rules that JSON Schema cannot state: target and up need an
+    eye; an eye excludes the orbit fields; up != 0; the eye is not the point looked at (the
+    cube's center by default) and not so far out that the matrices overflow (CameraError)."""
+    if camera.get("eye") is None:
+        camera.pop("target", None)
+        camera.pop("up", None)
+        return
+    for orbit in ("azimuth", "elevation", "margin"):
+        camera.pop(orbit, None)
+    for name in ("eye", "target", "up"):
+        if isinstance(camera.get(name), list):
+            camera[name] = [max(-FAR, min(FAR, c)) for c in camera[name]]
+    if camera["eye"] == (camera.get("target") or CUBE_CENTER):
+        camera["eye"] = [c + 5.0 for c in camera["eye"]]
+    if camera.get("up") is not None and not any(camera["up"]):
+        camera.pop("up")
+
+
+def _explicit_tags(params: dict[str, Any]) -> None:
+    """Name the union tags the schema implies. To the schema a fill without ``mode`` is a
+    toon fill (a silhouette without ``method`` an object-space one); the server reads it as
+    the *preset's* fill (``{"preset": "flat", "fill": {"color": ...}}`` is a flat fill). JSON
+    Schema cannot make that depend on ``preset``, so with a preset the tag is made explicit."""
+    fill = params.get("fill")
+    if isinstance(fill, dict) and "mode" not in fill:
+        fill["mode"] = "toon"
+    lines = params.get("lines")
+    silhouette = lines.get("silhouette") if isinstance(lines, dict) else None
+    if isinstance(silhouette, dict) and "method" not in silhouette:
+        silhouette["method"] = "object_space"
+
+
+def renderable(params: Any) -> Any:
+    """A schema-valid RenderRequest the server must render: output capped at MAX_SIDE, and
+    the two rules the schema cannot express (camera, non-zero light) respected."""
+    if params is None:
+        params = {}
+    if not isinstance(params, dict):
+        return params
+    params = copy.deepcopy(params)
+    output = params.setdefault("output", {})
+    if isinstance(output, dict):
+        for side in ("width", "height"):
+            output[side] = min(output.get(side, MAX_SIDE), MAX_SIDE)
+    if isinstance(params.get("camera"), dict):
+        _camera(params["camera"])
+    if params.get("preset") is not None:
+        _explicit_tags(params)
+    light = params.get("light")
+    if isinstance(light, dict) and isinstance(light.get("direction"), list) and not any(light["direction"]):
+        light.pop("direction")
+    return params
+
+
+def prepare(case: Case) -> None:
+    """Positive cases get a real mesh (the multipart ``mesh`` part, or the stored cube's id)
+    and renderable params. Negative cases go out as generated."""
+    if case.meta is None or not case.meta.generation.mode.is_positive:
+        return
+    op = case.operation.definition.raw.get("operationId")
+    if op in ("render", "upload_mesh") and isinstance(case.body, dict):
+        case.body = {**case.body, "mesh": CUBE.decode(), "format": "obj"}  # str: a JSON string, as the schema says
+        if op == "render":
+            case.body["params"] = renderable(case.body.get("params"))
+    if op == "render_mesh":
+        case.path_parameters = {**(case.path_parameters or {}), "mesh_id": CUBE_ID}
+        case.body = renderable(case.body)
+
+
+@pytest.fixture(scope="module")
+def stored_cube(contract_server: LiveServer) -> str:
+    r = httpx.post(contract_server.url + "/v1/meshes", files={"mesh": ("cube.obj", CUBE)}, timeout=60)
+    assert r.status_code in (200, 201), r.text
+    assert r.json()["id"] == CUBE_ID
+    return CUBE_ID
+
+
+@schema.parametrize()
+def test_api_conforms_to_openapi(case: Case, contract_server: LiveServer, stored_cube: str) -> None:
+    prepare(case)
+    case.call_and_validate(base_url=contract_server.url)
