@@ -67,13 +67,16 @@ RUN apt-get update \
        --shell /usr/sbin/nologin inkmesh
 COPY --from=venv /opt/inkmesh /opt/inkmesh
 COPY --from=build /opt/inkmesh-app /opt/inkmesh-app
+# The web front end at / (web/dist is built and committed; see docs/web.md).
+COPY web/dist /opt/inkmesh-app/web/dist
 ENV PATH=/opt/inkmesh-app/bin:/opt/inkmesh/bin:$PATH \
     PYTHONUNBUFFERED=1 \
     PYTHONDONTWRITEBYTECODE=1 \
     NVIDIA_DRIVER_CAPABILITIES=graphics,compute,utility \
     INKMESH_HOST=0.0.0.0 \
     INKMESH_PORT=8000 \
-    INKMESH_STORE_DIR=/var/lib/inkmesh/meshes
+    INKMESH_STORE_DIR=/var/lib/inkmesh/meshes \
+    INKMESH_WEB_DIR=/opt/inkmesh-app/web/dist
 USER 10001:10001
 WORKDIR /var/lib/inkmesh
 EXPOSE 8000

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 import time
 from pathlib import Path
 
@@ -38,8 +39,8 @@ def test_the_source_is_a_small_layer_above_the_dependencies(image: Image) -> Non
     """A change to the source rebuilds and ships only the package's own layer."""
     layers = json.loads(harness.podman("history", "--format", "json", image.tag).stdout)
     sizes = {h["CreatedBy"].rsplit(" in ", 1)[-1].strip(): h["size"] for h in layers if " in /opt/" in h["CreatedBy"]}
-    assert sizes.keys() == {"/opt/inkmesh", "/opt/inkmesh-app"}, sizes
-    assert sizes["/opt/inkmesh-app"] < 10 * 2**20 < sizes["/opt/inkmesh"], sizes
+    assert sizes.keys() == {"/opt/inkmesh", "/opt/inkmesh-app", "/opt/inkmesh-app/web/dist"}, sizes
+    assert sizes["/opt/inkmesh-app"] + sizes["/opt/inkmesh-app/web/dist"] < 10 * 2**20 < sizes["/opt/inkmesh"], sizes
     order = [h["CreatedBy"] for h in layers]  # newest first
     app = next(i for i, c in enumerate(order) if c.rstrip().endswith("/opt/inkmesh-app"))
     deps = next(i for i, c in enumerate(order) if c.rstrip().endswith("/opt/inkmesh"))
@@ -62,6 +63,17 @@ def test_serves_a_shared_mesh_on_llvmpipe(container: Container, meshes_dir: Path
     img = np.asarray(PILImage.open(io.BytesIO(r.content)).convert("RGB"))
     assert img.shape == (240, 320, 3)
     assert len(np.unique(img.reshape(-1, 3), axis=0)) > 3  # background, tones, lines: a drawing
+
+
+def test_serves_the_web_front_end(container: Container) -> None:
+    with container.client() as client:
+        page = client.get("/")
+    assert page.status_code == 200, page.text
+    assert page.headers["content-type"].startswith("text/html")
+    asset = re.search(r'(?:src|href)="(/assets/[^"]+)"', page.text)
+    assert asset, page.text[:500]
+    with container.client() as client:
+        assert client.get(asset.group(1)).status_code == 200
 
 
 def test_the_worker_process_is_not_root(container: Container) -> None:
