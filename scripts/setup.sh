@@ -58,6 +58,6 @@ fi
 web_stamp=web/node_modules/.inkmesh-installed
 if [ ! -f "$web_stamp" ] || [ web/package-lock.json -nt "$web_stamp" ] || [ web/package.json -nt "$web_stamp" ]; then
     echo "setup: installing web/'s packages (npm ci)"
-    (cd web && npm ci --no-audit --no-fund --loglevel=error)
+    (cd web && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
     touch "$web_stamp"
 fi

@@ -4,6 +4,12 @@ import { defineConfig } from "vite";
 
 export default defineConfig({
   base: "/",
+  resolve: {
+    // inkmesh-client (a file dependency on ../clients/typescript) from its generated
+    // TypeScript sources, so the page needs no prior build of the client's dist/;
+    // tsconfig.json's `paths` says the same to tsc.
+    alias: { "inkmesh-client": decodeURIComponent(new URL("../clients/typescript/src/generated/index.ts", import.meta.url).pathname) },
+  },
   build: {
     outDir: "dist",
     emptyOutDir: true,

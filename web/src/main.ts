@@ -2,7 +2,8 @@
 // control that caused them, downloads and copies of the current request.
 
 import "./style.css";
-import { fetchSample, listPresets, listSamples, renderMesh, uploadMesh } from "./api";
+import { listPresets, renderMesh, uploadMesh } from "./api";
+import { fetchSample, listSamples } from "./samples";
 import { Form } from "./controls";
 import { SILHOUETTE_METHODS, WIREFRAME_METHODS } from "./fields";
 import { attachOrbit } from "./orbit";

@@ -1,9 +1,18 @@
-// The RenderRequest fields the front end sets, named as in the service's OpenAPI document
-// (components/schemas). Every field is optional: a request names a preset and overrides.
+// The shapes the front end handles. Mesh info and field errors are the generated client's
+// (inkmesh-client, named as in the OpenAPI document); a request and a problem are looser here.
+
+import type { FieldError, MeshInfo } from "inkmesh-client";
+
+export type { FieldError, MeshInfo };
 
 export type PresetName = "toon" | "hidden_line" | "halo" | "wireframe" | "technical" | "lambert" | "flat";
 
-/** A partial RenderRequest as JSON: what the controls differ in from the preset. */
+/**
+ * A RenderRequest as the page writes it: a preset plus the fields that differ from it. The
+ * service merges the preset under these before validating, so a subtree may leave out its
+ * union tag (`{"fill": {"color": ...}}` under the flat preset), which the schema's own
+ * types (inkmesh-client's RenderRequest) cannot say.
+ */
 export type RenderRequest = {
   preset?: PresetName | null;
   output?: { [key: string]: unknown };
@@ -13,24 +22,7 @@ export type RenderRequest = {
   lines?: { [key: string]: unknown };
 };
 
-/** POST /v1/meshes and GET /v1/meshes/{id}. */
-export type MeshInfo = {
-  id: string;
-  format: string;
-  bytes: number;
-  vertices: number;
-  faces: number;
-  bounds: number[][];
-  boundary_edges: number;
-  non_manifold_edges: number;
-  crease_edges: number;
-  watertight: boolean;
-};
-
-/** One entry of a 422's `errors`: pydantic's field path and reason. */
-export type FieldError = { loc: (string | number)[]; msg: string; type: string };
-
-/** RFC 9457 application/problem+json, as the service sends it. */
+/** RFC 9457 problem+json, with the members some kinds add (422, 415, 503). */
 export type Problem = {
   type: string;
   title: string;
