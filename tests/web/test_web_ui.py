@@ -71,6 +71,12 @@ def test_the_camera_orbits_with_the_arrow_keys_and_by_dragging(seen: dict[str, A
     assert dragged["azimuth"] == "60" and dragged["elevation"] == "30"
 
 
+def test_a_change_aborts_the_render_in_flight(seen: dict[str, Any]) -> None:
+    aborted = step(seen, "abort")
+    assert aborted["failed"] == ["net::ERR_ABORTED"], aborted
+    assert aborted["renders"] == 1 and aborted["halo"] == "0"
+
+
 def test_a_422_is_shown_in_plain_words_beside_the_control_and_cleared(seen: dict[str, Any]) -> None:
     error = step(seen, "field_error")
     assert error["text"].startswith("Width must be at most 2048"), error["text"]

@@ -118,6 +118,23 @@ try {
     return { azimuth: await page.inputValue("#azimuth"), elevation: await page.inputValue("#elevation") };
   });
 
+  await step("abort", async () => {
+    // hold the next render 1.5 s in the browser; a change meanwhile must abort it
+    const failed = [];
+    page.on("requestfailed", (r) => { if (r.url().endsWith("/render")) failed.push(r.failure()?.errorText); });
+    await page.route("**/render", async (route) => {
+      await new Promise((r) => setTimeout(r, 1500));
+      await route.continue().catch(() => {});
+    }, { times: 1 });
+    const n = await renders();
+    await page.fill("#halo-width", "2");
+    await page.waitForTimeout(500);
+    await page.fill("#halo-width", "0");
+    await waitRender(n);
+    await page.waitForTimeout(1500);
+    return { failed, renders: (await renders()) - n, halo: await page.inputValue("#halo-width") };
+  });
+
   await step("field_error", async () => {
     await page.fill("#width", "3000");
     await page.waitForSelector("#width-error:not([hidden])", WAIT);
