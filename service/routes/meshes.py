@@ -22,8 +22,9 @@ router = APIRouter(prefix="/v1/meshes", tags=["meshes"])
 MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST /v1/meshes returned.")]
 
 
-def _info(store: MeshStore, mesh_id: str) -> MeshInfo:
-    info = store.get(mesh_id)
+async def _info(store: MeshStore, mesh_id: str) -> MeshInfo:
+    # In a thread: a shared (Redis) store is a network round trip, seconds during an outage.
+    info = await run_in_threadpool(store.get, mesh_id)
     if info is None:
         raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, or "
                        "evicted when the store was full); upload it with POST /v1/meshes")
@@ -51,7 +52,7 @@ async def upload_mesh(
     file always gets the same id, and a second upload is not parsed again."""
     upload = await read_upload(mesh, format, settings)
     response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
-    known = store.get(upload.mesh_id)
+    known = await run_in_threadpool(store.get, upload.mesh_id)
     if known is not None:
         metrics.store_meshes_uploaded.labels("existing").inc()
         response.status_code = 200
@@ -67,7 +68,7 @@ async def upload_mesh(
 
 @router.get("/{mesh_id}", summary="A stored mesh's stats", responses=openapi.errors(404, 422))
 async def get_mesh(mesh_id: MeshId, store: StoreDep) -> MeshInfo:
-    return _info(store, mesh_id)
+    return await _info(store, mesh_id)
 
 
 @router.delete("/{mesh_id}", status_code=204, response_class=Response, summary="Delete a stored mesh",
@@ -98,7 +99,7 @@ async def render_mesh(
 ) -> Response:
     """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
     absent for all defaults. The worker that already holds the mesh is preferred."""
-    info = _info(store, mesh_id)
+    info = await _info(store, mesh_id)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
     etag = etag_of(mesh_id, request)
     if matches(if_none_match, etag):
