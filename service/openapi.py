@@ -98,6 +98,7 @@ def install(app: FastAPI) -> None:
         _multipart_params(schema)
         _validation_problems(schema)
         _preset_responses(schema)
+        _upload_links(schema)
         app.openapi_schema = schema
         return schema
 
@@ -188,6 +189,22 @@ def _validation_problems(schema: dict[str, Any]) -> None:
     components = schema["components"]["schemas"]
     components.pop("HTTPValidationError", None)
     components.pop("ValidationError", None)
+
+
+def _upload_links(schema: dict[str, Any]) -> None:
+    """OpenAPI links from an upload to what its ``id`` is for (get, render, delete)."""
+    op = schema.get("paths", {}).get("/v1/meshes", {}).get("post")
+    if op is None:
+        return
+    mesh_id = {"mesh_id": "$response.body#/id"}
+    links = {name: {"operationId": target, "parameters": mesh_id, "description": description}
+             for name, target, description in (
+                 ("GetMesh", "get_mesh", "The stored mesh's stats."),
+                 ("RenderMesh", "render_mesh", "Render the stored mesh by id."),
+                 ("DeleteMesh", "delete_mesh", "Delete the stored mesh."))}
+    for code in ("200", "201"):
+        if code in op["responses"]:
+            op["responses"][code]["links"] = links
 
 
 def _preset_responses(schema: dict[str, Any]) -> None:

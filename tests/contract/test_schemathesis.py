@@ -10,16 +10,19 @@ see :func:`renderable`.
 from __future__ import annotations
 
 import copy
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import httpx
 import pytest
+from hypothesis import HealthCheck, settings
+from hypothesis.stateful import run_state_machine_as_test
 import schemathesis
 from schemathesis import Case
 from schemathesis.config import SchemathesisConfig
 
-from liveserver import LiveServer
+from liveserver import LiveServer, base_settings, start_server, stop_server
 from meshgen import cube_obj
 from service.responses import mesh_id_of
 
@@ -67,6 +70,17 @@ def _explicit_tags(params: dict[str, Any]) -> None:
         silhouette["method"] = "object_space"
 
 
+def _integers(params: dict[str, Any]) -> None:
+    """JSON Schema counts ``28.0`` as an integer; the strict models do not (no lax number
+    coercion, as ``false`` is no number): integral floats in integer fields become ints."""
+    output = params.get("output")
+    fill = params.get("fill")
+    tones = fill.get("tones") if isinstance(fill, dict) else None
+    for parent, key in ((output, "width"), (output, "height"), (output, "antialias"), (tones, "count")):
+        if isinstance(parent, dict) and isinstance(parent.get(key), float):
+            parent[key] = int(parent[key])
+
+
 def renderable(params: Any) -> Any:
     """A schema-valid RenderRequest the server must render: output capped at MAX_SIDE, and
     the two rules the schema cannot express (camera, non-zero light) respected."""
@@ -78,11 +92,12 @@ def renderable(params: Any) -> Any:
     output = params.setdefault("output", {})
     if isinstance(output, dict):
         for side in ("width", "height"):
-            output[side] = min(output.get(side, MAX_SIDE), MAX_SIDE)
+            output[side] = int(min(output.get(side, MAX_SIDE), MAX_SIDE))
     if isinstance(params.get("camera"), dict):
         _camera(params["camera"])
     if params.get("preset") is not None:
         _explicit_tags(params)
+    _integers(params)
     light = params.get("light")
     if isinstance(light, dict) and isinstance(light.get("direction"), list) and not any(light["direction"]):
         light.pop("direction")
@@ -116,3 +131,35 @@ def stored_cube(contract_server: LiveServer) -> str:
 def test_api_conforms_to_openapi(case: Case, contract_server: LiveServer, stored_cube: str) -> None:
     prepare(case)
     case.call_and_validate(base_url=contract_server.url)
+
+
+@pytest.fixture
+def fresh_server(tmp_path: Path) -> Iterator[LiveServer]:
+    """A server of its own with an empty store: the scenarios depend on what is stored."""
+    live = start_server(base_settings(tmp_path / "store", workers=1, fault_injection=False,
+                                      max_width=256, max_height=256))
+    yield live
+    stop_server(live)
+
+
+def test_stateful_links_hold(fresh_server: LiveServer) -> None:
+    """Upload -> get / render / delete along the OpenAPI links of ``POST /v1/meshes``: the
+    stateful checks (an uploaded mesh is there; a deleted one is gone) and all the others."""
+    url = fresh_server.url
+
+    class Workflow(schema.as_state_machine()):  # type: ignore[misc]
+        def before_call(self, case: Case) -> None:
+            prepare(case)
+
+        def get_call_kwargs(self, case: Case) -> dict[str, Any]:
+            return {"base_url": url}
+
+        def teardown(self) -> None:
+            # every scenario starts from the empty store (hypothesis replays scenarios and
+            # needs them to see the same responses); positive uploads are all the cube
+            httpx.delete(f"{url}/v1/meshes/{CUBE_ID}", timeout=60)
+            super().teardown()
+
+    run_state_machine_as_test(Workflow, settings=settings(
+        max_examples=15, stateful_step_count=6, derandomize=True, database=None, deadline=None,
+        suppress_health_check=list(HealthCheck)))
