@@ -1,10 +1,22 @@
 """Contract fuzzing: schemathesis against the live server, from the committed openapi.json.
 
 Deterministic (fixed seed, ``deterministic = true``, no example database) and bounded
-(``max-examples``): see ``schemathesis.toml`` beside this file, which lists the checks and
-every exclusion with its reason. Schema-valid ("positive") cases are made *renderable*
-before they are sent, so that they exercise real renders rather than die at the mesh parser:
-see :func:`renderable`.
+(``max-examples``): ``schemathesis.toml`` beside this file lists the checks, and the checks
+left out with their reasons. Schema-valid ("positive") cases are made *renderable* before
+they are sent (:func:`prepare`), so that they exercise real renders rather than stop at the
+mesh parser; each adjustment states the rule JSON Schema cannot express that it stands for.
+
+Findings, each fixed and kept by a test in ``test_contract_findings.py``:
+
+- a fill offset factor near its bound with wide lines: 500 (the renderer re-validated a GL
+  value against the request's bound) - fixed in ``renderer/frame.py``;
+- ``camera.eye`` at the point looked at, or so far out the matrices overflow: 500 (NaN
+  matrices) - now ``CameraError``, a 422;
+- a positive ``camera.fov`` so small it rounds to 0: 500 - the schema now says ``>= 0.01``;
+- ``Allow`` on a 405 named only the first route of a path - now every documented method;
+- ``{"silhouette": {"normal_threshold": 40}}`` was a valid image-space silhouette to the
+  schema but an object-space one (422) to the server - the schema now requires the tag on
+  every variant but the default.
 """
 
 from __future__ import annotations
