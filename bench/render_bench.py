@@ -31,6 +31,19 @@ def median_ms(fn: Callable[[], object], runs: int) -> float:
     return 1000 * statistics.median(times)
 
 
+def interleaved_ms(fns: dict[str, Callable[[], object]], runs: int) -> dict[str, float]:
+    """Medians of ``fns`` run in turn, so background load hits each alike (ratios hold)."""
+    for fn in fns.values():
+        fn()
+    times: dict[str, list[float]] = {k: [] for k in fns}
+    for _ in range(runs):
+        for key, fn in fns.items():
+            start = time.perf_counter()
+            fn()
+            times[key].append(time.perf_counter() - start)
+    return {k: 1000 * statistics.median(v) for k, v in times.items()}
+
+
 def request(size: int, **params: Any) -> RenderRequest:
     out = {"width": size, "height": size, "antialias": 1, **params.pop("output", {})}
     return RenderRequest.model_validate({**params, "output": out})
@@ -49,10 +62,11 @@ def foundation(renderer: Renderer, runs: int, size: int) -> None:
         cached = median_ms(lambda: renderer.load(data, name), runs)
         bare_req = request(size, preset="lambert")
         full_req = request(size)  # defaults: toon + creases + object-space silhouettes + boundaries
-        bare = median_ms(lambda: renderer.render(prepared, bare_req), runs)
-        full = median_ms(lambda: renderer.render(prepared, full_req), runs)
         result = renderer.render(prepared, full_req)
-        png = median_ms(lambda: result.png(), runs)
+        t = interleaved_ms({"bare": lambda: renderer.render(prepared, bare_req),
+                            "full": lambda: renderer.render(prepared, full_req),
+                            "png": lambda: result.png()}, runs)
+        bare, full, png = t["bare"], t["full"], t["png"]
         print(f"| {name} | {load:.1f} | {features:.1f} | {cached:.2f} | {bare:.1f} | {full:.1f} | "
               f"{full / bare:.2f}x | {png:.1f} | {png / full:.2f} |")
 
@@ -75,18 +89,16 @@ METHODS: dict[str, dict[str, Any]] = {
 def methods(renderer: Renderer, runs: int, size: int) -> None:
     data = (MESHES / "stanford-bunny.obj").read_bytes()
     prepared = renderer.load(data, "bunny.obj")
-    bare = median_ms(lambda: renderer.render(prepared, request(size, preset="lambert")), runs)
-    print(f"\n## Methods on the bunny, {size}x{size}, median of {runs}; bare lambert {bare:.1f} ms\n")
-    print("| method | ms | ratio to bare |")
-    print("|---|---|---|")
+    bare_req = request(size, preset="lambert")
+    print(f"\n## Methods on the bunny, {size}x{size}, median of {runs}, each interleaved with "
+          "the bare lambert pass\n")
+    print("| method | ms | bare lambert ms | ratio to bare |")
+    print("|---|---|---|---|")
     for label, params in METHODS.items():
         req = request(size, **params)
-        try:
-            ms = median_ms(lambda: renderer.render(prepared, req), runs)
-        except Exception as exc:  # a method not built yet shows as such, the rest still run
-            print(f"| {label} | n/a ({type(exc).__name__}: {exc}) | |")
-            continue
-        print(f"| {label} | {ms:.1f} | {ms / bare:.2f}x |")
+        t = interleaved_ms({"bare": lambda: renderer.render(prepared, bare_req),
+                            "method": lambda: renderer.render(prepared, req)}, runs)
+        print(f"| {label} | {t['method']:.1f} | {t['bare']:.1f} | {t['method'] / t['bare']:.2f}x |")
     fandisk = renderer.load((MESHES / "fandisk.obj").read_bytes(), "fandisk.obj")
     bare_f = median_ms(lambda: renderer.render(fandisk, request(size, preset="lambert")), runs)
     stencil = request(size, lines={"wireframe": {"enabled": True, "method": "stencil"}})
