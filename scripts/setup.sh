@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs what inkmesh needs on a fresh Debian/Ubuntu machine, idempotently:
-# the Mesa EGL packages (when missing) and a virtualenv in .venv with the package and its
-# test dependencies. Sourced by serve.sh and test.sh.
+# Installs what the service needs on a fresh Debian/Ubuntu machine, idempotently: the Mesa
+# EGL packages (when missing) and a virtualenv in .venv with the package (and its test
+# extras, so one venv serves both commands). Run by serve.sh and test.sh; what only the
+# tests need (Chromium, Node packages, cairo) is scripts/setup_test.sh's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -39,25 +40,4 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
     .venv/bin/pip install -q --upgrade pip
     .venv/bin/pip install -q -e ".[test]"
     touch "$stamp"
-fi
-
-# ---- web front end: Chromium, Node.js and web/'s packages --------------------------------
-# The service serves the committed build in web/dist; the tests rebuild it from web/'s
-# sources (npm, Vite) to check it is current, and drive Debian's Chromium with
-# playwright-core (never a downloaded browser). See docs/web.md.
-web_missing=()
-[ -x /usr/bin/chromium ] || web_missing+=(chromium)
-command -v npm >/dev/null 2>&1 || web_missing+=(nodejs npm)
-if [ ${#web_missing[@]} -gt 0 ]; then
-    web_sudo=""
-    [ "$(id -u)" -eq 0 ] || web_sudo="sudo"
-    echo "setup: installing ${web_missing[*]}"
-    $web_sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $web_sudo apt-get install -y -qq --no-install-recommends "${web_missing[@]}"
-fi
-web_stamp=web/node_modules/.inkmesh-installed
-if [ ! -f "$web_stamp" ] || [ web/package-lock.json -nt "$web_stamp" ] || [ web/package.json -nt "$web_stamp" ]; then
-    echo "setup: installing web/'s packages (npm ci)"
-    (cd web && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
-    touch "$web_stamp"
 fi

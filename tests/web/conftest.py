@@ -66,12 +66,12 @@ def web_server(tmp_path_factory: pytest.TempPathFactory, meshes_dir: Path) -> It
 
 @pytest.fixture(scope="session")
 def node() -> str:
-    """Node.js, with web/'s packages installed (scripts/setup.sh runs npm ci)."""
+    """Node.js, with web/'s packages installed (scripts/setup_test.sh runs npm ci)."""
     path = shutil.which("node")
     if path is None:
-        pytest.fail("node not found: run scripts/setup.sh (it installs Node.js and web/'s packages)")
+        pytest.fail("node not found: run scripts/setup_test.sh (it installs Node.js and web/'s packages)")
     if not (WEB / "node_modules" / "playwright-core").is_dir():
-        pytest.fail("web/node_modules is missing: run scripts/setup.sh (npm ci in web/)")
+        pytest.fail("web/node_modules is missing: run scripts/setup_test.sh (npm ci in web/)")
     return path
 
 
@@ -79,5 +79,5 @@ def node() -> str:
 def chromium() -> Path:
     """Debian's Chromium (never a downloaded browser)."""
     if not CHROMIUM.is_file():
-        pytest.fail(f"{CHROMIUM} not found: run scripts/setup.sh (apt-get install chromium)")
+        pytest.fail(f"{CHROMIUM} not found: run scripts/setup_test.sh (apt-get install chromium)")
     return CHROMIUM

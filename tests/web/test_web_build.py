@@ -18,7 +18,7 @@ def tree(root: Path) -> dict[str, bytes]:
 
 def test_web_dist_is_the_build_of_the_sources(node: str, tmp_path: Path) -> None:
     npm = shutil.which("npm")
-    assert npm is not None, "npm not found: run scripts/setup.sh"
+    assert npm is not None, "npm not found: run scripts/setup_test.sh"
     out = tmp_path / "dist"
     proc = subprocess.run([npm, "run", "--silent", "build", "--", "--outDir", str(out), "--emptyOutDir",
                            "--logLevel", "warn"], cwd=WEB, capture_output=True, text=True, timeout=300)
