@@ -273,7 +273,7 @@ class RenderPool:
     def _config(self, index: int) -> WorkerConfig:
         s = self.settings
         return WorkerConfig(index=index, cache_size=s.worker_cache_size, max_faces=s.max_faces,
-                            max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
+                            stencil_max_faces=s.stencil_max_faces, max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
                             egl_device=s.egl_device, llvmpipe_threads=s.llvmpipe_threads, png_level=s.png_level,
                             fault_injection=s.fault_injection)
 

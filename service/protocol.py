@@ -26,6 +26,7 @@ class WorkerConfig:
     index: int
     cache_size: int
     max_faces: int
+    stencil_max_faces: int
     max_bytes: int
     memory_mb: int
     egl_device: int | None

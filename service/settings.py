@@ -44,6 +44,10 @@ class Settings(BaseSettings):
     max_upload_bytes: int = Field(default=64 * 2**20, ge=1, description="Largest request body (mesh "
                                   "upload plus params), bytes; larger is refused with 413.")
     max_faces: int = Field(default=2_000_000, ge=1, description="Most triangles a mesh may have (413).")
+    stencil_max_faces: int = Field(
+        default=50_000, ge=1,
+        description="Most triangles for the per-polygon `stencil` wireframe (413 beyond, naming the faster methods).",
+    )
     max_width: int = Field(default=4096, ge=1, le=4096, description="Widest output image, pixels (422).")
     max_height: int = Field(default=4096, ge=1, le=4096, description="Tallest output image, pixels (422).")
     mesh_store: str = Field(default="disk", pattern=r"^(disk|(rediss?|unix)://.+)$",

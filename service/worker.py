@@ -56,7 +56,7 @@ class Worker:
         if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
-                                 max_faces=config.max_faces)
+                                 max_faces=config.max_faces, stencil_max_faces=config.stencil_max_faces)
         self.meshes: LRU[str, PreparedMesh] = LRU(config.cache_size, on_evict=self._evicted)
         warm_up(self.renderer)
 

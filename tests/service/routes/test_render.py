@@ -151,6 +151,15 @@ def test_more_faces_than_the_limit_is_413_naming_the_limit(tight_server: LiveSer
         assert_still_serves(client)
 
 
+def test_the_stencil_wireframe_over_its_face_cap_is_413_naming_the_faster_methods(
+    client: httpx.Client, meshes_dir: Path
+) -> None:
+    bunny = (meshes_dir / "stanford-bunny.obj").read_bytes()  # 69,451 faces; the cap is 50,000
+    params = {"output": {"width": 64, "height": 64}, "lines": {"wireframe": {"enabled": True, "method": "stencil"}}}
+    assert_problem(post(client, bunny, "bunny.obj", params), 413, "69,451", "50,000", "polygon_offset", "texture")
+    assert_still_serves(client)
+
+
 def test_an_upload_over_the_size_limit_is_413_before_it_is_read(tight_server: LiveServer) -> None:
     with tight_server.client() as client:
         big = stl_binary_bytes(np.zeros((6000, 3, 3)))  # 300 KB; the limit is 256 KiB
