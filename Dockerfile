@@ -1,6 +1,6 @@
 # inkmesh: the HTTP service over headless OpenGL (EGL). Mesa's llvmpipe renders on the CPU;
 # on an NVIDIA host with the NVIDIA Container Toolkit the same image renders on the GPU
-# (glvnd picks the NVIDIA EGL vendor the toolkit mounts). See docs/deploying.md.
+# (glvnd picks the NVIDIA EGL vendor the toolkit mounts). See README.md, "Deploying".
 #
 #   docker build -t inkmesh .
 #   docker run --rm -p 8000:8000 inkmesh
@@ -67,7 +67,7 @@ RUN apt-get update \
        --shell /usr/sbin/nologin inkmesh
 COPY --from=venv /opt/inkmesh /opt/inkmesh
 COPY --from=build /opt/inkmesh-app /opt/inkmesh-app
-# The web front end at / (web/dist is built and committed; see docs/web.md).
+# The web front end at / (web/dist is built and committed; see README.md, "The web front end").
 COPY web/dist /opt/inkmesh-app/web/dist
 ENV PATH=/opt/inkmesh-app/bin:/opt/inkmesh/bin:$PATH \
     PYTHONUNBUFFERED=1 \

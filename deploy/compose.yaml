@@ -4,7 +4,7 @@
 #   curl -s localhost:8080/readyz
 #
 # An upload to one replica renders on the other: the meshes live in Redis, bounded by its
-# maxmemory with LRU eviction (and a 7-day sliding TTL per mesh). See docs/deploying.md.
+# maxmemory with LRU eviction (and a 7-day sliding TTL per mesh). See README.md, "Deploying".
 name: inkmesh
 
 services:

@@ -20,7 +20,7 @@ bash scripts/setup_node.sh
 # ---- web front end: Chromium, Node.js and web/'s packages --------------------------------
 # The service serves the committed build in web/dist; the tests rebuild it from web/'s
 # sources (npm, Vite) to check it is current, and drive Debian's Chromium with
-# playwright-core (never a downloaded browser). See docs/web.md.
+# playwright-core (never a downloaded browser). See README.md, "The web front end".
 web_missing=()
 [ -x /usr/bin/chromium ] || web_missing+=(chromium)
 command -v npm >/dev/null 2>&1 || web_missing+=(nodejs npm)

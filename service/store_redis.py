@@ -6,7 +6,7 @@ TLS, ``unix:///path/to/socket?db=0`` for a socket). One Redis hash per mesh::
     inkmesh:mesh:<id>   info -> the MeshInfo JSON    data -> the uploaded bytes
 
 One key per entry, so Redis evicts a mesh whole. Bounded two ways, both documented in
-``docs/deploying.md``:
+README.md ("Deploying"):
 
 - a sliding TTL (``INKMESH_MESH_STORE_TTL_S``): every upload and every use pushes the
   entry's expiry back, so meshes nobody renders expire;

@@ -1,4 +1,4 @@
-# Settings of every inkmesh pod (INKMESH_*; docs/service.md lists them all).
+# Settings of every inkmesh pod (INKMESH_*; README.md, "Settings", lists them all).
 apiVersion: v1
 kind: ConfigMap
 metadata:

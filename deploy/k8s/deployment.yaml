@@ -1,6 +1,6 @@
 # The inkmesh pods. Readiness (/readyz) is 200 only once every render worker is started
 # and warm, so a new pod gets traffic only when it can render; liveness (/healthz) only
-# says the process answers. Sizes: see docs/deploying.md ("Sizing").
+# says the process answers. Sizes: see README.md ("Sizing").
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -74,7 +74,7 @@ spec:
               exec:
                 command: ["sleep", "5"]
           resources:
-            # Measured (docs/deploying.md): API process ~140 MiB, each warm worker 220-450
+            # Measured (README.md, "Sizing"): API process ~140 MiB, each warm worker 220-450
             # MiB; a bunny toon render at 1024² takes ~0.2 s of one core. CPU is not limited
             # (throttling only adds latency); the HPA scales on its use of the request.
             requests:

@@ -8,7 +8,7 @@ import pytest
 
 from service.settings import Settings
 
-DOC = Path(__file__).resolve().parents[2] / "docs" / "service.md"
+DOC = Path(__file__).resolve().parents[2] / "README.md"
 
 
 def test_variables_with_the_prefix_set_the_fields(monkeypatch: pytest.MonkeyPatch) -> None:
