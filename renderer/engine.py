@@ -13,11 +13,11 @@ from renderer.camera import View, make_view
 from renderer.drawing import Fill, build_drawing, visibility_scale
 from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
-from renderer.gl.item_buffer import ItemPool
+from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import LimitExceeded, RenderError
-from renderer.gl.targets import Sampling, TargetPool
+from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
 from renderer.prepared import LRU, PreparedMesh
@@ -77,8 +77,8 @@ class Renderer:
         self.stencil_max_faces = stencil_max_faces
         self.meshes: LRU[str, PreparedMesh] = LRU(cache_size)
         self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
-        self.targets = TargetPool(self.ctx)
-        self.items = ItemPool(self.ctx)
+        self.targets: FramebufferPool[RenderTarget] = FramebufferPool(self.ctx, capacity=4)
+        self.items: FramebufferPool[ItemTarget] = FramebufferPool(self.ctx, capacity=2)
 
     def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
         """Parse and prepare ``data``; the same bytes again come from the cache."""
@@ -108,7 +108,8 @@ class Renderer:
     def _raster(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> Image:
         out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
-        target = self.targets.get(out.width, out.height, sampling)
+        target = self.targets.get((out.width, out.height, sampling),
+                                  lambda: RenderTarget(self.ctx, out.width, out.height, sampling))
         draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view), target)
         image = target.read()
         if out.background == "transparent":
@@ -122,7 +123,8 @@ class Renderer:
         items = None
         scale = visibility_scale(out.width, out.height)
         if request.lines.hidden.mode != "show":
-            target = self.items.get(out.width * scale, out.height * scale)
+            size = (out.width * scale, out.height * scale)
+            target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp)
         drawing = build_drawing(prepared, request, view, items, scale, provenance_json(prov),
                                 self._svg_fill(prepared, request))

@@ -6,29 +6,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-apt_packages=(libegl1 libgl1 libgl1-mesa-dri libegl-mesa0)
-# --- deployment (issue 6) -------------------------------------------------------------
+source scripts/apt_install.sh
 # libopengl0: glvnd's libOpenGL.so.0, which renderer/gl/raw.py loads for the stencil calls;
-# a fresh bookworm does not get it with the four packages above (the image installs it too).
+# a fresh bookworm does not get it with the four Mesa EGL packages (the image installs it too).
 # podman, buildah, runc, debootstrap and redis-server are not installed here: the tests
 # that need them install them on first use (tests/sysdeps.py), so serve.sh never pulls them.
-apt_packages+=(libopengl0)
-# --------------------------------------------------------------------------------------
-missing=()
-for pkg in "${apt_packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
-done
+apt_packages=(libegl1 libgl1 libgl1-mesa-dri libegl-mesa0 libopengl0)
 python_bin=${PYTHON:-python3}
-if ! "$python_bin" -c 'import venv, ensurepip' 2>/dev/null; then
-    missing+=(python3-venv)
-fi
-if [ ${#missing[@]} -gt 0 ]; then
-    sudo_cmd=""
-    [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-    echo "setup: installing ${missing[*]}"
-    $sudo_cmd apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+"$python_bin" -c 'import venv, ensurepip' 2>/dev/null || apt_packages+=(python3-venv)
+apt_install "${apt_packages[@]}"
 
 if [ ! -x .venv/bin/python ]; then
     echo "setup: creating .venv"

@@ -2,12 +2,10 @@
 # Makes sure Node.js 20+ and npm are on PATH (the TypeScript client is generated, built and
 # tested with them): installs Debian's nodejs and npm with apt-get when either is missing.
 set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/apt_install.sh
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
-    sudo_cmd=""
-    [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-    echo "setup_node: installing nodejs and npm"
-    $sudo_cmd apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends nodejs npm
+    apt_install nodejs npm
 fi
 major=$(node -p 'process.versions.node.split(".")[0]')
 if [ "$major" -lt 20 ]; then

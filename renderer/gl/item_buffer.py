@@ -1,7 +1,7 @@
 """Item buffer: the face seen at each pixel (id + 1, 0 = background), for SVG visibility.
 
 One R32UI colour renderbuffer with a depth renderbuffer, no multisampling (ids must not
-blend), kept per size because allocating per frame costs time.
+blend), kept per size in a :class:`renderer.gl.targets.FramebufferPool`.
 """
 
 from __future__ import annotations
@@ -53,32 +53,3 @@ class ItemTarget:
         self.fbo.release()
         self._color.release()
         self._depth.release()
-
-
-class ItemPool:
-    """Item targets of recent sizes (most recent last); binds a 1×1 framebuffer before
-    releasing one, as :class:`renderer.gl.targets.TargetPool` does."""
-
-    def __init__(self, ctx: moderngl.Context, capacity: int = 2) -> None:
-        self.ctx = ctx
-        self.capacity = capacity
-        self._idle_color = ctx.renderbuffer((1, 1), 4)
-        self._idle = ctx.framebuffer(color_attachments=[self._idle_color])
-        self._targets: dict[tuple[int, int], ItemTarget] = {}
-
-    def get(self, width: int, height: int) -> ItemTarget:
-        key = (width, height)
-        target = self._targets.pop(key, None) or ItemTarget(self.ctx, width, height)
-        self._targets[key] = target
-        while len(self._targets) > self.capacity:
-            self._idle.use()
-            self._targets.pop(next(iter(self._targets))).release()
-        return target
-
-    def release(self) -> None:
-        self._idle.use()
-        for target in self._targets.values():
-            target.release()
-        self._targets.clear()
-        self._idle.release()
-        self._idle_color.release()

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Hashable
 from dataclasses import dataclass
+from typing import Generic, Protocol, TypeVar
 
 import moderngl
 import numpy as np
@@ -85,11 +87,18 @@ class RenderTarget:
             self._resolved_color.release()
 
 
-class TargetPool:
-    """Keeps the render targets of recent sizes: allocating one per frame costs time.
+class Releasable(Protocol):
+    def release(self) -> None: ...
 
-    moderngl rebinds the previously bound framebuffer after making a new one, so a target is
-    never released while bound: the pool binds its own 1×1 framebuffer first.
+
+T = TypeVar("T", bound=Releasable)
+
+
+class FramebufferPool(Generic[T]):
+    """Keeps the framebuffers of recent keys (sizes): allocating one per frame costs time.
+
+    moderngl rebinds the previously bound framebuffer after making a new one, so a pooled
+    one is never released while bound: the pool binds its own 1×1 framebuffer first.
     """
 
     def __init__(self, ctx: moderngl.Context, capacity: int = 4) -> None:
@@ -97,25 +106,23 @@ class TargetPool:
         self.capacity = capacity
         self._idle_color = ctx.renderbuffer((1, 1), 4)
         self._idle = ctx.framebuffer(color_attachments=[self._idle_color])
-        self._targets: dict[tuple[int, int, Sampling], RenderTarget] = {}
+        self._items: dict[Hashable, T] = {}
 
-    def get(self, width: int, height: int, sampling: Sampling) -> RenderTarget:
-        key = (width, height, sampling)
-        target = self._targets.pop(key, None)
-        if target is None:
-            target = RenderTarget(self.ctx, width, height, sampling)
-        self._targets[key] = target  # most recent last
-        while len(self._targets) > self.capacity:
-            oldest = next(iter(self._targets))
+    def get(self, key: Hashable, make: Callable[[], T]) -> T:
+        item = self._items.pop(key, None)
+        if item is None:
+            item = make()
+        self._items[key] = item  # most recent last
+        while len(self._items) > self.capacity:
             self._idle.use()
-            self._targets.pop(oldest).release()
-        return target
+            self._items.pop(next(iter(self._items))).release()
+        return item
 
     def release(self) -> None:
         self._idle.use()
-        for target in self._targets.values():
-            target.release()
-        self._targets.clear()
+        for item in self._items.values():
+            item.release()
+        self._items.clear()
         self._idle.release()
         self._idle_color.release()
 

@@ -10,6 +10,18 @@ from numpy.typing import NDArray
 Image = NDArray[np.uint8]
 
 
+def cube_edges() -> list[tuple[int, int, list[int]]]:
+    """The 12 box edges of ``meshgen``'s cube as (corner a, corner b, [the two quads on it])."""
+    from meshgen import CUBE_QUADS
+
+    edges: dict[tuple[int, int], list[int]] = {}
+    for q, quad in enumerate(CUBE_QUADS):
+        for i in range(4):
+            a, b = sorted((int(quad[i]), int(quad[(i + 1) % 4])))
+            edges.setdefault((a, b), []).append(q)
+    return [(a, b, qs) for (a, b), qs in edges.items()]
+
+
 def mvp(provenance: dict[str, Any]) -> NDArray[np.float64]:
     return np.array(provenance["projection"]) @ np.array(provenance["view"])
 

@@ -4,23 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, CUBE_QUADS, cube_obj
+from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, cube_obj
+from oracles import cube_edges as _cube_edges
 from oracles import dark, dilate, outline, project, samples_along
 
 SIZE = 256
 BASE = {"output": {"width": SIZE, "height": SIZE, "antialias": 1}}
 FLAT_WHITE = {"mode": "flat", "color": "#ffffff"}
 NO_LINES = {"silhouette": {"enabled": False}, "crease": {"enabled": False}, "boundary": {"enabled": False}}
-
-
-def _cube_edges() -> list[tuple[int, int, list[int]]]:
-    """The 12 box edges as (corner a, corner b, [the two quads on it])."""
-    edges: dict[tuple[int, int], list[int]] = {}
-    for q, quad in enumerate(CUBE_QUADS):
-        for i in range(4):
-            a, b = sorted((int(quad[i]), int(quad[(i + 1) % 4])))
-            edges.setdefault((a, b), []).append(q)
-    return [(a, b, qs) for (a, b), qs in edges.items()]
 
 
 @pytest.mark.parametrize("azimuth,elevation", [(35.0, 25.0), (-120.0, -30.0)])

@@ -6,7 +6,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, CUBE_QUADS, cube_obj, obj_bytes, uv_sphere_obj
+from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, cube_obj, obj_bytes, uv_sphere_obj
+from oracles import cube_edges as _cube_edges
 from oracles import dark, dilate, project, samples_along
 
 from renderer.errors import LimitExceeded
@@ -25,15 +26,6 @@ def _grid_obj(n: int = 4) -> bytes:
             a = j * (n + 1) + i
             faces += [[a, a + 1, a + n + 2], [a, a + n + 2, a + n + 1]]
     return obj_bytes(vertices, faces)
-
-
-def _cube_edges() -> list[tuple[int, int, list[int]]]:
-    edges: dict[tuple[int, int], list[int]] = {}
-    for q, quad in enumerate(CUBE_QUADS):
-        for i in range(4):
-            a, b = sorted((int(quad[i]), int(quad[(i + 1) % 4])))
-            edges.setdefault((a, b), []).append(q)
-    return [(a, b, qs) for (a, b), qs in edges.items()]
 
 
 def test_cube_dashed_hidden_edges(scene) -> None:  # type: ignore[no-untyped-def]
