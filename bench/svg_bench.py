@@ -23,6 +23,7 @@ from typing import Any
 from api_schemas.request import RenderRequest
 from renderer import Renderer
 from renderer.camera import make_view
+from renderer.gl.item_buffer import ItemTarget
 from renderer.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
 from renderer.polylines import chain_runs, simplify
 from renderer.svg import write_svg
@@ -53,7 +54,7 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
     state: dict[str, Any] = {}
 
     def items() -> None:
-        state["items"] = r.items.get(size * scale, size * scale).draw(r.programs["item"], gpu, view.mvp)
+        state["items"] = r.items.get((size * scale, size * scale), lambda: ItemTarget(r.ctx, size * scale, size * scale)).draw(r.programs["item"], gpu, view.mvp)
 
     def sampling() -> None:
         screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
