@@ -1,11 +1,14 @@
 """RGBA frames -> PNG bytes, and the tEXt chunks back out of a PNG.
 
-The encoder is libpng inside ``imagecodecs`` (``imagecodecs.png_encode``). Every row
-uses the Up filter: on flat toon fills and ink lines it is as small as the adaptive
-filter choice at a third of its cost, and unlike no filter at all it keeps smooth
-gradients small (see ``bench/png_encoders.py``). tEXt chunks are spliced in after IHDR,
-since the encoder writes none itself. Output depends only on the arguments: no
-timestamps, no gamma or colour chunks, chunks in a fixed order.
+The image data is every scanline Up-filtered (numpy) and deflated by zlib-ng
+(``imagecodecs.zlibng_encode``); the file around it is four kinds of chunk: IHDR, the
+tEXt chunks, one IDAT, IEND. The Up filter is as small as libpng's adaptive filter choice
+on flat toon fills and ink lines at a third of its cost, and unlike no filter keeps smooth
+gradients small; zlib-ng's level 1 is ~5x faster than zlib's on these frames, which is
+what brings the encode under half a small scene's render (see ``bench/png_encoders.py``;
+libpng via ``imagecodecs.png_encode`` took 7.6 ms on fandisk at 1024², this 1.7 ms).
+Output depends only on the arguments: no timestamps, no gamma or colour chunks, chunks in
+a fixed order.
 """
 
 from __future__ import annotations
@@ -17,12 +20,13 @@ from collections.abc import Mapping
 import imagecodecs
 import numpy as np
 
+from numpy.typing import NDArray
+
 from renderer.types import Image
 
 __all__ = ["encode_png", "read_png_text"]
 
 _SIGNATURE = b"\x89PNG\r\n\x1a\n"
-_IHDR_END = len(_SIGNATURE) + 4 + 4 + 13 + 4  # signature, then length, type, 13 bytes, CRC
 _LEVELS = range(0, 10)
 
 
@@ -39,10 +43,9 @@ def encode_png(rgba: Image, *, text: Mapping[str, str] | None = None, level: int
         leading, trailing or double spaces. Values are Latin-1 text without NUL (JSON
         from ``json.dumps`` is ASCII, hence fine).
     level : int, default 1
-        zlib compression level of the image data, 0-9: speed against size. On a
-        1024x1024 render-like frame (2-core x86 host): 0 stores (~3 ms, 4.2 MB),
-        1-3 run zlib's fast matcher (~7 ms, ~80 KB), 4-6 its lazy one (~13-15 ms,
-        ~59 KB), 9 the slowest (~70 ms, ~55 KB). Pillow's own level 1 takes ~22 ms.
+        zlib-ng compression level of the image data, 0-9: speed against size. On 1024x1024
+        renders (2-core x86 host, llvmpipe box): 0 stores (4 MB); 1 ~2.1 ms (fandisk 81 KB,
+        bunny 125 KB); 3 ~2.2-3.2 ms (45 / 84 KB); 6 ~4-7 ms (44 / 79 KB); 9 ~50-90 ms.
 
     Returns
     -------
@@ -58,11 +61,29 @@ def encode_png(rgba: Image, *, text: Mapping[str, str] | None = None, level: int
     _check_image(rgba)
     if isinstance(level, bool) or not isinstance(level, int) or level not in _LEVELS:
         raise ValueError(f"level must be an int from 0 (fastest) to 9 (smallest), got {level!r}")
-    chunks = b"".join(_text_chunk(k, v) for k, v in (text or {}).items())
-    png = bytes(imagecodecs.png_encode(rgba, level=level, filter=imagecodecs.PNG.FILTER.UP))
-    if not png.startswith(_SIGNATURE + b"\x00\x00\x00\x0dIHDR"):
-        raise AssertionError("imagecodecs.png_encode did not start with a PNG IHDR chunk")
-    return png[:_IHDR_END] + chunks + png[_IHDR_END:]
+    h, w, _ = rgba.shape
+    header = struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)  # 8-bit RGBA, deflate, no interlace
+    text_chunks = b"".join(_text_chunk(k, v) for k, v in (text or {}).items())
+    idat = imagecodecs.zlibng_encode(_up_filtered(rgba), level=level)
+    return (_SIGNATURE + _chunk(b"IHDR", header) + text_chunks + _chunk(b"IDAT", bytes(idat))
+            + _chunk(b"IEND", b""))
+
+
+def _up_filtered(rgba: Image) -> NDArray[np.uint8]:
+    """(h, 1 + 4w) uint8: each scanline as PNG filter type 2 (Up) bytes, the first row raw-up
+    from zero (PNG spec 9.2: Up(x) = Raw(x) - Prior(x) mod 256)."""
+    h, w, _ = rgba.shape
+    rows = rgba.reshape(h, w * 4)
+    out = np.empty((h, w * 4 + 1), dtype=np.uint8)
+    out[:, 0] = 2
+    out[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=out[1:, 1:])  # uint8 arithmetic wraps mod 256
+    return out
+
+
+def _chunk(kind: bytes, body: bytes) -> bytes:
+    """One PNG chunk: length, type, data, CRC-32 of type and data."""
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
 
 
 def read_png_text(data: bytes) -> dict[str, str]:
@@ -147,5 +168,4 @@ def _text_chunk(keyword: str, value: str) -> bytes:
         ) from None
     if "\x00" in value:
         raise ValueError(f"text value for {keyword!r} contains a NUL character")
-    crc = zlib.crc32(b"tEXt" + body)
-    return struct.pack(">I", len(body)) + b"tEXt" + body + struct.pack(">I", crc)
+    return _chunk(b"tEXt", body)
