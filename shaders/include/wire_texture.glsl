@@ -12,7 +12,7 @@ in vec3 v_bary;
 float wire_coverage() {
     vec3 d = v_bary / max(fwidth(v_bary), vec3(1e-6));
     float px = min(min(d.x, d.y), d.z);
-    return texture(u_wire_ramp, vec2(px / u_wire_reach, 0.5)).r * u_wire_color.a;
+    return textureLod(u_wire_ramp, vec2(px / u_wire_reach, 0.5), 0.0).r * u_wire_color.a;  // no mipmaps
 }
 
 vec4 apply_wire(vec4 color) {
