@@ -17,10 +17,12 @@ from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.context import GLInfo, context_info, create_context, release_context
 from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import LimitExceeded, RenderError
+from renderer.gl.pass_cache import PassCache
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.mesh import Mesh, load_mesh
 from renderer.png import encode_png
-from renderer.prepared import LRU, PreparedMesh
+from renderer.lru import LRU
+from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
 from renderer.svg import Drawing, write_svg
 from renderer.svg_fill import fill_request, palette, piecewise_constant, tone_index, tone_regions
@@ -79,6 +81,7 @@ class Renderer:
         self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
         self.targets: FramebufferPool[RenderTarget] = FramebufferPool(self.ctx, capacity=4)
         self.items: FramebufferPool[ItemTarget] = FramebufferPool(self.ctx, capacity=2)
+        self.pass_cache = PassCache()
 
     def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
         """Parse and prepare ``data``; the same bytes again come from the cache."""
@@ -110,7 +113,8 @@ class Renderer:
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
         target = self.targets.get((out.width, out.height, sampling),
                                   lambda: RenderTarget(self.ctx, out.width, out.height, sampling))
-        draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view), target)
+        draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view,
+                               self.pass_cache), target)
         image = target.read()
         if out.background == "transparent":
             image = unpremultiply(image)
@@ -159,6 +163,7 @@ class Renderer:
 
     def close(self) -> None:
         self.gpu.clear()
+        self.pass_cache.release()
         self.targets.release()
         self.items.release()
         self.programs.release()

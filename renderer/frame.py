@@ -20,6 +20,7 @@ from api_schemas.lines import LineStyle, Offset
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
 from renderer.gl.buffers import GpuMesh
+from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import RenderTarget
 from renderer.linesets import LineSet, line_sets
@@ -41,6 +42,7 @@ class FrameInputs:
     gpu: GpuMesh
     request: RenderRequest
     view: View
+    cache: PassCache
 
 
 def _stroke(style: LineStyle, scale: int) -> LineStroke:
@@ -74,7 +76,7 @@ def draw_frame(inputs: FrameInputs, target: RenderTarget) -> None:
     show_all = lines.hidden.mode == "show"
     target.use()
     target.clear(background_rgba(request.output.background))
-    fc = FillContext(ctx, inputs.programs, target.fbo, target.size, scale)
+    fc = FillContext(ctx, inputs.programs, target.fbo, target.size, scale, inputs.cache)
     light = light_direction(request.light, view)
     sets = line_sets(inputs.prepared, request, view)
     lt = LineTarget(ctx, inputs.programs["lines"], inputs.gpu, view, target.size)

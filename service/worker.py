@@ -18,7 +18,8 @@ from renderer.engine import Renderer
 from renderer.errors import InkmeshError, LimitExceeded, RenderError
 from renderer.features import crease_edges
 from renderer.mesh import load_mesh
-from renderer.prepared import LRU, PreparedMesh
+from renderer.lru import LRU
+from renderer.prepared import PreparedMesh
 from service.models import MeshStats
 from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
 from service.warmup import warm_up

@@ -11,6 +11,7 @@ from api_schemas.fill import Fill, FlatFill, GoochFill, LambertFill, NoFill, Too
 from api_schemas.lines import Offset, Wireframe
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
+from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import set_write_masks
 from renderer.passes.lines import blend_over
@@ -26,6 +27,7 @@ class FillContext:
     fbo: moderngl.Framebuffer
     size: tuple[int, int]  # framebuffer pixels
     scale: int  # supersampling factor: output pixels -> framebuffer pixels
+    cache: PassCache  # GL objects kept between frames of this context
 
 
 _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lambert",

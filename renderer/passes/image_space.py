@@ -21,7 +21,6 @@ grazing angle jumps in depth between pixels and can be taken for a contour.
 from __future__ import annotations
 
 import math
-import weakref
 from dataclasses import dataclass
 
 import moderngl
@@ -32,7 +31,7 @@ from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext
-from renderer.prepared import LRU, PreparedMesh
+from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 
 _BUFFER_CACHE = 2  # sizes kept per context
@@ -69,16 +68,10 @@ class ImageBuffers:
             obj.release()
 
 
-_buffers: weakref.WeakKeyDictionary[moderngl.Context, LRU[tuple[int, int], ImageBuffers]] = (
-    weakref.WeakKeyDictionary()
-)
-
-
 def _image_buffers(fc: FillContext) -> ImageBuffers:
-    cache = _buffers.get(fc.ctx)
-    if cache is None:
-        cache = _buffers[fc.ctx] = LRU(_BUFFER_CACHE, on_evict=ImageBuffers.release)
-    return cache.get_or_make(fc.size, lambda: ImageBuffers.make(fc.ctx, fc.size))
+    cache = fc.cache.lru("image_space", _BUFFER_CACHE, ImageBuffers.release)
+    image: ImageBuffers = cache.get_or_make(fc.size, lambda: ImageBuffers.make(fc.ctx, fc.size))
+    return image
 
 
 def screen_box(view: View, prepared: PreparedMesh, size: tuple[int, int], margin: int) -> tuple[int, int, int, int] | None:

@@ -21,7 +21,6 @@ ring widens. The ring lies on the surface, inside the outline, not across it.
 
 from __future__ import annotations
 
-import weakref
 
 import moderngl
 import numpy as np
@@ -31,7 +30,7 @@ from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext
-from renderer.prepared import LRU, PreparedMesh
+from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 from renderer.types import Faces
 
@@ -44,9 +43,6 @@ _FACE_MARGIN = 0.1
 
 # Sphere maps kept per context, by (size, ring width in texels): building one costs ~20 ms.
 _RING_CACHE = 4
-_rings: weakref.WeakKeyDictionary[moderngl.Context, LRU[tuple[int, float], moderngl.Texture]] = (
-    weakref.WeakKeyDictionary()
-)
 
 
 def ring_level(size: int, width: float) -> np.ndarray:
@@ -81,11 +77,10 @@ def _make_ring(ctx: moderngl.Context, size: int, width: float) -> moderngl.Textu
     return texture
 
 
-def sphere_map(ctx: moderngl.Context, size: int, width: float) -> moderngl.Texture:
-    cache = _rings.get(ctx)
-    if cache is None:
-        cache = _rings[ctx] = LRU(_RING_CACHE, on_evict=lambda t: t.release())
-    return cache.get_or_make((size, round(width, 3)), lambda: _make_ring(ctx, size, width))
+def sphere_map(fc: FillContext, size: int, width: float) -> moderngl.Texture:
+    cache = fc.cache.lru("sphere_maps", _RING_CACHE, lambda t: t.release())
+    ring: moderngl.Texture = cache.get_or_make((size, round(width, 3)), lambda: _make_ring(fc.ctx, size, width))
+    return ring
 
 
 def ring_faces(prepared: PreparedMesh, view: View) -> Faces:
@@ -125,7 +120,7 @@ def draw_texture_silhouette(
     program["u_color"].value = rgba(style.color)
     program["u_orthographic"].value = view.orthographic
     program["u_sphere"].value = 0
-    sphere_map(ctx, texture_size(fc.size), style.width * fc.scale).use(location=0)
+    sphere_map(fc, texture_size(fc.size), style.width * fc.scale).use(location=0)
     depth_writes = fc.fbo.depth_mask
     set_write_masks(fc.fbo, color=True, depth=False)
     ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
