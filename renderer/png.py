@@ -64,7 +64,7 @@ def encode_png(rgba: Image, *, text: Mapping[str, str] | None = None, level: int
     h, w, _ = rgba.shape
     header = struct.pack(">IIBBBBB", w, h, 8, 6, 0, 0, 0)  # 8-bit RGBA, deflate, no interlace
     text_chunks = b"".join(_text_chunk(k, v) for k, v in (text or {}).items())
-    idat = imagecodecs.zlibng_encode(_up_filtered(rgba), level=level)
+    idat = imagecodecs.zlibng_encode(_up_filtered(rgba).tobytes(), level=level)
     return (_SIGNATURE + _chunk(b"IHDR", header) + text_chunks + _chunk(b"IDAT", bytes(idat))
             + _chunk(b"IEND", b""))
 

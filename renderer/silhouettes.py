@@ -19,7 +19,8 @@ def front_facing(features: MeshFeatures, centroids: Points, view: View) -> np.nd
         toward_eye = -view.forward[None, :]
     else:
         toward_eye = view.eye[None, :] - centroids
-    return np.einsum("ij,ij->i", features.face_normals, toward_eye) > 0
+    facing: np.ndarray = np.einsum("ij,ij->i", features.face_normals, toward_eye) > 0
+    return facing
 
 
 def silhouette_edges(
@@ -40,4 +41,5 @@ def silhouette_edges(
         manifold = (features.edges[mask], features.edge_faces[mask])
     edges, faces = manifold
     facing = front_facing(features, centroids, view)
-    return edges[facing[faces[:, 0]] != facing[faces[:, 1]]]
+    sil: Edges = edges[facing[faces[:, 0]] != facing[faces[:, 1]]]
+    return sil

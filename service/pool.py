@@ -311,7 +311,7 @@ class RenderPool:
         return bool(self._slots) and not self._closing and all(s.state in ("ready", "busy") for s in self._slots)
 
     def status(self) -> Readiness:
-        workers = [WorkerState(index=s.index, state=s.state, renderer=s.renderer,  # type: ignore[arg-type]
+        workers = [WorkerState(index=s.index, state=s.state, renderer=s.renderer,
                                restarts=s.restarts, detail=s.detail) for s in self._slots]
         renderer = next((s.renderer for s in self._slots if s.renderer), None)
         return Readiness(status="ready" if self.ready else "starting", renderer=renderer, workers=workers)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import moderngl
 
@@ -26,7 +27,7 @@ def create_context(*, device_index: int | None = None) -> moderngl.Context:
 
     ``device_index`` pins the context to one EGL device on multi-GPU hosts.
     """
-    kwargs: dict[str, object] = {"backend": "egl", "libgl": _LIBGL, "libegl": _LIBEGL}
+    kwargs: dict[str, Any] = {"backend": "egl", "libgl": _LIBGL, "libegl": _LIBEGL}
     if device_index is not None:
         kwargs["device_index"] = device_index
     try:

@@ -34,7 +34,7 @@ def _fn(name: str, *argtypes: type) -> ctypes._CFuncPtr:  # type: ignore[name-de
     f = getattr(_lib(), name)
     f.argtypes = list(argtypes)
     f.restype = None
-    return f  # type: ignore[no-any-return]
+    return f
 
 
 def create_depth_stencil(width: int, height: int, samples: int) -> int:

@@ -112,7 +112,10 @@ def compile_program(ctx: moderngl.Context, spec: ProgramSpec) -> moderngl.Progra
     for stage, file in stages.items():
         sources[stage], file_maps[stage] = preprocess(file, dict(spec.defines))
     try:
-        return ctx.program(**sources)
+        return ctx.program(
+            vertex_shader=sources["vertex_shader"], fragment_shader=sources["fragment_shader"],
+            geometry_shader=sources.get("geometry_shader"),
+        )
     except moderngl.Error as exc:
         # moderngl titles each failing stage's log with the stage name ("fragment_shader");
         # each stage numbers its own sources, so map each section with its own file list.
@@ -136,3 +139,11 @@ class ProgramRegistry:
     def release(self) -> None:
         for program in self._programs.values():
             program.release()
+
+
+def uniform(program: moderngl.Program, name: str) -> moderngl.Uniform:
+    """``program[name]`` as the uniform it is (moderngl types members as a union)."""
+    member = program[name]
+    if not isinstance(member, moderngl.Uniform):
+        raise ShaderError(f"{name} is not a uniform of this program")
+    return member

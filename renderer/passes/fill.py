@@ -12,7 +12,7 @@ from api_schemas.lines import Offset, Wireframe
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.pass_cache import PassCache
-from renderer.gl.shaders import ProgramRegistry
+from renderer.gl.shaders import ProgramRegistry, uniform
 from renderer.gl.targets import set_write_masks
 from renderer.passes.lines import blend_over
 from renderer.passes.lines_texture import bind_wire_texture
@@ -71,21 +71,21 @@ def set_fill_uniforms(
     ctx: moderngl.Context, program: moderngl.Program, view: View, fill: Fill, light: np.ndarray
 ) -> list[moderngl.Texture]:
     """Uniforms of the fill program; returns textures to release after drawing."""
-    program["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
+    uniform(program, "u_mvp").write(view.mvp.T.astype("f4").tobytes())
     if "u_view" in program:
-        program["u_view"].write(view.view.T.astype("f4").tobytes())
+        uniform(program, "u_view").write(view.view.T.astype("f4").tobytes())
     if "u_light" in program:
-        program["u_light"].value = tuple(float(x) for x in light)
+        uniform(program, "u_light").value = tuple(float(x) for x in light)
     release: list[moderngl.Texture] = []
     if isinstance(fill, (FlatFill, LambertFill)):
-        program["u_color"].value = rgba(fill.color)
+        uniform(program, "u_color").value = rgba(fill.color)
         if isinstance(fill, LambertFill):
-            program["u_ambient"].value = fill.ambient
+            uniform(program, "u_ambient").value = fill.ambient
     elif isinstance(fill, GoochFill):
         base = np.array(rgba(fill.color)[:3])
-        program["u_cool"].value = tuple(np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * base, 0, 1))
-        program["u_warm"].value = tuple(np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * base, 0, 1))
-        program["u_alpha"].value = rgba(fill.color)[3]
+        uniform(program, "u_cool").value = tuple(np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * base, 0, 1))
+        uniform(program, "u_warm").value = tuple(np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * base, 0, 1))
+        uniform(program, "u_alpha").value = rgba(fill.color)[3]
     elif isinstance(fill, ToonFill):
         release = bind_toon(ctx, program, fill, view.orthographic)
     return release

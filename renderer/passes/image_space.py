@@ -30,9 +30,11 @@ from api_schemas.lines import ImageSpace
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
+from renderer.passes.lines import blend_over
 from renderer.passes.fill import FillContext
 from renderer.prepared import PreparedMesh
 from renderer.style import rgba
+from renderer.gl.shaders import uniform
 
 _BUFFER_CACHE = 2  # sizes kept per context
 # The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
@@ -110,11 +112,11 @@ def draw_image_space(
 
     # 1. G-buffer.
     g = programs["image_space_gbuffer"]
-    g["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
-    g["u_view"].write(view.view.T.astype("f4").tobytes())
-    g["u_depth_near"].value = float(-center - diameter / 2)
-    g["u_depth_scale"].value = float(1.0 / diameter)
-    g["u_orthographic"].value = view.orthographic
+    uniform(g, "u_mvp").write(view.mvp.T.astype("f4").tobytes())
+    uniform(g, "u_view").write(view.view.T.astype("f4").tobytes())
+    uniform(g, "u_depth_near").value = float(-center - diameter / 2)
+    uniform(g, "u_depth_scale").value = float(1.0 / diameter)
+    uniform(g, "u_orthographic").value = view.orthographic
     # Everything later passes read lies within the crack box plus two pixels.
     half = style.width * fc.scale / 2
     reach = int(math.ceil(half + 0.5))
@@ -135,9 +137,9 @@ def draw_image_space(
     # the ink reads is of this frame).
     ctx.disable(moderngl.DEPTH_TEST)
     c = programs["image_space_cracks"]
-    c["u_gbuffer"].value = 0
-    c["u_depth_threshold"].value = style.depth_threshold
-    c["u_cos_normal"].value = math.cos(math.radians(style.normal_threshold))
+    uniform(c, "u_gbuffer").value = 0
+    uniform(c, "u_depth_threshold").value = style.depth_threshold
+    uniform(c, "u_cos_normal").value = math.cos(math.radians(style.normal_threshold))
     buffers.gbuffer.use(location=0)
     buffers.c_fbo.use()
     ctx.scissor = crack_box
@@ -149,18 +151,17 @@ def draw_image_space(
 
     # 3. Ink into the target.
     ink = programs["image_space_ink"]
-    ink["u_cracks"].value = 0
-    ink["u_half_width"].value = half
-    ink["u_reach"].value = reach
-    ink["u_skip_level"].value = skip if skip <= _SKIP_LEVELS else -1
-    ink["u_color"].value = rgba(style.color)
+    uniform(ink, "u_cracks").value = 0
+    uniform(ink, "u_half_width").value = half
+    uniform(ink, "u_reach").value = reach
+    uniform(ink, "u_skip_level").value = skip if skip <= _SKIP_LEVELS else -1
+    uniform(ink, "u_color").value = rgba(style.color)
     buffers.cracks.use(location=0)
     fc.fbo.use()
     ctx.scissor = screen_box(view, prepared, fc.size, reach + 1)
     set_write_masks(fc.fbo, color=True, depth=False)
     ctx.enable(moderngl.BLEND)
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    blend_over(ctx)
     _fullscreen(ctx, ink)
     ctx.scissor = None
     ctx.disable(moderngl.BLEND)

@@ -11,6 +11,7 @@ from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.style import RGBA
 from renderer.types import Edges
+from renderer.gl.shaders import uniform
 
 # Lines are pulled toward the viewer by this much NDC depth on top of the fill's polygon
 # offset, so a wide quad spilling over the faces beside a crease is not cut by them.
@@ -38,23 +39,24 @@ class LineTarget:
 
 def set_line_uniforms(lt: LineTarget, stroke: LineStroke) -> None:
     program = lt.program
-    program["u_view"].write(lt.view.view.T.astype("f4").tobytes())
-    program["u_proj"].write(lt.view.proj.T.astype("f4").tobytes())
-    program["u_orthographic"].value = lt.view.orthographic
-    program["u_push"].value = stroke.push
-    program["u_viewport"].value = (float(lt.size[0]), float(lt.size[1]))
-    program["u_width"].value = stroke.width
-    program["u_color"].value = stroke.color
-    program["u_dash"].value = stroke.dash
-    program["u_shorten"].value = stroke.shorten
-    program["u_hard"].value = False
-    program["u_depth_bias"].value = stroke.depth_bias
+    uniform(program, "u_view").write(lt.view.view.T.astype("f4").tobytes())
+    uniform(program, "u_proj").write(lt.view.proj.T.astype("f4").tobytes())
+    uniform(program, "u_orthographic").value = lt.view.orthographic
+    uniform(program, "u_push").value = stroke.push
+    uniform(program, "u_viewport").value = (float(lt.size[0]), float(lt.size[1]))
+    uniform(program, "u_width").value = stroke.width
+    uniform(program, "u_color").value = stroke.color
+    uniform(program, "u_dash").value = stroke.dash
+    uniform(program, "u_shorten").value = stroke.shorten
+    uniform(program, "u_hard").value = False
+    uniform(program, "u_depth_bias").value = stroke.depth_bias
 
 
 def blend_over(ctx: moderngl.Context) -> None:
     """RGB over, alpha accumulates: a transparent background ends up premultiplied."""
     ctx.enable(moderngl.BLEND)
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+    # Separate alpha factors (glBlendFuncSeparate); moderngl's stub types only the pair form.
+    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,  # type: ignore[assignment]
                       moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
 
 

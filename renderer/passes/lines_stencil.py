@@ -21,6 +21,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext, fill_program, set_fill_uniforms
 from renderer.passes.lines import LineStroke, LineTarget, blend_over, set_line_uniforms
+from renderer.gl.shaders import uniform
 
 _REFS = 255
 
@@ -35,7 +36,7 @@ def draw_stencil_wireframe(
     surface_vao = gpu.surface_vao(surface)
     lines = lt.program
     set_line_uniforms(lt, stroke)
-    lines["u_hard"].value = True  # outlines mark whole pixels: no half-covered fringe
+    uniform(lines, "u_hard").value = True  # outlines mark whole pixels: no half-covered fringe
     # Non-indexed (f * 6 endpoints): draw i is then exactly vertices 6i..6i+5.
     outline = ctx.buffer(np.ascontiguousarray(gpu.vertices[gpu.faces[:, [0, 1, 1, 2, 2, 0]]], dtype=np.float32).tobytes())
     outline_vao = ctx.vertex_array(lines, [(outline, "3f", "in_position")])

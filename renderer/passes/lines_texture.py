@@ -11,6 +11,7 @@ import numpy as np
 
 from api_schemas.lines import Wireframe
 from renderer.style import rgba
+from renderer.gl.shaders import uniform
 
 _TEXELS = 128
 
@@ -33,7 +34,7 @@ def bind_wire_texture(
 ) -> list[moderngl.Texture]:
     tex, reach = wire_ramp(ctx, wire.width * scale)
     tex.use(location=2)
-    program["u_wire_ramp"].value = 2
-    program["u_wire_color"].value = rgba(wire.color)
-    program["u_wire_reach"].value = reach
+    uniform(program, "u_wire_ramp").value = 2
+    uniform(program, "u_wire_color").value = rgba(wire.color)
+    uniform(program, "u_wire_reach").value = reach
     return [tex]

@@ -30,10 +30,11 @@ from renderer.features import MeshFeatures
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.fill import FillContext
-from renderer.passes.lines import LineStroke, LineTarget, draw_edges
+from renderer.passes.lines import LineStroke, LineTarget, draw_edges, blend_over
 from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 from renderer.types import Edges
+from renderer.gl.shaders import uniform
 
 
 # Back faces turned further from the eye than this (|n·v| of the face) lie well inside the
@@ -104,19 +105,18 @@ def draw_backface_fill(
     ctx = fc.ctx
     push = (style.width if style.offset is None else style.offset) * fc.scale
     program = fc.programs["silhouette_hull"]
-    program["u_view"].write(view.view.T.astype("f4").tobytes())
-    program["u_proj"].write(view.proj.T.astype("f4").tobytes())
-    program["u_viewport"].value = (float(fc.size[0]), float(fc.size[1]))
-    program["u_offset"].value = push
-    program["u_color"].value = rgba(style.color)
+    uniform(program, "u_view").write(view.view.T.astype("f4").tobytes())
+    uniform(program, "u_proj").write(view.proj.T.astype("f4").tobytes())
+    uniform(program, "u_viewport").value = (float(fc.size[0]), float(fc.size[1]))
+    uniform(program, "u_offset").value = push
+    uniform(program, "u_color").value = rgba(style.color)
     depth_writes = fc.fbo.depth_mask
     set_write_masks(fc.fbo, color=True, depth=False)
     ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
     ctx.front_face = "ccw"
     ctx.cull_face = "front"
     ctx.depth_func = "<="
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    blend_over(ctx)
     gpu.smooth_vao(program, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
     ctx.cull_face = "back"
     ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)

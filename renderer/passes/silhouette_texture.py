@@ -29,10 +29,12 @@ from api_schemas.lines import Offset, TextureSilhouette
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
+from renderer.passes.lines import blend_over
 from renderer.passes.fill import FillContext
 from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 from renderer.types import Faces
+from renderer.gl.shaders import uniform
 
 # The ring never reaches beyond this n·v. Where the normal turns so fast that a ring of
 # ``width`` pixels would (small bumps, noisy scans, thin parts), coarse levels keep their
@@ -115,18 +117,17 @@ def draw_texture_silhouette(
         return
     ctx = fc.ctx
     program = fc.programs["silhouette_texture"]
-    program["u_mvp"].write(view.mvp.T.astype("f4").tobytes())
-    program["u_view"].write(view.view.T.astype("f4").tobytes())
-    program["u_color"].value = rgba(style.color)
-    program["u_orthographic"].value = view.orthographic
-    program["u_sphere"].value = 0
+    uniform(program, "u_mvp").write(view.mvp.T.astype("f4").tobytes())
+    uniform(program, "u_view").write(view.view.T.astype("f4").tobytes())
+    uniform(program, "u_color").value = rgba(style.color)
+    uniform(program, "u_orthographic").value = view.orthographic
+    uniform(program, "u_sphere").value = 0
     sphere_map(fc, texture_size(fc.size), style.width * fc.scale).use(location=0)
     depth_writes = fc.fbo.depth_mask
     set_write_masks(fc.fbo, color=True, depth=False)
     ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
     ctx.depth_func = "<="
-    ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
-                      moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+    blend_over(ctx)
     ctx.polygon_offset = (offset.factor, offset.units - 1.0)
     vao, index = gpu.smooth_faces_vao(program, prepared.features.vertex_normals, faces)
     vao.render(moderngl.TRIANGLES)

@@ -8,6 +8,7 @@ import numpy as np
 
 from api_schemas.fill import ToonFill
 from renderer.style import rgba, tone_colors
+from renderer.gl.shaders import uniform
 
 # Texels per tone: with linear filtering a band edge blends over one texel, 1/16 of a band.
 _TEXELS_PER_TONE = 16
@@ -42,9 +43,9 @@ def bind_toon(
     spec = specular_ramp(ctx, fill.specular.threshold)
     tones.use(location=0)
     spec.use(location=1)
-    program["u_tones"].value = 0
-    program["u_specular_ramp"].value = 1
-    program["u_specular"].value = fill.specular.enabled
-    program["u_specular_color"].value = rgba(fill.specular.color)
-    program["u_orthographic"].value = orthographic
+    uniform(program, "u_tones").value = 0
+    uniform(program, "u_specular_ramp").value = 1
+    uniform(program, "u_specular").value = fill.specular.enabled
+    uniform(program, "u_specular_color").value = rgba(fill.specular.color)
+    uniform(program, "u_orthographic").value = orthographic
     return [tones, spec]
