@@ -22,7 +22,7 @@ from typing import Any
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
-from renderer.camera import make_view
+from renderer.camera import make_view, screen_box
 from renderer.gl.item_buffer import ItemTarget
 from renderer.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
 from renderer.polylines import chain_runs, simplify
@@ -53,8 +53,12 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
     features = prepared.features
     state: dict[str, Any] = {}
 
+    item_size = (size * scale, size * scale)
+    box = screen_box(view, prepared.mesh.bounds, item_size, margin=2)
+
     def items() -> None:
-        state["items"] = r.items.get((size * scale, size * scale), lambda: ItemTarget(r.ctx, size * scale, size * scale)).draw(r.programs["item"], gpu, view.mvp)
+        target = r.items.get(item_size, lambda: ItemTarget(r.ctx, *item_size))
+        state["items"] = target.draw(r.programs["item"], gpu, view.mvp, box)
 
     def sampling() -> None:
         screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)

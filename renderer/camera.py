@@ -117,3 +117,21 @@ def light_direction(light: Light, view: View) -> np.ndarray:
     if light.space == "world":
         d = view.view[:3, :3] @ d
     return (d / np.linalg.norm(d)).astype(np.float32)
+
+
+def screen_box(
+    view: View, bounds: np.ndarray, size: tuple[int, int], margin: int
+) -> tuple[int, int, int, int] | None:
+    """Framebuffer rectangle (x, y, w, h), GL's lower-left origin, covering the projected
+    (2, 3) ``bounds`` box plus ``margin`` pixels, for a framebuffer of ``size``; None (the
+    whole frame) if a corner lies behind the eye."""
+    lo, hi = bounds
+    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])]) @ view.mvp.T
+    if (corners[:, 3] <= 1e-9).any():
+        return None
+    ndc = corners[:, :2] / corners[:, 3:4]
+    px = (ndc * 0.5 + 0.5) * np.array(size)
+    x0, y0 = np.maximum(np.floor(px.min(axis=0)).astype(int) - margin, 0)
+    x1, y1 = np.minimum(np.ceil(px.max(axis=0)).astype(int) + margin, np.array(size))
+    return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from api_schemas.request import RenderRequest
-from renderer.camera import View, make_view
+from renderer.camera import View, make_view, screen_box
 from renderer.drawing import Fill, build_drawing, visibility_scale
 from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
@@ -129,7 +129,8 @@ class Renderer:
         if request.lines.hidden.mode != "show":
             size = (out.width * scale, out.height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
-            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp)
+            box = screen_box(view, prepared.mesh.bounds, size, margin=2)
+            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
         drawing = build_drawing(prepared, request, view, items, scale, provenance_json(prov),
                                 self._svg_fill(prepared, request))
         png_request = request.model_copy(update={"output": out.model_copy(update={"format": "png"})})

@@ -26,8 +26,12 @@ class ItemTarget:
         self._depth = ctx.depth_renderbuffer(self.size)
         self.fbo = ctx.framebuffer(color_attachments=[self._color], depth_attachment=self._depth)
 
-    def draw(self, program: moderngl.Program, gpu: GpuMesh, mvp: Matrix4) -> ItemImage:
+    def draw(self, program: moderngl.Program, gpu: GpuMesh, mvp: Matrix4,
+             box: tuple[int, int, int, int] | None = None) -> ItemImage:
         """Rasterise every face of ``gpu`` with ``mvp``; the nearest face wins each pixel.
+
+        ``box`` (x, y, w, h, GL's lower-left origin): the part of the frame the mesh can
+        cover; only it is read back (the readback is most of this pass), the rest is 0.
 
         Returns
         -------
@@ -45,9 +49,15 @@ class ItemTarget:
         assert isinstance(uniform, moderngl.Uniform)
         uniform.write(mvp.T.astype("f4").tobytes())
         gpu.surface_vao(program).render(moderngl.TRIANGLES)
-        data = self.fbo.read(components=1, dtype="u4", alignment=1)
         w, h = self.size
-        return np.frombuffer(data, dtype=np.uint32).reshape(h, w)[::-1]
+        if box is None:
+            box = (0, 0, w, h)
+        x, y, bw, bh = box
+        out = np.zeros((h, w), dtype=np.uint32)
+        if bw > 0 and bh > 0:
+            data = self.fbo.read(viewport=box, components=1, dtype="u4", alignment=1)
+            out[y : y + bh, x : x + bw] = np.frombuffer(data, dtype=np.uint32).reshape(bh, bw)
+        return out[::-1]
 
     def release(self) -> None:
         self.fbo.release()

@@ -27,7 +27,7 @@ import moderngl
 import numpy as np
 
 from api_schemas.lines import ImageSpace
-from renderer.camera import View
+from renderer.camera import View, screen_box
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
 from renderer.passes.lines import blend_over
@@ -76,22 +76,6 @@ def _image_buffers(fc: FillContext) -> ImageBuffers:
     return image
 
 
-def screen_box(view: View, prepared: PreparedMesh, size: tuple[int, int], margin: int) -> tuple[int, int, int, int] | None:
-    """Framebuffer rectangle (x, y, w, h), GL's lower-left origin, covering the projected
-    bounding box of the mesh plus ``margin`` pixels; None (whole frame) if a corner lies
-    behind the eye."""
-    lo, hi = prepared.mesh.vertices.min(axis=0), prepared.mesh.vertices.max(axis=0)
-    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                        for z in (lo[2], hi[2])]) @ view.mvp.T
-    if (corners[:, 3] <= 1e-9).any():
-        return None
-    ndc = corners[:, :2] / corners[:, 3:4]
-    px = (ndc * 0.5 + 0.5) * np.array(size)
-    x0, y0 = np.maximum(np.floor(px.min(axis=0)).astype(int) - margin, 0)
-    x1, y1 = np.minimum(np.ceil(px.max(axis=0)).astype(int) + margin, np.array(size))
-    return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))
-
-
 def _fullscreen(ctx: moderngl.Context, program: moderngl.Program) -> None:
     """One viewport-covering triangle (fullscreen.vert makes its corners)."""
     vao = ctx.vertex_array(program, [])
@@ -120,8 +104,8 @@ def draw_image_space(
     # Everything later passes read lies within the crack box plus two pixels.
     half = style.width * fc.scale / 2
     reach = int(math.ceil(half + 0.5))
-    crack_box = screen_box(view, prepared, fc.size, 2 * reach + 2)
-    clear_box = screen_box(view, prepared, fc.size, 2 * reach + 4)
+    crack_box = screen_box(view, prepared.mesh.bounds, fc.size, 2 * reach + 2)
+    clear_box = screen_box(view, prepared.mesh.bounds, fc.size, 2 * reach + 4)
     # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
     # after binding its framebuffer and reset to None after drawing.
     buffers.g_fbo.use()
@@ -158,7 +142,7 @@ def draw_image_space(
     uniform(ink, "u_color").value = rgba(style.color)
     buffers.cracks.use(location=0)
     fc.fbo.use()
-    ctx.scissor = screen_box(view, prepared, fc.size, reach + 1)
+    ctx.scissor = screen_box(view, prepared.mesh.bounds, fc.size, reach + 1)
     set_write_masks(fc.fbo, color=True, depth=False)
     ctx.enable(moderngl.BLEND)
     blend_over(ctx)
