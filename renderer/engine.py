@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import hashlib
+import json
 from collections.abc import Callable
 from typing import Any
 
@@ -14,12 +14,12 @@ from renderer.drawing import Fill, build_drawing, visibility_scale
 from renderer.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.item_buffer import ItemTarget
-from renderer.gl.context import GLInfo, context_info, create_context, release_context
+from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
 from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import LimitExceeded, RenderError
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
-from renderer.mesh import Mesh, load_mesh
+from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
 from renderer.png import encode_png
 from renderer.lru import LRU
 from renderer.prepared import PreparedMesh
@@ -31,10 +31,12 @@ from renderer.types import Image
 
 class RenderResult:
     """One render: the raster ``image``, its ``provenance`` and, for ``output.format = svg``,
-    the vector ``drawing``. An SVG render makes its raster image only when asked for it."""
+    the vector ``drawing``. An SVG render makes its raster image only when asked for it, in
+    its renderer's context (made current for the call, the caller's restored after)."""
 
-    def __init__(self, image: Image | Callable[[], Image], provenance: dict[str, Any],
-                 drawing: Drawing | None = None) -> None:
+    def __init__(self, current: CurrentContext, image: Image | Callable[[], Image],
+                 provenance: dict[str, Any], drawing: Drawing | None = None) -> None:
+        self.current = current
         self._image = image
         self.provenance = provenance
         self.drawing = drawing
@@ -43,7 +45,8 @@ class RenderResult:
     def image(self) -> Image:
         """(h, w, 4) uint8 RGBA, row 0 the top, straight (not premultiplied) alpha."""
         if callable(self._image):
-            self._image = self._image()
+            with self.current:
+                self._image = self._image()
         return self._image
 
     def png(self, *, level: int = 1) -> bytes:
@@ -62,51 +65,93 @@ class RenderResult:
 
 
 def provenance_json(p: dict[str, Any]) -> str:
-    import json
-
     return json.dumps(p, sort_keys=True, separators=(",", ":"))
 
 
+class _Cached:
+    """A prepared mesh and, once drawn, its buffers in the renderer's context."""
+
+    def __init__(self, prepared: PreparedMesh) -> None:
+        self.prepared = prepared
+        self.gpu: GpuMesh | None = None
+
+    def release(self) -> None:
+        if self.gpu is not None:
+            self.gpu.release()
+            self.gpu = None
+
+
 class Renderer:
-    """Owns one EGL context; not thread-safe (one per process or worker)."""
+    """Owns one EGL context; not thread-safe (one per process or worker).
+
+    Every public method makes that context current for its duration and restores the
+    caller's afterwards, so several Renderers (one per GPU) and an application's own GL
+    contexts can live in one thread. Prepared meshes are kept in one LRU keyed by
+    :func:`renderer.mesh.content_hash` (the service's mesh id); evicting one frees its GPU
+    buffers.
+    """
 
     def __init__(self, *, cache_size: int = 16, device_index: int | None = None,
-                 max_faces: int = 2_000_000, stencil_max_faces: int = 50_000) -> None:
-        self.ctx = create_context(device_index=device_index)
-        self.info: GLInfo = context_info(self.ctx)
-        self.programs = ProgramRegistry(self.ctx)
+                 max_faces: int = 2_000_000, max_bytes: int = 200 * 2**20,
+                 stencil_max_faces: int = 50_000) -> None:
+        self.current = CurrentContext.create(device_index=device_index)
+        self.ctx = self.current.ctx
+        with self.current:
+            self.info: GLInfo = context_info(self.ctx)
+            self.programs = ProgramRegistry(self.ctx)
+            self.targets: FramebufferPool[RenderTarget] = FramebufferPool(self.ctx, capacity=4)
+            self.items: FramebufferPool[ItemTarget] = FramebufferPool(self.ctx, capacity=2)
         self.max_faces = max_faces
+        self.max_bytes = max_bytes
         self.stencil_max_faces = stencil_max_faces
-        self.meshes: LRU[str, PreparedMesh] = LRU(cache_size)
-        self.gpu: LRU[str, GpuMesh] = LRU(cache_size, on_evict=GpuMesh.release)
-        self.targets: FramebufferPool[RenderTarget] = FramebufferPool(self.ctx, capacity=4)
-        self.items: FramebufferPool[ItemTarget] = FramebufferPool(self.ctx, capacity=2)
+        self.meshes: LRU[str, _Cached] = LRU(cache_size, on_evict=self._release_cached)
         self.pass_cache = PassCache()
 
+    @in_context
     def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
         """Parse and prepare ``data``; the same bytes again come from the cache."""
-        key = hashlib.sha256(data).hexdigest() + ":" + filename_or_format.rsplit(".", 1)[-1].lower()
-        return self.meshes.get_or_make(
-            key, lambda: PreparedMesh.build(load_mesh(data, filename_or_format, max_faces=self.max_faces))
-        )
+        key = content_hash(data, detect_format(filename_or_format))
+        entry = self.meshes.get_or_make(key, lambda: _Cached(PreparedMesh.build(
+            load_mesh(data, filename_or_format, max_faces=self.max_faces, max_bytes=self.max_bytes))))
+        return entry.prepared
 
     def prepare(self, mesh: Mesh) -> PreparedMesh:
-        return self.meshes.get_or_make(mesh.content_hash, lambda: PreparedMesh.build(mesh))
+        """``mesh`` with its features, from the cache when its content hash is there."""
+        return self.meshes.get_or_make(mesh.content_hash, lambda: _Cached(PreparedMesh.build(mesh))).prepared
+
+    def cached(self, key: str) -> PreparedMesh | None:
+        """The prepared mesh of content hash ``key`` if the cache holds it (now most recent)."""
+        entry = self.meshes.get(key)
+        return None if entry is None else entry.prepared
+
+    def forget(self, key: str) -> None:
+        """Drop the mesh of content hash ``key`` from the cache, freeing its GPU buffers."""
+        self.meshes.pop(key)
+
+    def held(self) -> tuple[str, ...]:
+        """Content hashes of the cached meshes, least recently used first."""
+        return tuple(self.meshes.keys())
 
     def _gpu(self, prepared: PreparedMesh) -> GpuMesh:
-        mesh = prepared.mesh
-        return self.gpu.get_or_make(
-            mesh.content_hash,
-            lambda: GpuMesh(self.ctx, mesh.vertices, mesh.faces, prepared.features.corner_normals),
-        )
+        entry = self.meshes.get_or_make(prepared.mesh.content_hash, lambda: _Cached(prepared))
+        if entry.gpu is None:
+            mesh = entry.prepared.mesh
+            entry.gpu = GpuMesh(self.ctx, mesh.vertices, mesh.faces, entry.prepared.features.corner_normals)
+        return entry.gpu
 
+    def _release_cached(self, entry: _Cached) -> None:
+        with self.current:
+            entry.release()
+
+    @in_context
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
         self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         if out.format == "svg":
             return self._render_svg(prepared, request, view)
-        return RenderResult(self._raster(prepared, request, view), provenance(request, view, self.info))
+        return RenderResult(self.current, self._raster(prepared, request, view),
+                            provenance(request, view, self.info))
 
     def _raster(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> Image:
         out = request.output
@@ -134,7 +179,7 @@ class Renderer:
         drawing = build_drawing(prepared, request, view, items, scale, provenance_json(prov),
                                 self._svg_fill(prepared, request))
         png_request = request.model_copy(update={"output": out.model_copy(update={"format": "png"})})
-        return RenderResult(lambda: self._raster(prepared, png_request, view), prov, drawing)
+        return RenderResult(self.current, lambda: self._raster(prepared, png_request, view), prov, drawing)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         mode = request.output.svg_fill
@@ -163,11 +208,13 @@ class Renderer:
             )
 
     def close(self) -> None:
-        self.gpu.clear()
-        self.pass_cache.release()
-        self.targets.release()
-        self.items.release()
-        self.programs.release()
+        """Free every GL object, then the context (which no call may use afterwards)."""
+        with self.current:
+            self.meshes.clear()
+            self.pass_cache.release()
+            self.targets.release()
+            self.items.release()
+            self.programs.release()
         release_context(self.ctx)
 
 

@@ -35,6 +35,13 @@ class LRU(Generic[K, V]):
                 self.on_evict(old)
         return value
 
+    def get(self, key: K) -> V | None:
+        """The value of ``key`` (now the most recent), or None; counts neither hit nor miss."""
+        if key not in self._items:
+            return None
+        self._items.move_to_end(key)
+        return self._items[key]
+
     def keys(self) -> list[K]:
         """Keys, least recently used first."""
         return list(self._items)

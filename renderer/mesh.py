@@ -67,6 +67,15 @@ class Mesh:
         return center, radius
 
 
+def content_hash(data: bytes, fmt: str) -> str:
+    """sha256 hex of the normalised format name, a NUL and the file bytes.
+
+    The one identity of a mesh: ``Mesh.content_hash``, the Renderer's cache key and the
+    service's mesh id.
+    """
+    return hashlib.sha256(fmt.encode() + b"\0" + data).hexdigest()
+
+
 @cache
 def supported_formats() -> tuple[str, ...]:
     """The normalised format names trimesh can read in this environment, sorted."""
@@ -120,7 +129,7 @@ def load_mesh(
         raise LimitExceeded(f"mesh file is {len(data):,} bytes; the limit is {max_bytes:,} bytes")
     if len(data) == 0:
         raise MeshError("mesh file is empty (0 bytes)")
-    digest = hashlib.sha256(fmt.encode() + b"\0" + data).hexdigest()
+    digest = content_hash(data, fmt)
     if fmt == "3mf":
         _check_archive(data, max_bytes)
     baked_vertices, baked_faces = _flatten(_parse(data, fmt), fmt, max_faces)

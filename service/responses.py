@@ -7,6 +7,7 @@ import hashlib
 from fastapi import Response
 
 from api_schemas.request import RenderRequest
+from renderer.mesh import content_hash
 from service.protocol import Rendered
 from service.version import package_version
 
@@ -14,8 +15,8 @@ RENDERER_HEADER = "X-Inkmesh-Renderer"
 
 
 def mesh_id_of(fmt: str, data: bytes) -> str:
-    """The mesh id: sha256 hex of the format name, a NUL and the file bytes (= Mesh.content_hash)."""
-    return hashlib.sha256(fmt.encode() + b"\0" + data).hexdigest()
+    """The mesh id: :func:`renderer.mesh.content_hash` (= ``Mesh.content_hash``)."""
+    return content_hash(data, fmt)
 
 
 def etag_of(mesh_id: str, request: RenderRequest) -> str:

@@ -23,4 +23,4 @@ def warm_up(renderer: Renderer) -> None:
     for name in PRESETS:
         request = RenderRequest.model_validate({"preset": name, "output": {"width": _SIZE, "height": _SIZE}})
         renderer.render(prepared, request).png()
-    renderer.gpu.pop("warmup")
+    renderer.forget("warmup")

@@ -17,8 +17,6 @@ from multiprocessing.connection import Connection
 from renderer.engine import Renderer
 from renderer.errors import InkmeshError, LimitExceeded, RenderError
 from renderer.features import crease_edges
-from renderer.mesh import load_mesh
-from renderer.lru import LRU
 from renderer.prepared import PreparedMesh
 from service.models import MeshStats
 from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
@@ -57,25 +55,22 @@ class Worker:
         if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
-                                 max_faces=config.max_faces, stencil_max_faces=config.stencil_max_faces)
-        self.meshes: LRU[str, PreparedMesh] = LRU(config.cache_size, on_evict=self._evicted)
+                                 max_faces=config.max_faces, max_bytes=config.max_bytes,
+                                 stencil_max_faces=config.stencil_max_faces)
         warm_up(self.renderer)
 
     def handle(self, job: Job) -> Reply:
         try:
             if job.fault and self.config.fault_injection:
                 inject(job.fault)
-            misses = self.meshes.misses
-            prepared = self.meshes.get_or_make(job.mesh_id, lambda: self._prepare(job))
-            parsed = self.meshes.misses > misses
+            prepared = self.renderer.cached(job.mesh_id)
+            parsed = prepared is None
+            if prepared is None:
+                prepared = self._load(job)
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.held())
             assert job.request is not None
-            result = self.renderer.render(prepared, job.request)
-            if job.request.output.format == "svg":
-                body, media_type = result.svg(), "image/svg+xml"
-            else:
-                body, media_type = result.png(level=self.config.png_level), "image/png"
+            body, media_type = self.renderer.render(prepared, job.request).encode(level=self.config.png_level)
             return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.held())
         except InkmeshError as exc:
             return Failed(type(exc).__name__, str(exc), self.held())
@@ -87,20 +82,19 @@ class Worker:
             return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
                           "the error is logged on the server", self.held())
 
-    def _prepare(self, job: Job) -> PreparedMesh:
+    def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
-        mesh = load_mesh(job.data, job.fmt, max_faces=self.config.max_faces, max_bytes=self.config.max_bytes)
-        return PreparedMesh.build(mesh)
-
-    def _evicted(self, prepared: PreparedMesh) -> None:
-        self.renderer.gpu.pop(prepared.mesh.content_hash)  # its GPU buffers go with it
+        prepared = self.renderer.load(job.data, job.fmt)
+        if prepared.mesh.content_hash != job.mesh_id:
+            raise RenderError(f"worker {self.config.index}: mesh {job.mesh_id} arrived as "
+                              f"{prepared.mesh.content_hash} (format {job.fmt!r})")
+        return prepared
 
     def held(self) -> tuple[str, ...]:
-        return tuple(self.meshes.keys())
+        return self.renderer.held()
 
     def close(self) -> None:
-        self.meshes.clear()
         self.renderer.close()
 
 

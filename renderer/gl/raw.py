@@ -1,7 +1,9 @@
-"""The only ctypes GL calls: what moderngl has no API for (stencil, depth-stencil buffers).
+"""The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
+buffers, which EGL context is current).
 
-Calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
-one moderngl made current). Every function takes plain ints.
+GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
+one moderngl made current); EGL calls through ``libEGL.so.1``, the library glcontext loads.
+Every function takes plain ints.
 """
 
 from __future__ import annotations
@@ -27,6 +29,44 @@ _i = ctypes.c_int
 @cache
 def _lib() -> ctypes.CDLL:
     return ctypes.CDLL("libOpenGL.so.0")
+
+
+@cache
+def _egl() -> ctypes.CDLL:
+    return ctypes.CDLL("libEGL.so.1")
+
+
+EGL_DRAW, EGL_READ = 0x3059, 0x305A
+
+
+@cache
+def _egl_fn(name: str, restype: type | None, *argtypes: type) -> ctypes._CFuncPtr:  # type: ignore[name-defined]
+    f = getattr(_egl(), name)
+    f.argtypes = list(argtypes)
+    f.restype = restype
+    return f
+
+
+EglBinding = tuple[int, int, int, int]  # (display, draw surface, read surface, context); 0 = none
+
+
+def egl_current() -> EglBinding:
+    """What this thread has current now: display, draw and read surfaces, context."""
+    vp = ctypes.c_void_p
+    display = _egl_fn("eglGetCurrentDisplay", vp)() or 0
+    draw = _egl_fn("eglGetCurrentSurface", vp, _i)(EGL_DRAW) or 0
+    read = _egl_fn("eglGetCurrentSurface", vp, _i)(EGL_READ) or 0
+    context = _egl_fn("eglGetCurrentContext", vp)() or 0
+    return (display, draw, read, context)
+
+
+def egl_make_current(binding: EglBinding) -> bool:
+    """``eglMakeCurrent`` of ``binding``; False when EGL refused it."""
+    vp = ctypes.c_void_p
+    display, draw, read, context = binding
+    ok = _egl_fn("eglMakeCurrent", ctypes.c_uint, vp, vp, vp, vp)(
+        vp(display), vp(draw or None), vp(read or None), vp(context or None))
+    return bool(ok)
 
 
 @cache

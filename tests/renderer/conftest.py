@@ -25,9 +25,11 @@ def session_renderer() -> Iterator[Renderer]:
 @pytest.fixture
 def renderer(session_renderer: Renderer) -> Iterator[Renderer]:
     ctx = session_renderer.ctx
-    assert ctx.error == "GL_NO_ERROR", "GL error left over before the test"
+    with session_renderer.current:  # glGetError asks the current context: make it ours
+        assert ctx.error == "GL_NO_ERROR", "GL error left over before the test"
     yield session_renderer
-    assert ctx.error == "GL_NO_ERROR", "the test left a GL error"
+    with session_renderer.current:
+        assert ctx.error == "GL_NO_ERROR", "the test left a GL error"
 
 
 class Scene:
