@@ -216,7 +216,7 @@ def candidates() -> dict[str, Encoder | str]:
     except ImportError:
         out["hand: libdeflate"] = "not installed"
     try:
-        from renderer.png import encode_png
+        from renderer.raster.png import encode_png
 
         out["inkmesh encode_png level=1 (default)"] = lambda im: encode_png(im)
     except ImportError:

@@ -24,10 +24,10 @@ from api_schemas.request import RenderRequest
 from renderer import Renderer
 from renderer.camera import make_view, screen_box
 from renderer.gl.item_buffer import ItemTarget
-from renderer.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
-from renderer.polylines import chain_runs, simplify
-from renderer.svg import write_svg
-from renderer.visibility import Screen, edge_faces_of, edge_runs
+from renderer.vector.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
+from renderer.vector.polylines import chain_runs, simplify
+from renderer.vector.svg import write_svg
+from renderer.vector.visibility import Screen, edge_faces_of, edge_runs
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
 

@@ -10,8 +10,8 @@ import numpy as np
 
 from api_schemas.request import RenderRequest
 from renderer.camera import View, make_view, screen_box
-from renderer.drawing import Fill, build_drawing, visibility_scale
-from renderer.frame import FrameInputs, draw_frame
+from renderer.vector.drawing import Fill, build_drawing, visibility_scale
+from renderer.raster.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
@@ -20,12 +20,12 @@ from renderer.errors import LimitExceeded, RenderError
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
-from renderer.png import encode_png
+from renderer.raster.png import encode_png
 from renderer.lru import LRU
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
-from renderer.svg import Drawing, write_svg
-from renderer.svg_fill import fill_request, palette, piecewise_constant, tone_index, tone_regions
+from renderer.vector.svg import Drawing, write_svg
+from renderer.vector.fill import fill_request, palette, piecewise_constant, tone_index, tone_regions
 from renderer.types import Image
 
 

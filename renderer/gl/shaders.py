@@ -41,7 +41,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
        for mode, frag in _FILLS.items()},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
-    # Silhouette passes (renderer/passes/silhouette*.py, image_space.py).
+    # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).
     "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),
     "silhouette_hull": ProgramSpec("silhouette_hull.vert", "silhouette_hull.frag"),
     "image_space_gbuffer": ProgramSpec("surface.vert", "image_space_gbuffer.frag"),

@@ -10,7 +10,7 @@ from meshgen import cube_obj
 from PIL import Image
 
 from api_schemas.request import RenderRequest
-from renderer.png import read_png_text
+from renderer.raster.png import read_png_text
 
 
 def test_same_bytes_twice_hit_the_feature_cache(renderer, meshes_dir) -> None:  # type: ignore[no-untyped-def]

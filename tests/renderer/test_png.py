@@ -1,4 +1,4 @@
-"""renderer.png: exact RGBA round trips, tEXt chunks, input checks, determinism."""
+"""renderer.raster.png: exact RGBA round trips, tEXt chunks, input checks, determinism."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from PIL import Image as PILImage
 
-from renderer.png import encode_png, read_png_text
+from renderer.raster.png import encode_png, read_png_text
 from renderer.types import Image
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from renderer.polylines import Polylines, chain, chain_runs, simplify, trim
-from renderer.visibility import Runs
+from renderer.vector.polylines import Polylines, chain, chain_runs, simplify, trim
+from renderer.vector.visibility import Runs
 
 
 def _nodes(xy: list[tuple[float, float]]) -> np.ndarray:

@@ -21,8 +21,8 @@ from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
-from renderer.polylines import Polylines
-from renderer.svg_fill import Region
+from renderer.vector.polylines import Polylines
+from renderer.vector.fill import Region
 
 DECIMALS = 2
 _NS = ('xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '

@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from api_schemas.lines import Hidden
-from renderer.passes.lines import LineStroke, LineTarget, draw_edges
+from renderer.raster.passes.lines import LineStroke, LineTarget, draw_edges
 from renderer.style import rgba
 from renderer.linesets import LineSet
 

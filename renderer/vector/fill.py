@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 from api_schemas.fill import FlatFill, GoochFill, LambertFill, NoFill, Specular, ToonFill
 from api_schemas.lines import Boundary, Crease, Lines, ObjectSpace
 from api_schemas.request import RenderRequest
-from renderer.polylines import Polylines, simplify
+from renderer.vector.polylines import Polylines, simplify
 from renderer.style import rgba, tone_colors
 from renderer.types import Image
 

@@ -19,8 +19,8 @@ from renderer.camera import View
 from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
-from renderer.passes.fill import FillContext, fill_program, set_fill_uniforms
-from renderer.passes.lines import LineStroke, LineTarget, blend_over, set_line_uniforms
+from renderer.raster.passes.fill import FillContext, fill_program, set_fill_uniforms
+from renderer.raster.passes.lines import LineStroke, LineTarget, blend_over, set_line_uniforms
 from renderer.gl.shaders import uniform
 
 _REFS = 255

@@ -22,7 +22,7 @@ from scipy.sparse.csgraph import connected_components  # type: ignore[import-unt
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
 from renderer.types import Edges
-from renderer.visibility import Runs
+from renderer.vector.visibility import Runs
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]

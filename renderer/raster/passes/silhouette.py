@@ -15,10 +15,10 @@ from api_schemas.lines import (
 )
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
-from renderer.passes.fill import FillContext
-from renderer.passes.image_space import draw_image_space
-from renderer.passes.silhouette_backface import draw_backface_fill, draw_backface_lines
-from renderer.passes.silhouette_texture import draw_texture_silhouette
+from renderer.raster.passes.fill import FillContext
+from renderer.raster.passes.image_space import draw_image_space
+from renderer.raster.passes.silhouette_backface import draw_backface_fill, draw_backface_lines
+from renderer.raster.passes.silhouette_texture import draw_texture_silhouette
 from renderer.prepared import PreparedMesh
 
 

@@ -29,8 +29,8 @@ from api_schemas.lines import Offset, TextureSilhouette
 from renderer.camera import View
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
-from renderer.passes.lines import blend_over
-from renderer.passes.fill import FillContext
+from renderer.raster.passes.lines import blend_over
+from renderer.raster.passes.fill import FillContext
 from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 from renderer.types import Faces

@@ -14,9 +14,9 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry, uniform
 from renderer.gl.targets import set_write_masks
-from renderer.passes.lines import blend_over
-from renderer.passes.lines_texture import bind_wire_texture
-from renderer.passes.toon import bind_toon
+from renderer.raster.passes.lines import blend_over
+from renderer.raster.passes.lines_texture import bind_wire_texture
+from renderer.raster.passes.toon import bind_toon
 from renderer.style import rgba
 
 

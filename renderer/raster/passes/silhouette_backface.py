@@ -29,8 +29,8 @@ from renderer.camera import View
 from renderer.features import MeshFeatures
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.targets import set_write_masks
-from renderer.passes.fill import FillContext
-from renderer.passes.lines import LineStroke, LineTarget, draw_edges, blend_over
+from renderer.raster.passes.fill import FillContext
+from renderer.raster.passes.lines import LineStroke, LineTarget, draw_edges, blend_over
 from renderer.prepared import PreparedMesh
 from renderer.style import rgba
 from renderer.types import Edges

@@ -21,7 +21,7 @@ import numpy as np
 
 from api_schemas.lines import Halo, Offset
 from renderer.gl.targets import set_write_masks
-from renderer.passes.lines import LineStroke, LineTarget, set_line_uniforms
+from renderer.raster.passes.lines import LineStroke, LineTarget, set_line_uniforms
 from renderer.types import Edges, Points
 
 # The thick lines sit this far behind the lines (fraction of the bounding-sphere radius,

@@ -1,5 +1,5 @@
 """The vector drawing of one request: line sets -> visible/hidden runs -> chained, simplified
-polylines in layers, with halos and the fill layer, ready for :func:`renderer.svg.write_svg`.
+polylines in layers, with halos and the fill layer, ready for :func:`renderer.vector.svg.write_svg`.
 
 Silhouettes in SVG are always the object-space edges for the request's camera, whatever the
 raster ``method`` (texture, back-face and image-space silhouettes are raster techniques);
@@ -17,11 +17,11 @@ from api_schemas.lines import ObjectSpace
 from api_schemas.request import RenderRequest
 from renderer.camera import View
 from renderer.linesets import LineSet, line_sets
-from renderer.polylines import Polylines, chain_runs, simplify, trim
+from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
 from renderer.prepared import PreparedMesh
-from renderer.svg import Drawing, Halo, LineLayer, Stroke
-from renderer.svg_fill import Region
-from renderer.visibility import Screen, all_visible, edge_faces_of, edge_runs
+from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke
+from renderer.vector.fill import Region
+from renderer.vector.visibility import Screen, all_visible, edge_faces_of, edge_runs
 
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
 SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)

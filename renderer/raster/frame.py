@@ -24,12 +24,12 @@ from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import RenderTarget
 from renderer.linesets import LineSet, line_sets
-from renderer.passes.fill import FillContext, draw_fill
-from renderer.passes.halo import draw_halo_depth
-from renderer.passes.hidden_line import draw_hidden
-from renderer.passes.lines import LineStroke, LineTarget, draw_edges
-from renderer.passes.lines_stencil import draw_stencil_wireframe
-from renderer.passes.silhouette import draw_silhouette_pass
+from renderer.raster.passes.fill import FillContext, draw_fill
+from renderer.raster.passes.halo import draw_halo_depth
+from renderer.raster.passes.hidden_line import draw_hidden
+from renderer.raster.passes.lines import LineStroke, LineTarget, draw_edges
+from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
+from renderer.raster.passes.silhouette import draw_silhouette_pass
 from renderer.prepared import PreparedMesh
 from renderer.style import background_rgba, rgba
 
