@@ -1,4 +1,4 @@
-"""The strict base model and the constrained types every schema reuses."""
+"""The base models (requests: strict; responses) and the constrained types every schema reuses."""
 
 from __future__ import annotations
 
@@ -11,6 +11,12 @@ class Strict(BaseModel):
     """Frozen, no unknown fields, no lax coercion (``false`` is not a number)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+
+class ResponseBody(BaseModel):
+    """Frozen, no unknown fields; not strict: the service builds these bodies itself."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 Color = Annotated[

@@ -10,10 +10,10 @@ from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
 from service import errors, openapi, webui
-from service.metrics import Metrics
 from service.body_limit import BodyLimit
-from service.request_metrics import RequestMetrics
+from service.metrics import Metrics
 from service.pool import RenderPool
+from service.request_metrics import RequestMetrics
 from service.routes import health, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store

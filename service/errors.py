@@ -18,12 +18,23 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException
 
 from renderer.errors import (
-    CameraError, InkmeshError, LimitExceeded, MeshError, RenderError, RenderTimeout, ShaderError,
+    CameraError,
+    InkmeshError,
+    LimitExceeded,
+    MeshError,
+    RenderError,
+    RenderTimeout,
+    ShaderError,
     UnsupportedFormat,
 )
 from renderer.mesh import supported_formats
 from service.exceptions import (
-    InvalidParams, NotAcceptable, NotFound, ServiceError, Unavailable, WorkerCrashed,
+    InvalidParams,
+    NotAcceptable,
+    NotFound,
+    ServiceError,
+    Unavailable,
+    WorkerCrashed,
 )
 
 log = logging.getLogger("inkmesh.service")

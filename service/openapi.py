@@ -10,8 +10,8 @@ from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute
 
 from api_schemas.presets import BASE, PRESETS
+from api_schemas.problems import Problem, UnavailableProblem, UnsupportedFormatProblem, ValidationProblem
 from api_schemas.request import preset_request
-from service.models import Problem, UnavailableProblem, UnsupportedFormatProblem, ValidationProblem
 
 _REF = "#/components/schemas/{model}"
 

@@ -18,12 +18,12 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
+from api_schemas.health import Readiness, WorkerState
 from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError, RenderTimeout
 from service.dispatch import IdleWorker, assign
 from service.exceptions import ServiceError, Unavailable, WorkerCrashed
 from service.metrics import Metrics
-from service.models import Readiness, WorkerState
 from service.process import WorkerProcess
 from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
 from service.settings import Settings
@@ -98,7 +98,7 @@ class RenderPool:
                     pass
         procs = [s.proc for s in self._slots if s.proc is not None]
         done = await asyncio.gather(*(asyncio.to_thread(p.join, _STOP_TIMEOUT_S) for p in procs))
-        for proc, finished in zip(procs, done):
+        for proc, finished in zip(procs, done, strict=True):
             if not finished:
                 proc.kill()
                 await asyncio.to_thread(proc.join, _STOP_TIMEOUT_S)

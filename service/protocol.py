@@ -13,8 +13,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
+from api_schemas.meshes import MeshStats
 from api_schemas.request import RenderRequest
-from service.models import MeshStats
 
 JobKind = Literal["render", "stats"]
 

@@ -24,9 +24,9 @@ from collections import OrderedDict
 from pathlib import Path
 from typing import Protocol
 
+from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.exceptions import NotFound
-from service.models import MeshInfo
 from service.settings import Settings
 
 log = logging.getLogger("inkmesh.store")

@@ -34,8 +34,8 @@ import redis
 from redis.backoff import NoBackoff
 from redis.retry import Retry
 
+from api_schemas.meshes import MeshInfo
 from service.exceptions import NotFound, Unavailable
-from service.models import MeshInfo
 
 log = logging.getLogger("inkmesh.store")
 

@@ -14,11 +14,11 @@ import signal
 import time
 from multiprocessing.connection import Connection
 
+from api_schemas.meshes import MeshStats
 from renderer.engine import Renderer
-from renderer.errors import InkmeshError, LimitExceeded, RenderError
+from renderer.errors import InkmeshError, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
-from service.models import MeshStats
 from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
 from service.warmup import warm_up
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
 
+from api_schemas.health import Health, Readiness
 from service.deps import MetricsDep, PoolDep, StoreDep
 from service.metrics import CONTENT_TYPE
-from service.models import Health, Readiness
 
 router = APIRouter(tags=["health"])
 

@@ -7,11 +7,11 @@ from typing import Annotated
 from fastapi import APIRouter, Body, File, Form, Header, Path, Response, UploadFile
 from fastapi.concurrency import run_in_threadpool
 
+from api_schemas.meshes import MeshInfo
 from api_schemas.request import RenderRequest
 from service import openapi
 from service.deps import FaultDep, MetricsDep, PoolDep, SettingsDep, StoreDep
 from service.exceptions import NotFound
-from service.models import MeshInfo
 from service.params import finalize
 from service.protocol import Job, Rendered, Stats
 from service.responses import etag_of, image_response, matches, not_modified

@@ -6,7 +6,6 @@ from collections.abc import Iterator
 
 import httpx
 import pytest
-
 from liveserver import LiveServer, base_settings, start_server, stop_server
 
 

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import httpx
 import uvicorn
-
 from meshgen import cube_obj
+
 from service.app import create_app
 from service.settings import Settings
 

@@ -14,7 +14,6 @@ import time
 from pathlib import Path
 
 import httpx
-
 from liveserver import CUBE, SMALL
 
 

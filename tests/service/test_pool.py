@@ -11,7 +11,6 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import httpx
-
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
 
 

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from service.exceptions import NotFound
-from service.models import MeshInfo
-from service.store import DiskMeshStore
+from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
+from service.exceptions import NotFound
+from service.store import DiskMeshStore
 
 
 def info(n: int, size: int) -> MeshInfo:

@@ -13,12 +13,12 @@ from pathlib import Path
 import httpx
 import pytest
 import redis
-
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, start_server, stop_server
-from service.exceptions import NotFound
-from service.models import MeshInfo
-from service.store_redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
 from sysdeps import ensure_apt
+
+from api_schemas.meshes import MeshInfo
+from service.exceptions import NotFound
+from service.store_redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
 
 
 def free_port() -> int:

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import httpx
 import uvicorn
-
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, stop_server
+
 from service.app import create_app
 
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import httpx
+from liveserver import LiveServer
 
 from api_schemas.presets import PRESETS
-from liveserver import LiveServer
 
 
 def test_healthz_is_ok(client: httpx.Client) -> None:

@@ -8,10 +8,9 @@ import json
 from pathlib import Path
 
 import httpx
-from PIL import Image
-
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
 from meshgen import open_box_obj
+from PIL import Image
 
 
 def upload(client: httpx.Client, mesh: bytes, name: str = "mesh.obj") -> httpx.Response:
@@ -32,7 +31,7 @@ def test_upload_returns_the_content_hash_and_the_stats(client: httpx.Client, mes
     assert r.headers["location"] == f"/v1/meshes/{info['id']}"
     assert (info["faces"], info["vertices"]) == (69451, 34834)
     assert info["boundary_edges"] > 0 and info["non_manifold_edges"] == 0 and not info["watertight"]
-    assert len(info["bounds"]) == 2 and all(lo < hi for lo, hi in zip(*info["bounds"]))
+    assert len(info["bounds"]) == 2 and all(lo < hi for lo, hi in zip(*info["bounds"], strict=True))
 
 
 def test_a_closed_cube_is_watertight_and_an_open_box_is_not(client: httpx.Client) -> None:

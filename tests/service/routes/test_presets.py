@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import httpx
+from liveserver import assert_problem
 
 from api_schemas.presets import PRESETS
 from api_schemas.request import RenderRequest, preset_request
-from liveserver import assert_problem
 
 
 def test_the_list_has_every_preset_as_a_full_request(client: httpx.Client) -> None:

@@ -16,11 +16,11 @@ from xml.etree import ElementTree
 import httpx
 import numpy as np
 import pytest
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
+from meshgen import stl_binary_bytes, two_cubes_glb, uv_sphere_obj
 from PIL import Image
 
 from api_schemas.presets import PRESETS
-from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves
-from meshgen import stl_binary_bytes, two_cubes_glb, uv_sphere_obj
 
 
 def post(client: httpx.Client, mesh: bytes, name: str = "mesh.obj", params: object = SMALL,
