@@ -24,7 +24,8 @@ from api_schemas.request import RenderRequest
 from renderer import Renderer
 from renderer.camera import make_view, screen_box
 from renderer.gl.item_buffer import ItemTarget
-from renderer.vector.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, svg_line_sets, visibility_scale
+from renderer.plan import plan_frame
+from renderer.vector.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, visibility_scale
 from renderer.vector.polylines import chain_runs, simplify
 from renderer.vector.svg import write_svg
 from renderer.vector.visibility import Screen, edge_faces_of, edge_runs
@@ -49,7 +50,9 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
                                                                  "format": "svg", "width": size, "height": size}})
     view = make_view(request.camera, prepared.center, prepared.radius, size, size)
     scale = visibility_scale(size, size)
-    gpu = r._gpu(prepared)
+    plan = plan_frame(prepared, request, view, vector=True)
+    with r.current:  # the stages below call into the renderer's context directly
+        gpu = r._gpu(prepared)
     features = prepared.features
     state: dict[str, Any] = {}
 
@@ -57,27 +60,23 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
     box = screen_box(view, prepared.mesh.bounds, item_size, margin=2)
 
     def items() -> None:
-        target = r.items.get(item_size, lambda: ItemTarget(r.ctx, *item_size))
-        state["items"] = target.draw(r.programs["item"], gpu, view.mvp, box)
+        with r.current:
+            target = r.items.get(item_size, lambda: ItemTarget(r.ctx, *item_size))
+            state["items"] = target.draw(r.programs["item"], gpu, view.mvp, box)
 
     def sampling() -> None:
         screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
-        sets = svg_line_sets(prepared, request, view)
-        state["screen"], state["sets"] = screen, sets
+        state["screen"] = screen
         state["runs"] = [edge_runs(screen, s.edges, edge_faces_of(s.edges, features.edges, features.edge_faces),
-                                   state["items"], scale) for s in sets]
+                                   state["items"], scale) for s in plan.lines]
 
     def chaining() -> None:
         state["lines"] = [simplify(chain_runs(runs.select(v), s.edges, state["screen"].points), SIMPLIFY_TOLERANCE)
-                          for s, runs in zip(state["sets"], state["runs"]) for v in (True, False)]
-
-    def writing() -> None:
-        drawing = build_drawing(prepared, request, view, state["items"], scale, "{}", Fill())
-        state["svg"] = write_svg(drawing)
+                          for s, runs in zip(plan.lines, state["runs"], strict=True) for v in (True, False)]
 
     out = {"visibility buffer": median_ms(items, repeat), "edge sampling": median_ms(sampling, repeat),
            "chaining": median_ms(chaining, repeat)}
-    drawing = build_drawing(prepared, request, view, state["items"], scale, "{}", Fill())
+    drawing = build_drawing(prepared, plan, state["items"], scale, (size, size), "{}", Fill())
     out["writing"] = median_ms(lambda: write_svg(drawing), repeat)
     out["end to end"] = median_ms(lambda: r.render(prepared, request).svg(), repeat)
     png_request = request.model_copy(update={"output": request.output.model_copy(update={"format": "png"})})

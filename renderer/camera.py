@@ -32,14 +32,6 @@ class View:
     def mvp(self) -> Matrix4:
         return self.proj @ self.view
 
-    def project(self, points: np.ndarray) -> np.ndarray:
-        """(n, 3) mesh points -> (n, 3) pixel x, pixel y (row 0 at the top), NDC depth."""
-        homo = np.hstack([points, np.ones((len(points), 1))]) @ self.mvp.T
-        ndc = homo[:, :3] / homo[:, 3:4]
-        x = (ndc[:, 0] * 0.5 + 0.5) * self.width
-        y = (0.5 - ndc[:, 1] * 0.5) * self.height
-        return np.stack([x, y, ndc[:, 2]], axis=1)
-
 
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> Matrix4:
     f = target - eye
@@ -135,3 +127,19 @@ def screen_box(
     x0, y0 = np.maximum(np.floor(px.min(axis=0)).astype(int) - margin, 0)
     x1, y1 = np.minimum(np.ceil(px.max(axis=0)).astype(int) + margin, np.array(size))
     return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))
+
+
+def view_cosines(view: View, normals: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(n,) float64: each unit normal · the unit vector from its point toward the eye.
+
+    Per point under perspective (eye - point), so surfaces near the outline are classified
+    as the camera actually sees them; the constant -forward under orthographic. Positive:
+    facing the eye.
+    """
+    if view.orthographic:
+        toward = -view.forward[None, :]
+    else:
+        toward = view.eye[None, :] - points
+        toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
+    cosines: np.ndarray = np.einsum("ij,ij->i", normals, np.broadcast_to(toward, normals.shape))
+    return cosines

@@ -8,10 +8,13 @@ from typing import Any
 
 import numpy as np
 
+from api_schemas.fill import NoFill
 from api_schemas.request import RenderRequest
 from renderer.camera import View, make_view, screen_box
+from renderer.plan import FramePlan, plan_fill_layer, plan_frame
+from renderer.raster.frame import draw_frame
+from renderer.raster.target import PassTarget
 from renderer.vector.drawing import Fill, build_drawing, visibility_scale
-from renderer.raster.frame import FrameInputs, draw_frame
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
@@ -25,7 +28,7 @@ from renderer.lru import LRU
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
 from renderer.vector.svg import Drawing, write_svg
-from renderer.vector.fill import fill_request, palette, piecewise_constant, tone_index, tone_regions
+from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
 from renderer.types import Image
 
 
@@ -145,55 +148,66 @@ class Renderer:
 
     @in_context
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
+        """Render ``request``: the raster image, or for ``output.format = svg`` the vector
+        drawing (its raster image made only when asked for)."""
         self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
+        prov = provenance(request, view, self.info)
         if out.format == "svg":
-            return self._render_svg(prepared, request, view)
-        return RenderResult(self.current, self._raster(prepared, request, view),
-                            provenance(request, view, self.info))
+            drawing = self._drawing(prepared, request, view, provenance_json(prov))
+            return RenderResult(self.current, lambda: self._raster_request(prepared, request, view), prov, drawing)
+        return RenderResult(self.current, self._raster_request(prepared, request, view), prov)
 
-    def _raster(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> Image:
+    def _raster_request(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> Image:
         out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
-        target = self.targets.get((out.width, out.height, sampling),
-                                  lambda: RenderTarget(self.ctx, out.width, out.height, sampling))
-        draw_frame(FrameInputs(self.ctx, self.programs, prepared, self._gpu(prepared), request, view,
-                               self.pass_cache), target)
+        plan = plan_frame(prepared, request, view, scale=sampling.scale)
+        return self._raster(prepared, plan, (out.width, out.height), sampling)
+
+    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> Image:
+        """Draw ``plan`` into a pooled target of ``size`` output pixels; read it back."""
+        target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
+        target.use()
+        target.clear(plan.clear)
+        draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
+                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan)
         image = target.read()
-        if out.background == "transparent":
+        if plan.background == "transparent":
             image = unpremultiply(image)
         return image
 
-    def _render_svg(self, prepared: PreparedMesh, request: RenderRequest, view: View) -> RenderResult:
-        """Item buffer -> visible runs -> layers; the fill pass for ``svg_fill``."""
+    def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
+        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill``."""
         out = request.output
-        prov = provenance(request, view, self.info)
+        plan = plan_frame(prepared, request, view, vector=True)
         items = None
         scale = visibility_scale(out.width, out.height)
-        if request.lines.hidden.mode != "show":
+        if plan.hidden.removed:
             size = (out.width * scale, out.height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.mesh.bounds, size, margin=2)
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
-        drawing = build_drawing(prepared, request, view, items, scale, provenance_json(prov),
-                                self._svg_fill(prepared, request))
-        png_request = request.model_copy(update={"output": out.model_copy(update={"format": "png"})})
-        return RenderResult(self.current, lambda: self._raster(prepared, png_request, view), prov, drawing)
+        return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata,
+                             self._svg_fill(prepared, request))
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
-        mode = request.output.svg_fill
-        fill_only = fill_request(request, vector=mode == "vector") if mode != "none" else None
-        if fill_only is None:
+        """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions
+        traced (``vector``, from a piecewise-constant fill at ``VECTOR_SCALE`` × the size)."""
+        mode, fill, out = request.output.svg_fill, request.fill, request.output
+        if mode == "none" or isinstance(fill, NoFill):
             return Fill()
-        o = fill_only.output
-        view = make_view(fill_only.camera, prepared.center, prepared.radius, o.width, o.height)
-        image = self._raster(prepared, fill_only, view)
-        if mode == "raster":
+        vector = mode == "vector"
+        factor = VECTOR_SCALE if vector else 1
+        size = (out.width * factor, out.height * factor)
+        shading = piecewise_constant(fill) if vector else fill
+        sampling = Sampling.choose(1 if vector else out.antialias, self.info.max_samples)
+        view = make_view(request.camera, prepared.center, prepared.radius, *size)
+        image = self._raster(prepared, plan_fill_layer(request, shading, view, scale=sampling.scale), size, sampling)
+        if not vector:
             return Fill(raster=encode_png(image))
-        colors = palette(piecewise_constant(request.fill))  # type: ignore[arg-type]
-        scale = o.width // request.output.width
-        return Fill(vector=tone_regions(tone_index(image, colors), colors, scale))
+        colors = palette(piecewise_constant(fill))
+        return Fill(vector=tone_regions(tone_index(image, colors), colors, factor))
 
     def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
         wire = request.lines.wireframe

@@ -5,8 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
-from api_schemas.lines import LineStyle, ObjectSpace
-from api_schemas.request import RenderRequest
+from api_schemas.lines import Lines, LineStyle
 from renderer.camera import View
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
@@ -24,14 +23,16 @@ class LineSet:
     cache_key: tuple[object, ...] | None = None  # set when the edges do not depend on the view
 
 
-def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> list[LineSet]:
+def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
+              silhouette: LineStyle | None) -> list[LineSet]:
     """The enabled edge-based line types, in drawing order (silhouettes last, on top).
 
-    Silhouettes come from edges only for ``object_space``; the other methods are passes of
-    their own. Wireframe edges are listed whatever the method, for hidden-line styles, halos
-    and SVG; the raster ``stencil`` and ``texture`` methods draw the visible ones themselves.
+    ``silhouette``: the style of the object-space silhouette edges, or None for none (the
+    plan decides: the raster silhouette methods other than ``object_space`` are passes of
+    their own, the vector drawing always takes the edges). Wireframe edges are listed
+    whatever the method, for hidden-line styles, halos and SVG; the raster ``stencil`` and
+    ``texture`` methods draw the visible ones themselves.
     """
-    lines = request.lines
     features = prepared.features
     out: list[LineSet] = []
     if lines.wireframe.enabled:
@@ -41,7 +42,6 @@ def line_sets(prepared: PreparedMesh, request: RenderRequest, view: View) -> lis
         out.append(LineSet("crease", lines.crease, crease_edges(features, angle), ("crease", angle)))
     if lines.boundary.enabled:
         out.append(LineSet("boundary", lines.boundary, features.boundary_edges, ("boundary",)))
-    silhouette = lines.silhouette
-    if silhouette.enabled and isinstance(silhouette, ObjectSpace):
+    if silhouette is not None:
         out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view, prepared.manifold)))
     return out

@@ -4,22 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from renderer.camera import View
+from renderer.camera import View, view_cosines
 from renderer.features import MeshFeatures
 from renderer.types import Edges, Points
 
 
 def front_facing(features: MeshFeatures, centroids: Points, view: View) -> np.ndarray:
-    """(f,) bool: faces whose normal points toward the eye.
-
-    Per face view vector (eye - centroid) under perspective, so faces near the outline are
-    classified as the camera actually sees them; the constant -forward under orthographic.
-    """
-    if view.orthographic:
-        toward_eye = -view.forward[None, :]
-    else:
-        toward_eye = view.eye[None, :] - centroids
-    facing: np.ndarray = np.einsum("ij,ij->i", features.face_normals, toward_eye) > 0
+    """(f,) bool: faces whose normal points toward the eye (:func:`view_cosines` > 0 at the
+    face centroids)."""
+    facing: np.ndarray = view_cosines(view, features.face_normals, centroids) > 0
     return facing
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from api_schemas.fill import ToneCount
+from api_schemas.fill import GoochFill, ToneCount
 
 RGBA = tuple[float, float, float, float]
 
@@ -34,3 +34,11 @@ def tone_colors(tones: list[str] | ToneCount) -> np.ndarray:
     else:
         colors = np.array([rgba(c) for c in tones])
     return np.round(colors * 255).astype(np.uint8)
+
+
+def gooch_tints(fill: GoochFill) -> tuple[np.ndarray, np.ndarray]:
+    """(3,) float64 RGB of the cool and the warm end: ``cool + alpha·color``, ``warm + beta·color``."""
+    color = np.array(rgba(fill.color)[:3])
+    cool = np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * color, 0, 1)
+    warm = np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * color, 0, 1)
+    return cool, warm

@@ -26,6 +26,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from gallery import VARIANTS  # noqa: E402
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+# beyond the gallery: the paths it does not take (orthographic, each antialias path, the
+# raster SVG fill, fill none under x-ray, halos over creases)
+EXTRA: dict[str, dict[str, Any]] = {
+    "ortho-technical": {"preset": "technical", "camera": {"projection": "orthographic", "azimuth": 30}},
+    "aa1-toon": {"output": {"antialias": 1}},
+    "aa2-hidden": {"preset": "hidden_line", "output": {"antialias": 2}},
+    "svgraster-technical": {"preset": "technical", "output": {"svg_fill": "raster"}},
+    "xray-nofill": {"fill": {"mode": "none"}, "lines": {"hidden": {"mode": "show"}}},
+    "halo-dashed": {"preset": "halo", "lines": {"hidden": {"mode": "dashed"}, "halo": {"width": 2}}},
+    "wire-texture-nofill": {"fill": {"mode": "none"}, "lines": {"wireframe": {"enabled": True, "method": "texture"}}},
+}
 
 
 def digests(size: int, meshes: Path = MESHES, *, svg: bool = True) -> dict[str, str]:
@@ -34,14 +45,14 @@ def digests(size: int, meshes: Path = MESHES, *, svg: bool = True) -> dict[str, 
     try:
         for mesh_path in sorted(meshes.iterdir()):
             prepared = renderer.load(mesh_path.read_bytes(), mesh_path.name)
-            for name, params in VARIANTS.items():
+            for name, params in {**VARIANTS, **EXTRA}.items():
                 formats = ["png", "svg"] if svg else ["png"]
                 for fmt in formats:
                     out_params: dict[str, Any] = {
                         **params.get("output", {}), "width": size, "height": size, "format": fmt,
                     }
                     if fmt == "svg":
-                        out_params["svg_fill"] = "vector"
+                        out_params.setdefault("svg_fill", "vector")
                     request = RenderRequest.model_validate({**params, "output": out_params})
                     key = f"{mesh_path.stem}/{name}/{fmt}"
                     try:
@@ -59,11 +70,12 @@ def digests(size: int, meshes: Path = MESHES, *, svg: bool = True) -> dict[str, 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--size", type=int, default=256)
+    parser.add_argument("--meshes", type=Path, default=MESHES)
     group = parser.add_mutually_exclusive_group(required=True)
     group.add_argument("--write", type=Path)
     group.add_argument("--compare", type=Path)
     args = parser.parse_args()
-    now = digests(args.size)
+    now = digests(args.size, args.meshes)
     if args.write:
         args.write.write_text(json.dumps(now, indent=1, sort_keys=True))
         print(f"{len(now)} digests written to {args.write}")

@@ -16,6 +16,7 @@ from importlib import resources
 import moderngl
 
 from renderer.errors import ShaderError
+from renderer.types import Matrix4
 
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 _LOG_LOCATION = re.compile(r"\b(\d+):(\d+)\((\d+)\)")
@@ -147,3 +148,8 @@ def uniform(program: moderngl.Program, name: str) -> moderngl.Uniform:
     if not isinstance(member, moderngl.Uniform):
         raise ShaderError(f"{name} is not a uniform of this program")
     return member
+
+
+def write_matrix(program: moderngl.Program, name: str, m: Matrix4) -> None:
+    """Upload the row-major (4, 4) ``m`` to the mat4 uniform ``name`` (GL reads columns)."""
+    uniform(program, name).write(m.T.astype("f4").tobytes())

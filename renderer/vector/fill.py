@@ -1,8 +1,8 @@
 """The surface under an SVG's lines: an embedded PNG of the fill pass, or its tone regions
 traced as vector shapes.
 
-Both come from the ordinary raster renderer asked for the fill alone (lines off, transparent
-background). For ``vector`` the fill is made piecewise constant first: toon with ``nearest``
+Both come from the ordinary raster renderer drawing the fill alone
+(:func:`renderer.plan.plan_fill_layer`: no lines, transparent background). For ``vector`` the fill is made piecewise constant first: toon with ``nearest``
 bands as it is, flat as one region, lambert and gooch posterized into ``POSTER_BANDS`` toon
 bands; it is rendered at ``VECTOR_SCALE`` × the output size without antialiasing, and each
 pixel gets the index of its tone (exact colours, or the nearest where the linear specular
@@ -22,11 +22,9 @@ import contourpy
 import numpy as np
 from numpy.typing import NDArray
 
-from api_schemas.fill import FlatFill, GoochFill, LambertFill, NoFill, Specular, ToonFill
-from api_schemas.lines import Boundary, Crease, Lines, ObjectSpace
-from api_schemas.request import RenderRequest
+from api_schemas.fill import FlatFill, GoochFill, LambertFill, Specular, ToonFill
 from renderer.vector.polylines import Polylines, simplify
-from renderer.style import rgba, tone_colors
+from renderer.style import gooch_tints, rgba, tone_colors
 from renderer.types import Image
 
 VECTOR_SCALE = 2  # tone buffer pixels per output pixel
@@ -42,22 +40,6 @@ class Region:
     rings: Polylines
 
 
-def fill_request(request: RenderRequest, *, vector: bool) -> RenderRequest | None:
-    """The fill alone as a PNG request (``None`` for fill ``none``: nothing to show)."""
-    fill = request.fill
-    if isinstance(fill, NoFill):
-        return None
-    out = request.output.model_copy(update={"format": "png", "background": "transparent"})
-    if vector:
-        fill = piecewise_constant(fill)
-        out = out.model_copy(update={"antialias": 1, "width": out.width * VECTOR_SCALE,
-                                     "height": out.height * VECTOR_SCALE})
-    no_lines = Lines(silhouette=ObjectSpace(enabled=False), crease=Crease(enabled=False),
-                     boundary=Boundary(enabled=False))
-    return request.model_copy(update={"output": out, "fill": fill, "lines": no_lines,
-                                      "preset": None})
-
-
 def piecewise_constant(fill: FlatFill | LambertFill | ToonFill | GoochFill) -> FlatFill | ToonFill:
     """A fill of few exact colours that looks like ``fill``."""
     if isinstance(fill, FlatFill):
@@ -70,9 +52,7 @@ def piecewise_constant(fill: FlatFill | LambertFill | ToonFill | GoochFill) -> F
         rgb = base[None, :3] * np.minimum(mid + fill.ambient, 1.0)[:, None]
         alpha = base[3]
     else:
-        color = np.array(rgba(fill.color)[:3])
-        cool = np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * color, 0, 1)
-        warm = np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * color, 0, 1)
+        cool, warm = gooch_tints(fill)
         k = 0.5 * (1.0 + mid)[:, None]
         rgb = cool * (1 - k) + warm * k
         alpha = rgba(fill.color)[3]

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from api_schemas.lines import Hidden
-from renderer.raster.passes.lines import LineStroke, LineTarget, draw_edges
-from renderer.style import rgba
-from renderer.linesets import LineSet
+from renderer.plan import HiddenPlan, LinePlan
+from renderer.raster.passes.lines import LineStroke, draw_edges, line_state
+from renderer.raster.target import PassTarget
 
 
-def draw_hidden(lt: LineTarget, sets: Sequence[LineSet], hidden: Hidden, scale: int) -> None:
-    dash = hidden.dash * scale if hidden.mode == "dashed" else 0.0
-    stroke = LineStroke(hidden.width * scale, rgba(hidden.color), dash=dash)
-    for s in sets:
-        draw_edges(lt, s.edges, stroke, depth_func=">", cache_key=s.cache_key)
+def draw_hidden(t: PassTarget, lines: Sequence[LinePlan], hidden: HiddenPlan) -> None:
+    stroke = LineStroke.of(hidden.ink, dash=hidden.dash)
+    with t.state(line_state(">")):
+        for line in lines:
+            draw_edges(t, line.edges, stroke, cache_key=line.cache_key)
+

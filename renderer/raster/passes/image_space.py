@@ -27,14 +27,12 @@ import moderngl
 import numpy as np
 
 from api_schemas.lines import ImageSpace
-from renderer.camera import View, screen_box
-from renderer.gl.buffers import GpuMesh
-from renderer.gl.targets import set_write_masks
-from renderer.raster.passes.lines import blend_over
-from renderer.raster.passes.fill import FillContext
+from renderer.camera import screen_box
+from renderer.gl.shaders import uniform, write_matrix
+from renderer.gl.state import GLState, gl_state
+from renderer.plan import SilhouettePass
 from renderer.prepared import PreparedMesh
-from renderer.style import rgba
-from renderer.gl.shaders import uniform
+from renderer.raster.target import PassTarget
 
 _BUFFER_CACHE = 2  # sizes kept per context
 # The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
@@ -70,9 +68,9 @@ class ImageBuffers:
             obj.release()
 
 
-def _image_buffers(fc: FillContext) -> ImageBuffers:
-    cache = fc.cache.lru("image_space", _BUFFER_CACHE, ImageBuffers.release)
-    image: ImageBuffers = cache.get_or_make(fc.size, lambda: ImageBuffers.make(fc.ctx, fc.size))
+def _image_buffers(t: PassTarget) -> ImageBuffers:
+    cache = t.cache.lru("image_space", _BUFFER_CACHE, ImageBuffers.release)
+    image: ImageBuffers = cache.get_or_make(t.size, lambda: ImageBuffers.make(t.ctx, t.size))
     return image
 
 
@@ -83,52 +81,44 @@ def _fullscreen(ctx: moderngl.Context, program: moderngl.Program) -> None:
     vao.release()
 
 
-def draw_image_space(
-    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: ImageSpace
-) -> None:
-    """Blend image-space edges of ``style.width`` output px into ``fc.fbo`` (re-bound after)."""
-    ctx = fc.ctx
-    programs = fc.programs
-    buffers = _image_buffers(fc)  # made while fc.fbo is bound: moderngl re-binds it
-    depth_writes = fc.fbo.depth_mask
+def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, sil: SilhouettePass) -> None:
+    """Blend image-space edges of ``sil.ink`` into ``t.fbo`` (re-bound after)."""
+    ctx, view = t.ctx, t.view
+    programs = t.programs
+    buffers = _image_buffers(t)  # made while t.fbo is bound: moderngl re-binds it
     center = (view.view @ np.append(prepared.center, 1.0))[2]
     diameter = 2.0 * max(prepared.radius, 1e-12)
 
     # 1. G-buffer.
     g = programs["image_space_gbuffer"]
-    uniform(g, "u_mvp").write(view.mvp.T.astype("f4").tobytes())
-    uniform(g, "u_view").write(view.view.T.astype("f4").tobytes())
+    write_matrix(g, "u_mvp", view.mvp)
+    write_matrix(g, "u_view", view.view)
     uniform(g, "u_depth_near").value = float(-center - diameter / 2)
     uniform(g, "u_depth_scale").value = float(1.0 / diameter)
     uniform(g, "u_orthographic").value = view.orthographic
     # Everything later passes read lies within the crack box plus two pixels.
-    half = style.width * fc.scale / 2
+    half = sil.ink.width / 2
     reach = int(math.ceil(half + 0.5))
-    crack_box = screen_box(view, prepared.mesh.bounds, fc.size, 2 * reach + 2)
-    clear_box = screen_box(view, prepared.mesh.bounds, fc.size, 2 * reach + 4)
+    crack_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 2)
+    clear_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 4)
     # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
     # after binding its framebuffer and reset to None after drawing.
-    buffers.g_fbo.use()
-    ctx.scissor = None
-    buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
-    ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
-    ctx.enable(moderngl.DEPTH_TEST)
-    ctx.depth_func = "<"
-    ctx.polygon_offset = (0.0, 0.0)
-    gpu.surface_vao(g).render(moderngl.TRIANGLES)
+    with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
+        ctx.scissor = None
+        buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
+        t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
 
     # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
     # the ink reads is of this frame).
-    ctx.disable(moderngl.DEPTH_TEST)
     c = programs["image_space_cracks"]
     uniform(c, "u_gbuffer").value = 0
     uniform(c, "u_depth_threshold").value = style.depth_threshold
     uniform(c, "u_cos_normal").value = math.cos(math.radians(style.normal_threshold))
     buffers.gbuffer.use(location=0)
-    buffers.c_fbo.use()
-    ctx.scissor = crack_box
-    _fullscreen(ctx, c)
-    ctx.scissor = None
+    with gl_state(ctx, buffers.c_fbo, GLState(depth_test=False)):
+        ctx.scissor = crack_box
+        _fullscreen(ctx, c)
+        ctx.scissor = None
     skip = max(0, math.ceil(math.log2(2 * reach + 1)))
     if skip <= _SKIP_LEVELS:
         buffers.cracks.build_mipmaps(0, skip)
@@ -139,15 +129,9 @@ def draw_image_space(
     uniform(ink, "u_half_width").value = half
     uniform(ink, "u_reach").value = reach
     uniform(ink, "u_skip_level").value = skip if skip <= _SKIP_LEVELS else -1
-    uniform(ink, "u_color").value = rgba(style.color)
+    uniform(ink, "u_color").value = sil.ink.rgba
     buffers.cracks.use(location=0)
-    fc.fbo.use()
-    ctx.scissor = screen_box(view, prepared.mesh.bounds, fc.size, reach + 1)
-    set_write_masks(fc.fbo, color=True, depth=False)
-    ctx.enable(moderngl.BLEND)
-    blend_over(ctx)
-    _fullscreen(ctx, ink)
-    ctx.scissor = None
-    ctx.disable(moderngl.BLEND)
-    ctx.enable(moderngl.DEPTH_TEST)
-    set_write_masks(fc.fbo, color=True, depth=depth_writes)
+    with t.state(GLState(depth_test=False, depth_write=False, blend=True)):
+        ctx.scissor = screen_box(view, prepared.mesh.bounds, t.size, reach + 1)
+        _fullscreen(ctx, ink)
+        ctx.scissor = None

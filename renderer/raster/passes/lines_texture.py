@@ -9,9 +9,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from api_schemas.lines import Wireframe
-from renderer.style import rgba
 from renderer.gl.shaders import uniform
+from renderer.plan import Ink
 
 _TEXELS = 128
 
@@ -29,12 +28,11 @@ def wire_ramp(ctx: moderngl.Context, width_px: float) -> tuple[moderngl.Texture,
     return tex, reach
 
 
-def bind_wire_texture(
-    ctx: moderngl.Context, program: moderngl.Program, wire: Wireframe, scale: int
-) -> list[moderngl.Texture]:
-    tex, reach = wire_ramp(ctx, wire.width * scale)
+def bind_wire_texture(ctx: moderngl.Context, program: moderngl.Program, wire: Ink) -> list[moderngl.Texture]:
+    """Bind the ramp of ``wire`` (width in framebuffer pixels); returns it, to release after."""
+    tex, reach = wire_ramp(ctx, wire.width)
     tex.use(location=2)
     uniform(program, "u_wire_ramp").value = 2
-    uniform(program, "u_wire_color").value = rgba(wire.color)
+    uniform(program, "u_wire_color").value = wire.rgba
     uniform(program, "u_wire_reach").value = reach
     return [tex]

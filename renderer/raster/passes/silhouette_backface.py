@@ -24,17 +24,15 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from api_schemas.lines import BackfaceFill, BackfaceLines, Offset
-from renderer.camera import View
+from renderer.camera import view_cosines
 from renderer.features import MeshFeatures
-from renderer.gl.buffers import GpuMesh
-from renderer.gl.targets import set_write_masks
-from renderer.raster.passes.fill import FillContext
-from renderer.raster.passes.lines import LineStroke, LineTarget, draw_edges, blend_over
+from renderer.gl.shaders import uniform, write_matrix
+from renderer.gl.state import GLState
+from renderer.plan import PolygonOffset, SilhouettePass
 from renderer.prepared import PreparedMesh
-from renderer.style import rgba
+from renderer.raster.passes.lines import LineStroke, draw_edges, line_state
+from renderer.raster.target import PassTarget
 from renderer.types import Edges
-from renderer.gl.shaders import uniform
 
 
 # Back faces turned further from the eye than this (|n·v| of the face) lie well inside the
@@ -66,59 +64,25 @@ def back_face_edges(features: MeshFeatures, facing: np.ndarray, nv: np.ndarray) 
     return edges
 
 
-def face_view_cosines(prepared: PreparedMesh, view: View) -> np.ndarray:
-    """(f,) float: face normal · unit vector toward the eye (per face, as front_facing)."""
-    toward = (-view.forward[None, :] if view.orthographic
-              else view.eye[None, :] - prepared.centroids)
-    toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
-    nv: np.ndarray = np.einsum("ij,ij->i", prepared.features.face_normals, toward)
-    return nv
-
-
-def draw_backface_lines(
-    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: BackfaceLines,
-    offset: Offset,
-) -> None:
-    """Back-face edges as lines of ``style.width`` output px, depth-tested ``<=`` and pulled
-    toward the viewer by ``offset`` (factor scaled by the line's reach, as the fill's push)."""
-    nv = face_view_cosines(prepared, view)
+def draw_backface_lines(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass,
+                        offset: PolygonOffset) -> None:
+    """Back-face edges as lines of ``sil.ink``, depth-tested ``<=`` and pulled toward the
+    viewer by ``offset`` (factor scaled by the line's reach, as the fill's push)."""
+    nv = view_cosines(t.view, prepared.features.face_normals, prepared.centroids)
     edges = back_face_edges(prepared.features, nv > 0, nv)  # the sign is front_facing's test
-    width = style.width * fc.scale
-    reach = width / 2 + 1
-    lt = LineTarget(fc.ctx, fc.programs["lines"], gpu, view, fc.size)
-    depth_writes = fc.fbo.depth_mask
-    set_write_masks(fc.fbo, color=True, depth=False)
-    fc.ctx.polygon_offset = (-offset.factor * reach, -offset.units)
-    draw_edges(lt, edges, LineStroke(width=width, color=rgba(style.color)))
-    fc.ctx.polygon_offset = (0.0, 0.0)
-    fc.ctx.depth_func = "<"
-    fc.ctx.disable(moderngl.BLEND)
-    set_write_masks(fc.fbo, color=True, depth=depth_writes)
+    reach = sil.ink.width / 2 + 1
+    with t.state(line_state("<=", polygon_offset=(-offset.factor * reach, -offset.units))):
+        draw_edges(t, edges, LineStroke.of(sil.ink))
 
 
-def draw_backface_fill(
-    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: BackfaceFill
-) -> None:
-    """The inverted hull: back faces (GL winding, counter-clockwise front) in ``style.color``
-    pushed out by ``style.offset`` output px (default ``style.width``), depth-tested ``<=``,
-    no depth written."""
-    ctx = fc.ctx
-    push = (style.width if style.offset is None else style.offset) * fc.scale
-    program = fc.programs["silhouette_hull"]
-    uniform(program, "u_view").write(view.view.T.astype("f4").tobytes())
-    uniform(program, "u_proj").write(view.proj.T.astype("f4").tobytes())
-    uniform(program, "u_viewport").value = (float(fc.size[0]), float(fc.size[1]))
-    uniform(program, "u_offset").value = push
-    uniform(program, "u_color").value = rgba(style.color)
-    depth_writes = fc.fbo.depth_mask
-    set_write_masks(fc.fbo, color=True, depth=False)
-    ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND | moderngl.CULL_FACE)
-    ctx.front_face = "ccw"
-    ctx.cull_face = "front"
-    ctx.depth_func = "<="
-    blend_over(ctx)
-    gpu.smooth_vao(program, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
-    ctx.cull_face = "back"
-    ctx.disable(moderngl.CULL_FACE | moderngl.BLEND)
-    ctx.depth_func = "<"
-    set_write_masks(fc.fbo, color=True, depth=depth_writes)
+def draw_backface_fill(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass) -> None:
+    """The inverted hull: back faces (GL winding, counter-clockwise front) in the ink's color
+    pushed out by ``sil.push`` framebuffer px, depth-tested ``<=``, no depth written."""
+    program = t.programs["silhouette_hull"]
+    write_matrix(program, "u_view", t.view.view)
+    write_matrix(program, "u_proj", t.view.proj)
+    uniform(program, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
+    uniform(program, "u_offset").value = sil.push
+    uniform(program, "u_color").value = sil.ink.rgba
+    with t.state(GLState(depth_func="<=", depth_write=False, blend=True, cull="front")):
+        t.gpu.smooth_vao(program, prepared.features.vertex_normals).render(moderngl.TRIANGLES)

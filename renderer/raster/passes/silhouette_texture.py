@@ -21,20 +21,17 @@ ring widens. The ring lies on the surface, inside the outline, not across it.
 
 from __future__ import annotations
 
-
 import moderngl
 import numpy as np
 
-from api_schemas.lines import Offset, TextureSilhouette
-from renderer.camera import View
-from renderer.gl.buffers import GpuMesh
-from renderer.gl.targets import set_write_masks
-from renderer.raster.passes.lines import blend_over
-from renderer.raster.passes.fill import FillContext
+from renderer.camera import View, view_cosines
+from renderer.gl.pass_cache import PassCache
+from renderer.gl.shaders import uniform, write_matrix
+from renderer.gl.state import GLState
+from renderer.plan import PolygonOffset, SilhouettePass
 from renderer.prepared import PreparedMesh
-from renderer.style import rgba
+from renderer.raster.target import PassTarget
 from renderer.types import Faces
-from renderer.gl.shaders import uniform
 
 # The ring never reaches beyond this n·v. Where the normal turns so fast that a ring of
 # ``width`` pixels would (small bumps, noisy scans, thin parts), coarse levels keep their
@@ -79,9 +76,9 @@ def _make_ring(ctx: moderngl.Context, size: int, width: float) -> moderngl.Textu
     return texture
 
 
-def sphere_map(fc: FillContext, size: int, width: float) -> moderngl.Texture:
-    cache = fc.cache.lru("sphere_maps", _RING_CACHE, lambda t: t.release())
-    ring: moderngl.Texture = cache.get_or_make((size, round(width, 3)), lambda: _make_ring(fc.ctx, size, width))
+def sphere_map(ctx: moderngl.Context, cache: PassCache, size: int, width: float) -> moderngl.Texture:
+    lru = cache.lru("sphere_maps", _RING_CACHE, lambda t: t.release())
+    ring: moderngl.Texture = lru.get_or_make((size, round(width, 3)), lambda: _make_ring(ctx, size, width))
     return ring
 
 
@@ -92,48 +89,35 @@ def ring_faces(prepared: PreparedMesh, view: View) -> Faces:
     tangent than its nearest corner, so the others draw nothing; faces wholly turned away
     are hidden. Near a third of the bunny's faces from the default view.
     """
-    vertices = prepared.mesh.vertices
-    toward = -view.forward[None, :] if view.orthographic else view.eye[None, :] - vertices
-    toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
-    nv = np.einsum("ij,ij->i", prepared.features.vertex_normals, toward)[prepared.mesh.faces]
+    nv = view_cosines(view, prepared.features.vertex_normals, prepared.mesh.vertices)[prepared.mesh.faces]
     near = (nv.min(axis=1) < MAX_NV + _FACE_MARGIN) & (nv.max(axis=1) > -MAX_NV - _FACE_MARGIN)
     faces: Faces = prepared.mesh.faces[near]
     return faces
 
 
-def draw_texture_silhouette(
-    fc: FillContext, prepared: PreparedMesh, gpu: GpuMesh, view: View, style: TextureSilhouette,
-    offset: Offset,
-) -> None:
+def draw_texture_silhouette(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass,
+                            offset: PolygonOffset) -> None:
     """Blend the sphere-map ink over the filled surface.
 
     The faces near the outline (:func:`ring_faces`) are drawn again, depth test ``<=`` with
     the fill's polygon offset less one unit (the fill's factor is at least
     ``offset.factor``), so exactly the visible surface passes; no depth is written.
-    ``style.width`` is output pixels (× ``fc.scale``).
+    ``sil.ink.width`` is framebuffer pixels.
     """
-    faces = ring_faces(prepared, view)
+    faces = ring_faces(prepared, t.view)
     if len(faces) == 0:
         return
-    ctx = fc.ctx
-    program = fc.programs["silhouette_texture"]
-    uniform(program, "u_mvp").write(view.mvp.T.astype("f4").tobytes())
-    uniform(program, "u_view").write(view.view.T.astype("f4").tobytes())
-    uniform(program, "u_color").value = rgba(style.color)
-    uniform(program, "u_orthographic").value = view.orthographic
+    program = t.programs["silhouette_texture"]
+    write_matrix(program, "u_mvp", t.view.mvp)
+    write_matrix(program, "u_view", t.view.view)
+    uniform(program, "u_color").value = sil.ink.rgba
+    uniform(program, "u_orthographic").value = t.view.orthographic
     uniform(program, "u_sphere").value = 0
-    sphere_map(fc, texture_size(fc.size), style.width * fc.scale).use(location=0)
-    depth_writes = fc.fbo.depth_mask
-    set_write_masks(fc.fbo, color=True, depth=False)
-    ctx.enable(moderngl.DEPTH_TEST | moderngl.BLEND)
-    ctx.depth_func = "<="
-    blend_over(ctx)
-    ctx.polygon_offset = (offset.factor, offset.units - 1.0)
-    vao, index = gpu.smooth_faces_vao(program, prepared.features.vertex_normals, faces)
-    vao.render(moderngl.TRIANGLES)
+    sphere_map(t.ctx, t.cache, texture_size(t.size), sil.ink.width).use(location=0)
+    state = GLState(depth_func="<=", depth_write=False, blend=True,
+                    polygon_offset=(offset.factor, offset.units - 1.0))
+    vao, index = t.gpu.smooth_faces_vao(program, prepared.features.vertex_normals, faces)
+    with t.state(state):
+        vao.render(moderngl.TRIANGLES)
     vao.release()
     index.release()
-    ctx.polygon_offset = (0.0, 0.0)
-    ctx.depth_func = "<"
-    ctx.disable(moderngl.BLEND)
-    set_write_masks(fc.fbo, color=True, depth=depth_writes)

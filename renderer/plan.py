@@ -1,0 +1,207 @@
+"""The frame plan: what one view of one request draws, resolved once, for both pipelines.
+
+:func:`plan_frame` is the one place a request is read for drawing. It turns (prepared mesh,
+request, view) into a frozen :class:`FramePlan`: the surface pass and its polygon offset,
+the line sets with their widths in the target's pixels, the hidden-line treatment as
+booleans, the halo. The raster pipeline (``renderer/raster/frame.py``) draws a plan; the
+vector pipeline (``renderer/vector/drawing.py``) traces one. Nothing downstream rewrites
+the request or compares its strings.
+
+Widths are *target* pixels: output pixels × ``scale`` (the raster target's supersampling
+factor; 1 for the vector drawing, which is in output pixels).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from api_schemas.fill import Fill, NoFill
+from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette
+from api_schemas.request import RenderRequest
+from renderer.camera import View, light_direction
+from renderer.linesets import LineKind, line_sets
+from renderer.prepared import PreparedMesh
+from renderer.style import RGBA, background_rgba, rgba
+from renderer.types import Edges
+
+
+@dataclass(frozen=True)
+class PolygonOffset:
+    """glPolygonOffset(factor, units): a GL value, not bounded like the request's ``Offset``."""
+
+    factor: float
+    units: float
+
+    @staticmethod
+    def of(offset: Offset) -> PolygonOffset:
+        return PolygonOffset(offset.factor, offset.units)
+
+
+@dataclass(frozen=True)
+class Ink:
+    """A resolved line style: width in target pixels, the requested CSS color and its floats."""
+
+    width: float
+    color: str
+    rgba: RGBA
+
+    @staticmethod
+    def of(style: LineStyle | Hidden, scale: int) -> Ink:
+        return Ink(style.width * scale, style.color, rgba(style.color))
+
+
+@dataclass(frozen=True, eq=False)
+class LinePlan:
+    """One line type: its edges and ink.
+
+    ``by_lines``: its visible edges are drawn by the line pass; False for the wireframe whose
+    surface pass (stencil, texture) draws the visible lines itself.
+    """
+
+    kind: LineKind
+    edges: Edges  # (k, 2) int32 vertex ids
+    ink: Ink
+    cache_key: tuple[object, ...] | None  # set when the edges do not depend on the view
+    by_lines: bool = True
+
+
+@dataclass(frozen=True)
+class HiddenPlan:
+    """``removed``: lines behind the surface are removed (every mode but ``show``);
+    ``drawn``: they are drawn again in ``ink`` (``dashed``, ``faint``); ``dash``: dash
+    length in target pixels, 0 for solid (``faint``)."""
+
+    removed: bool
+    drawn: bool
+    ink: Ink
+    dash: float
+
+
+@dataclass(frozen=True)
+class HaloPlan:
+    width: float  # target pixels cut either side of a nearer line
+    shorten: bool  # shorten the cut at the drawing's corners
+
+    def thickness(self, line_width: float) -> float:
+        """Width of the cut (the thick depth-only line) around a line of ``line_width``."""
+        return line_width + 2 * self.width
+
+
+SurfaceMethod = Literal["fill", "stencil_wireframe", "texture_wireframe", "none"]
+
+
+@dataclass(frozen=True)
+class SurfacePlan:
+    """The surface pass. ``fill``: the shading (``NoFill`` writes depth only);
+    ``writes_depth``: False under ``hidden.mode = show``; ``offset``: the fill's push behind
+    the lines; ``wire``: the wireframe ink of the stencil and texture methods."""
+
+    method: SurfaceMethod
+    fill: Fill
+    writes_depth: bool
+    offset: PolygonOffset
+    wire: Ink | None = None
+
+
+@dataclass(frozen=True)
+class SilhouettePass:
+    """A silhouette method that is a raster pass of its own (not ``object_space``).
+
+    ``ink``: width in target pixels; ``push``: the inverted hull's offset in target pixels
+    (``backface_fill``; ``style.offset``, by default its width).
+    """
+
+    style: Silhouette
+    ink: Ink
+    push: float
+
+
+@dataclass(frozen=True, eq=False)
+class FramePlan:
+    view: View
+    light: np.ndarray  # (3,) float32 unit, toward the light, view space
+    scale: int  # target pixels per output pixel
+    clear: RGBA  # the target's clear color (transparent: zeros, blending premultiplies)
+    background: str  # the request's background: CSS hex or "transparent"
+    surface: SurfacePlan
+    silhouette_pass: SilhouettePass | None
+    line_offset: PolygonOffset  # the request's ``lines.offset`` (passes over the fill)
+    lines: tuple[LinePlan, ...]  # drawing order, silhouettes last
+    hidden: HiddenPlan
+    halo: HaloPlan | None
+
+
+def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, scale: int = 1,
+               vector: bool = False) -> FramePlan:
+    """The plan of one frame of ``request`` seen through ``view`` at ``scale``.
+
+    ``vector``: the plan the SVG drawing traces. Its silhouettes are the object-space edges
+    whatever the raster ``method`` (texture, back-face and image-space silhouettes are
+    raster techniques), in the method's width and color.
+    """
+    lines = request.lines
+    silhouette = lines.silhouette
+    edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace))
+    h = lines.hidden
+    hidden = HiddenPlan(removed=h.mode != "show", drawn=h.mode in ("dashed", "faint"),
+                        ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0)
+    wire = lines.wireframe
+    surface_wire = wire.enabled and wire.method != "polygon_offset" and hidden.removed
+    plans = tuple(
+        LinePlan(s.kind, s.edges, Ink.of(s.style, scale), s.cache_key,
+                 by_lines=not (s.kind == "wireframe" and surface_wire))
+        for s in line_sets(prepared, lines, view, silhouette=silhouette if edge_silhouette else None)
+    )
+    method: SurfaceMethod = "fill"
+    if surface_wire:
+        method = "stencil_wireframe" if wire.method == "stencil" else "texture_wireframe"
+    elif not hidden.removed and isinstance(request.fill, NoFill):
+        method = "none"
+    surface = SurfacePlan(method, request.fill, writes_depth=hidden.removed,
+                          offset=fill_offset(lines.offset, plans),
+                          wire=Ink.of(wire, scale) if surface_wire else None)
+    passes = None
+    if silhouette.enabled and not edge_silhouette:
+        push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
+        passes = SilhouettePass(silhouette, Ink.of(silhouette, scale), push * scale)
+    return FramePlan(
+        view=view, light=light_direction(request.light, view), scale=scale,
+        clear=background_rgba(request.output.background), background=request.output.background,
+        surface=surface, silhouette_pass=passes, line_offset=PolygonOffset.of(lines.offset),
+        lines=plans, hidden=hidden, halo=halo_plan(lines.halo, scale),
+    )
+
+
+def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: int) -> FramePlan:
+    """The surface of ``request`` alone, shaded by ``fill``, on a transparent background: the
+    fill layer under an SVG's lines. Nothing else is drawn; depth is written as usual, pushed
+    by the default offset (there are no lines to keep clear of)."""
+    offset = Offset()
+    off = Hidden()
+    return FramePlan(
+        view=view, light=light_direction(request.light, view), scale=scale,
+        clear=background_rgba("transparent"), background="transparent",
+        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ())),
+        silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
+        hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
+    )
+
+
+def fill_offset(offset: Offset, lines: tuple[LinePlan, ...]) -> PolygonOffset:
+    """The fill's polygon offset: ``factor`` counts per pixel of line reach.
+
+    glPolygonOffset pushes a polygon back by factor × its depth slope per pixel. A line quad
+    has the depth of its centre line across its whole width, so over a facet sloping toward
+    the viewer it is hidden unless the fill is pushed back by the slope times the quad's
+    half width (+1 px feather): the factor is scaled by that reach, for the widest line.
+    """
+    reach = max((p.ink.width / 2 + 1 for p in lines), default=1.0)
+    return PolygonOffset(offset.factor * reach, offset.units)
+
+
+def halo_plan(halo: Halo, scale: int) -> HaloPlan | None:
+    return HaloPlan(halo.width * scale, halo.shorten) if halo.width > 0 else None
+

@@ -1,0 +1,34 @@
+"""What a raster pass draws with and into: one type for every pass of a frame."""
+
+from __future__ import annotations
+
+from contextlib import AbstractContextManager
+from dataclasses import dataclass
+
+import moderngl
+
+from renderer.camera import View
+from renderer.gl.buffers import GpuMesh
+from renderer.gl.pass_cache import PassCache
+from renderer.gl.shaders import ProgramRegistry
+from renderer.gl.state import GLState, gl_state
+
+
+@dataclass(frozen=True)
+class PassTarget:
+    """The context and its programs, the frame's framebuffer and its size, the mesh's buffers
+    and the view of one frame. ``scale``: framebuffer pixels per output pixel (the plan's
+    widths are already multiplied by it)."""
+
+    ctx: moderngl.Context
+    programs: ProgramRegistry
+    cache: PassCache  # GL objects kept between frames of this context
+    fbo: moderngl.Framebuffer
+    size: tuple[int, int]  # framebuffer pixels
+    scale: int
+    gpu: GpuMesh
+    view: View
+
+    def state(self, state: GLState) -> AbstractContextManager[None]:
+        """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""
+        return gl_state(self.ctx, self.fbo, state)
