@@ -11,25 +11,25 @@ import numpy as np
 from api_schemas.fill import NoFill
 from api_schemas.request import RenderRequest
 from renderer.camera import View, make_view, screen_box
-from renderer.plan import FramePlan, plan_fill_layer, plan_frame
-from renderer.raster.frame import draw_frame
-from renderer.raster.target import PassTarget
-from renderer.vector.drawing import Fill, build_drawing, visibility_scale
-from renderer.gl.buffers import GpuMesh
-from renderer.gl.item_buffer import ItemTarget
-from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
-from renderer.gl.shaders import ProgramRegistry
 from renderer.errors import LimitExceeded, RenderError
+from renderer.gl.buffers import GpuMesh
+from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
+from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.pass_cache import PassCache
+from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
-from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
-from renderer.raster.png import encode_png
 from renderer.lru import LRU
+from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
+from renderer.plan import FramePlan, plan_fill_layer, plan_frame
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
-from renderer.vector.svg import Drawing, write_svg
-from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
+from renderer.raster.frame import draw_frame
+from renderer.raster.png import encode_png
+from renderer.raster.target import PassTarget
 from renderer.types import Image
+from renderer.vector.drawing import Fill, build_drawing, visibility_scale
+from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
+from renderer.vector.svg import Drawing, write_svg
 
 
 class RenderResult:

@@ -9,13 +9,17 @@ from api_schemas.fill import GoochFill, ToneCount
 RGBA = tuple[float, float, float, float]
 
 
-def rgba(color: str) -> RGBA:
-    """``#rgb``, ``#rrggbb`` or ``#rrggbbaa`` -> (r, g, b, a) floats in [0, 1]."""
-    hexes = color.lstrip("#")
+def hex8(color: str) -> str:
+    """``#rgb``, ``#rrggbb`` or ``#rrggbbaa`` -> ``rrggbbaa``, lower case (alpha ``ff`` if none)."""
+    hexes = color.lstrip("#").lower()
     if len(hexes) == 3:
         hexes = "".join(c * 2 for c in hexes)
-    if len(hexes) == 6:
-        hexes += "ff"
+    return hexes + "ff" if len(hexes) == 6 else hexes
+
+
+def rgba(color: str) -> RGBA:
+    """``#rgb``, ``#rrggbb`` or ``#rrggbbaa`` -> (r, g, b, a) floats in [0, 1]."""
+    hexes = hex8(color)
     r, g, b, a = (int(hexes[i : i + 2], 16) / 255.0 for i in range(0, 8, 2))
     return (r, g, b, a)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from renderer.lru import LRU
 from renderer.types import Edges, Faces, Points
 
 
@@ -31,7 +32,9 @@ class GpuMesh:
         self.vertices = vertices
         self.nbytes = self.surface.size + self.points.size
         self._surface_vaos: dict[int, moderngl.VertexArray] = {}
-        self._line_cache: dict[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = {}
+        # a slider over crease angles must not pile up index buffers: 16 edge sets at most
+        self._line_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = LRU(
+            16, on_evict=_release_pair)
         self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
         self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
@@ -97,21 +100,10 @@ class GpuMesh:
     def cached_line_vao(self, program: moderngl.Program, key: tuple[object, ...], edges: Edges) -> moderngl.VertexArray:
         """Like :meth:`line_vao` for edge sets that do not change with the view (wireframe,
         creases at one angle, boundaries): built once per (program, key), kept until release."""
-        full = (program.glo, *key)
-        entry = self._line_cache.get(full)
-        if entry is None:
-            entry = self.line_vao(program, edges)
-            self._line_cache[full] = entry
-            while len(self._line_cache) > 16:  # a slider over crease angles must not pile up
-                old_vao, old_index = self._line_cache.pop(next(iter(self._line_cache)))
-                old_vao.release()
-                old_index.release()
-        return entry[0]
+        return self._line_cache.get_or_make((program.glo, *key), lambda: self.line_vao(program, edges))[0]
 
     def release(self) -> None:
-        for line_vao, index in self._line_cache.values():
-            line_vao.release()
-            index.release()
+        self._line_cache.clear()
         for vao in (*self._surface_vaos.values(), *self._smooth_vaos.values()):
             vao.release()
         if self._smooth is not None:
@@ -119,3 +111,9 @@ class GpuMesh:
                 buffer.release()
         self.surface.release()
         self.points.release()
+
+
+def _release_pair(pair: tuple[moderngl.VertexArray, moderngl.Buffer]) -> None:
+    vao, index = pair
+    vao.release()
+    index.release()

@@ -11,6 +11,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from renderer.gl.buffers import GpuMesh
+from renderer.gl.shaders import write_matrix
+from renderer.gl.state import BASELINE, gl_state
 from renderer.types import Matrix4
 
 ItemImage = NDArray[np.uint32]  # (h, w) face id + 1 per pixel, 0 = background, row 0 the top
@@ -37,18 +39,11 @@ class ItemTarget:
         -------
         (h, w) uint32, row 0 at the top.
         """
-        ctx = self.ctx
-        self.fbo.use()
-        ctx.viewport = (0, 0, *self.size)
-        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-        ctx.enable(moderngl.DEPTH_TEST)
-        ctx.disable(moderngl.BLEND | moderngl.CULL_FACE)
-        ctx.depth_func = "<"
-        ctx.polygon_offset = (0.0, 0.0)
-        uniform = program["u_mvp"]
-        assert isinstance(uniform, moderngl.Uniform)
-        uniform.write(mvp.T.astype("f4").tobytes())
-        gpu.surface_vao(program).render(moderngl.TRIANGLES)
+        with gl_state(self.ctx, self.fbo, BASELINE):
+            self.ctx.viewport = (0, 0, *self.size)
+            self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            write_matrix(program, "u_mvp", mvp)
+            gpu.surface_vao(program).render(moderngl.TRIANGLES)
         w, h = self.size
         if box is None:
             box = (0, 0, w, h)

@@ -92,14 +92,14 @@ def create_depth_stencil(width: int, height: int, samples: int) -> int:
 def attach_depth_stencil(framebuffer: int, renderbuffer: int) -> None:
     """Attach ``renderbuffer`` as depth+stencil of ``framebuffer`` (a moderngl ``glo``)."""
     previous = _i(0)
-    get = getattr(_lib(), "glGetIntegerv")
+    get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
     get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
     _fn("glFramebufferRenderbuffer", _u, _u, _u, _u)(
         GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffer
     )
-    status = getattr(_lib(), "glCheckFramebufferStatus")
+    status = _lib().glCheckFramebufferStatus
     status.argtypes, status.restype = [_u], _u
     ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, previous.value)

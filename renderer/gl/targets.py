@@ -10,6 +10,7 @@ import moderngl
 import numpy as np
 
 from renderer.gl import raw
+from renderer.lru import LRU
 from renderer.types import Image
 
 
@@ -103,36 +104,18 @@ class FramebufferPool(Generic[T]):
 
     def __init__(self, ctx: moderngl.Context, capacity: int = 4) -> None:
         self.ctx = ctx
-        self.capacity = capacity
         self._idle_color = ctx.renderbuffer((1, 1), 4)
         self._idle = ctx.framebuffer(color_attachments=[self._idle_color])
-        self._items: dict[Hashable, T] = {}
+        self._items: LRU[Hashable, T] = LRU(capacity, on_evict=self._release)
 
     def get(self, key: Hashable, make: Callable[[], T]) -> T:
-        item = self._items.pop(key, None)
-        if item is None:
-            item = make()
-        self._items[key] = item  # most recent last
-        while len(self._items) > self.capacity:
-            self._idle.use()
-            self._items.pop(next(iter(self._items))).release()
-        return item
+        return self._items.get_or_make(key, make)
+
+    def _release(self, item: T) -> None:
+        self._idle.use()
+        item.release()
 
     def release(self) -> None:
-        self._idle.use()
-        for item in self._items.values():
-            item.release()
         self._items.clear()
         self._idle.release()
         self._idle_color.release()
-
-
-def set_write_masks(fbo: moderngl.Framebuffer, *, color: bool, depth: bool) -> None:
-    """Color and depth write masks of the bound ``fbo``.
-
-    moderngl applies a new ``color_mask`` only when the framebuffer is next used, so this
-    re-binds it (same framebuffer, same viewport) to make both take effect now.
-    """
-    fbo.color_mask = (color, color, color, color)
-    fbo.depth_mask = depth
-    fbo.use()

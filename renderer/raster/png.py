@@ -19,7 +19,6 @@ from collections.abc import Mapping
 
 import imagecodecs
 import numpy as np
-
 from numpy.typing import NDArray
 
 from renderer.types import Image

@@ -13,10 +13,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from renderer.plan import FramePlan, HaloPlan
-from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
 from renderer.prepared import PreparedMesh
-from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke
 from renderer.vector.fill import Region
+from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
+from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke
 from renderer.vector.visibility import Screen, all_visible, edge_faces_of, edge_runs
 
 SIMPLIFY_TOLERANCE = 0.1  # output pixels

@@ -23,9 +23,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from api_schemas.fill import FlatFill, GoochFill, LambertFill, Specular, ToonFill
-from renderer.vector.polylines import Polylines, simplify
 from renderer.style import gooch_tints, rgba, tone_colors
 from renderer.types import Image
+from renderer.vector.polylines import Polylines, simplify
 
 VECTOR_SCALE = 2  # tone buffer pixels per output pixel
 POSTER_BANDS = 8  # bands of a posterized lambert or gooch fill

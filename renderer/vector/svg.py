@@ -21,8 +21,9 @@ from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
-from renderer.vector.polylines import Polylines
+from renderer.style import hex8
 from renderer.vector.fill import Region
+from renderer.vector.polylines import Polylines
 
 DECIMALS = 2
 _NS = ('xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
@@ -125,11 +126,9 @@ def _layer_paths(layer: LineLayer) -> list[str]:
 
 def _paint(prop: str, color: str) -> str:
     """``fill``/``stroke`` colour and opacity: SVG 1.1 has no #rrggbbaa."""
-    hexes = color.lstrip("#").lower()
-    if len(hexes) == 3:
-        hexes = "".join(c * 2 for c in hexes)
+    hexes = hex8(color)
     attrs = f'{prop}="#{hexes[:6]}"'
-    if len(hexes) == 8 and hexes[6:] != "ff":
+    if hexes[6:] != "ff":
         attrs += f' {prop}-opacity="{_num(int(hexes[6:], 16) / 255, 3)}"'
     return attrs
 
@@ -150,7 +149,7 @@ def path_data(lines: Polylines) -> list[str]:
     pairs = np.char.add(np.char.add(text[:, 0], " "), text[:, 1]).tolist()
     out = []
     for a, b, closed in zip(lines.offsets[:-1].tolist(), lines.offsets[1:].tolist(),
-                            lines.closed.tolist()):
+                            lines.closed.tolist(), strict=True):
         rest = pairs[a + 1:b - 1 if closed else b]
         out.append("M" + pairs[a] + ("L" + "L".join(rest) if rest else "") + ("Z" if closed else ""))
     return out

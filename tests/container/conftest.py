@@ -13,9 +13,8 @@ import uuid
 from collections.abc import Iterator
 
 import httpx
-import pytest
-
 import podman_harness as harness
+import pytest
 from podman_harness import REPO, Container, Image
 from sysdeps import ensure_apt, unavailable
 

@@ -10,10 +10,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+import podman_harness as harness
 import pytest
 from PIL import Image as PILImage
-
-import podman_harness as harness
 from podman_harness import Container, Image
 
 pytestmark = pytest.mark.container

@@ -11,8 +11,10 @@ from renderer.gl.shaders import PROGRAMS, ProgramSpec, compile_program, preproce
 
 @pytest.mark.parametrize("name", sorted(PROGRAMS))
 def test_every_program_compiles(renderer, name: str) -> None:  # type: ignore[no-untyped-def]
-    program = compile_program(renderer.ctx, PROGRAMS[name])
-    program.release()
+    with renderer.current:
+        program = compile_program(renderer.ctx, PROGRAMS[name])
+        assert program.glo > 0
+        program.release()
 
 
 def test_include_is_spliced_with_line_directives() -> None:
@@ -46,6 +48,7 @@ def test_compile_error_points_at_the_included_file(renderer, monkeypatch: pytest
         "include/broken.glsl": "float f() {\n  return undefined_symbol;\n}\n",
     }
     monkeypatch.setattr(shaders, "_read", lambda n: fake[n])
-    with pytest.raises(ShaderError, match=r"include/broken\.glsl:2"):
+    with renderer.current, pytest.raises(ShaderError, match=r"include/broken\.glsl:2"):
         compile_program(renderer.ctx, ProgramSpec("bad.vert", "bad.frag"))
-    renderer.ctx.error  # a failed compile leaves no GL error for the next test
+    with renderer.current:
+        renderer.ctx.error  # noqa: B018  (reading the error clears it: none for the next test)

@@ -34,7 +34,6 @@ from renderer.raster.passes.lines import LineStroke, draw_edges, line_state
 from renderer.raster.target import PassTarget
 from renderer.types import Edges
 
-
 # Back faces turned further from the eye than this (|n·v| of the face) lie well inside the
 # outline on screen (a pixel or two from it, |n·v| ≈ sqrt(2 d / R) on a surface of screen
 # radius R px): their lines are hidden by the front faces, so they are not drawn.

@@ -7,8 +7,8 @@ import moderngl
 import numpy as np
 
 from api_schemas.fill import ToonFill
-from renderer.style import rgba, tone_colors
 from renderer.gl.shaders import uniform
+from renderer.style import rgba, tone_colors
 
 # Texels per tone: with linear filtering a band edge blends over one texel, 1/16 of a band.
 _TEXELS_PER_TONE = 16

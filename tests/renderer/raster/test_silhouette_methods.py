@@ -4,6 +4,7 @@ and a clean GL state afterwards."""
 
 from __future__ import annotations
 
+from itertools import pairwise
 from typing import Any
 
 import numpy as np
@@ -121,9 +122,9 @@ def test_backface_fill_thickness_grows_with_its_offset(scene) -> None:  # type: 
         image, _ = s.render(_request("backface_fill", offset=offset))
         # Ink beyond the mask per outline pixel: the band's width in pixels.
         bands.append(float((dark(image, 128) & ~mask).sum() / rim))
-    assert all(a < b for a, b in zip(bands, bands[1:])), bands
+    assert all(a < b for a, b in pairwise(bands)), bands
     # The offset is the thickness: within 35% of it (outline corners, concave notches).
-    assert all(abs(band - offset) < 0.35 * offset for band, offset in zip(bands, (1, 2, 4, 8))), bands
+    assert all(abs(band - offset) < 0.35 * offset for band, offset in zip(bands, (1, 2, 4, 8), strict=True)), bands
 
 
 def test_backface_fill_offset_defaults_to_the_width(scene) -> None:  # type: ignore[no-untyped-def]

@@ -12,8 +12,7 @@ import pytest
 from meshgen import CUBE_CORNERS, cube_obj, open_box_obj
 from oracles import dark, dilate, project
 from PIL import Image
-from svg_oracles import (INKSCAPE, SVG, layer_lines, layers, metadata, parse, rasterise,
-                         segments, without_metadata)
+from svg_oracles import INKSCAPE, SVG, layer_lines, layers, metadata, parse, rasterise, segments, without_metadata
 
 from api_schemas.request import RenderRequest
 from renderer.errors import RenderError

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pytest
 from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, cube_obj
@@ -63,7 +65,7 @@ def test_crease_angle_changes_line_pixels_monotonically_on_fandisk(scene) -> Non
         image, _ = s.render({**BASE, "fill": FLAT_WHITE,
                              "lines": {**NO_LINES, "crease": {"enabled": True, "angle": angle}}})
         counts.append(int(dark(image).sum()))
-    assert all(a >= b for a, b in zip(counts, counts[1:])), counts
+    assert all(a >= b for a, b in pairwise(counts)), counts
     assert counts[0] > counts[3] > counts[4] > counts[5] == 0, counts
 
 

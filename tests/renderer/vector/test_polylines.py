@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 import numpy as np
 import pytest
 
@@ -14,7 +16,7 @@ def _nodes(xy: list[tuple[float, float]]) -> np.ndarray:
 
 
 def _lines(p: Polylines) -> list[list[tuple[float, float]]]:
-    return [[tuple(q) for q in p.points[a:b, :2].tolist()] for a, b in zip(p.offsets[:-1], p.offsets[1:])]
+    return [[tuple(q) for q in p.points[a:b, :2].tolist()] for a, b in pairwise(p.offsets)]
 
 
 def _cyclic_key(pts: list[tuple[float, float]]) -> tuple[tuple[float, float], ...]:
