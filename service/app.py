@@ -9,11 +9,11 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
-from service import errors, openapi, webui
-from service.body_limit import BodyLimit
+from service.http import openapi, problems, webui
+from service.http.middleware.body_limit import BodyLimit
+from service.http.middleware.request_metrics import RequestMetrics
 from service.metrics import Metrics
-from service.pool import RenderPool
-from service.request_metrics import RequestMetrics
+from service.pool.pool import RenderPool
 from service.routes import health, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store
@@ -41,6 +41,7 @@ def create_app(settings: Settings) -> FastAPI:
             yield
         finally:
             await pool.close(settings.shutdown_grace_s)
+            app.state.store.close()
             log.info("inkmesh: workers stopped")
 
     app = FastAPI(title="inkmesh", version=package_version(), description=DESCRIPTION, lifespan=lifespan,
@@ -50,7 +51,7 @@ def create_app(settings: Settings) -> FastAPI:
     for module in (render, meshes, presets, health, samples):
         app.include_router(module.router)
     webui.install(app, settings.web_dir)
-    errors.install(app)
+    problems.install(app)
     openapi.install(app)
     app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)
     if settings.cors_origins:

@@ -1,16 +1,18 @@
 """FastAPI dependencies, as ``Annotated`` aliases the routes put in their signatures.
 
-Everything comes from ``app.state``, filled by ``create_app`` and its lifespan.
+Everything comes from ``app.state``, filled by ``create_app`` and its lifespan; the
+headers the render routes read are aliases here too, left out of the OpenAPI document
+(content negotiation and conditional requests are HTTP's, not the API's).
 """
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, cast
 
-from fastapi import Depends, Request
+from fastapi import Depends, Header, Request
 
 from service.metrics import Metrics
-from service.pool import RenderPool
+from service.pool.pool import RenderPool
 from service.settings import Settings
 from service.store import MeshStore
 
@@ -18,23 +20,19 @@ FAULT_HEADER = "X-Inkmesh-Fault"
 
 
 def get_settings(request: Request) -> Settings:
-    settings: Settings = request.app.state.settings
-    return settings
+    return cast(Settings, request.app.state.settings)
 
 
 def get_pool(request: Request) -> RenderPool:
-    pool: RenderPool = request.app.state.pool
-    return pool
+    return cast(RenderPool, request.app.state.pool)
 
 
 def get_store(request: Request) -> MeshStore:
-    store: MeshStore = request.app.state.store
-    return store
+    return cast(MeshStore, request.app.state.store)
 
 
 def get_metrics(request: Request) -> Metrics:
-    metrics: Metrics = request.app.state.metrics
-    return metrics
+    return cast(Metrics, request.app.state.metrics)
 
 
 def get_fault(request: Request) -> str | None:
@@ -49,3 +47,5 @@ PoolDep = Annotated[RenderPool, Depends(get_pool)]
 StoreDep = Annotated[MeshStore, Depends(get_store)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 FaultDep = Annotated[str | None, Depends(get_fault)]
+AcceptHeader = Annotated[str | None, Header(include_in_schema=False)]
+IfNoneMatchHeader = Annotated[str | None, Header(include_in_schema=False)]

@@ -1,4 +1,4 @@
-// Builds web/src into web/dist, which the service serves at / (service/webui.py).
+// Builds web/src into web/dist, which the service serves at / (service/http/webui.py).
 // Deterministic output (no timestamps): tests/web/test_web_build.py rebuilds and compares.
 import { defineConfig } from "vite";
 

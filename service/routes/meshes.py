@@ -4,18 +4,18 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Body, File, Form, Header, Path, Response, UploadFile
+from fastapi import APIRouter, Body, File, Form, Path, Response, UploadFile
 from fastapi.concurrency import run_in_threadpool
 
 from api_schemas.meshes import MeshInfo
 from api_schemas.request import RenderRequest
-from service import openapi
-from service.deps import FaultDep, MetricsDep, PoolDep, SettingsDep, StoreDep
+from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, MetricsDep, PoolDep, SettingsDep, StoreDep
 from service.exceptions import NotFound
-from service.params import finalize
-from service.protocol import Job, Rendered, Stats
-from service.responses import etag_of, image_response, matches, not_modified
-from service.routes.upload import FORMAT_PART, MESH_PART, read_upload
+from service.http import openapi
+from service.http.params import finalize
+from service.http.responses import render_image
+from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.pool.protocol import Job, Stats
 from service.store import MeshStore
 
 router = APIRouter(prefix="/v1/meshes", tags=["meshes"])
@@ -80,13 +80,8 @@ async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep) -> 
     return Response(status_code=204)
 
 
-@router.post(
-    "/{mesh_id}/render",
-    response_class=Response,
-    summary="Render a stored mesh",
-    responses={**openapi.image("The rendered image."),
-               **openapi.errors(400, 404, 406, 413, 422, 500, 503, 504)},
-)
+@router.post("/{mesh_id}/render", summary="Render a stored mesh", response_class=Response,
+             responses=openapi.image(400, 404, 406, 413, 422, 500, 503, 504))
 async def render_mesh(
     mesh_id: MeshId,
     pool: PoolDep,
@@ -94,17 +89,13 @@ async def render_mesh(
     settings: SettingsDep,
     fault: FaultDep,
     params: Annotated[RenderRequest | None, Body(openapi_examples=openapi.preset_examples())] = None,
-    accept: Annotated[str | None, Header(include_in_schema=False)] = None,
-    if_none_match: Annotated[str | None, Header(include_in_schema=False)] = None,
+    accept: AcceptHeader = None,
+    if_none_match: IfNoneMatchHeader = None,
 ) -> Response:
     """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
     absent for all defaults. The worker that already holds the mesh is preferred."""
     info = await _info(store, mesh_id)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
-    etag = etag_of(mesh_id, request)
-    if matches(if_none_match, etag):
-        return not_modified(etag, settings.cache_max_age_s)
-    job = Job("render", mesh_id, info.format, None, request, fault)
-    reply = await pool.run(job, load=lambda: store.read(mesh_id))
-    assert isinstance(reply, Rendered)
-    return image_response(reply, etag, settings.cache_max_age_s)
+    return await render_image(pool, Job("render", mesh_id, info.format, None, request, fault),
+                              if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
+                              load=lambda: store.read(mesh_id))

@@ -36,14 +36,14 @@ from schemathesis.config import SchemathesisConfig
 
 from liveserver import LiveServer, base_settings, start_server, stop_server
 from meshgen import cube_obj
-from service.responses import mesh_id_of
+from renderer.mesh import content_hash
 
 HERE = Path(__file__).resolve().parent
 CONFIG = SchemathesisConfig.from_path(HERE / "schemathesis.toml")
 schema = schemathesis.openapi.from_path(HERE.parents[1] / "openapi.json", config=CONFIG)
 
 CUBE = cube_obj()
-CUBE_ID = mesh_id_of("obj", CUBE)
+CUBE_ID = content_hash(CUBE, "obj")
 CUBE_CENTER = [0.0, 0.0, 0.0]
 MAX_SIDE = 64  # fuzzed renders at most 64 x 64 px: cheap on llvmpipe
 FAR = 1e6  # camera coordinates beyond this overflow the matrices: a 422, tested on its own

@@ -63,6 +63,14 @@ class LiveServer:
             time.sleep(0.02)
 
 
+def free_port() -> int:
+    """A loopback port free now (for a server started by another process)."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port: int = s.getsockname()[1]
+        return port
+
+
 def start_server(settings: Settings) -> LiveServer:
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)

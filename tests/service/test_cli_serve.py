@@ -6,7 +6,6 @@ from __future__ import annotations
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import threading
@@ -14,14 +13,7 @@ import time
 from pathlib import Path
 
 import httpx
-from liveserver import CUBE, SMALL
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
+from liveserver import CUBE, SMALL, free_port
 
 
 def test_serve_starts_on_the_flags_and_drains_in_flight_renders_on_sigterm(tmp_path: Path) -> None:

@@ -1,4 +1,4 @@
-"""service/webui.py and service/routes/samples.py: the built front end at / and the sample
+"""service/http/webui.py and service/routes/samples.py: the built front end at / and the sample
 meshes, beside the API (no render workers needed: the lifespan is not started)."""
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from service.dispatch import IdleWorker, assign
+from service.pool.dispatch import IdleWorker, assign
 
 
 def w(index: int, *held: str) -> IdleWorker:

@@ -4,7 +4,6 @@ the store contract, TTL and LRU bounds, two replicas sharing one Redis, and an o
 from __future__ import annotations
 
 import json
-import socket
 import subprocess
 import time
 from collections.abc import Iterator
@@ -13,19 +12,12 @@ from pathlib import Path
 import httpx
 import pytest
 import redis
-from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, start_server, stop_server
+from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, free_port, start_server, stop_server
+from mesh_entries import info
 from sysdeps import ensure_apt
 
-from api_schemas.meshes import MeshInfo
 from service.exceptions import NotFound
-from service.store_redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
+from service.store.redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
 
 
 class RedisServer:
@@ -89,12 +81,6 @@ def fresh(redis_server: RedisServer) -> Iterator[RedisServer]:
     r = redis_server.client()
     r.config_set("maxmemory", "64mb")
     r.config_set("maxmemory-policy", "allkeys-lru")
-
-
-def info(n: int, size: int) -> MeshInfo:
-    return MeshInfo(id=f"{n:064x}", format="obj", bytes=size, vertices=3, faces=1,
-                    bounds=[[0, 0, 0], [1, 1, 0]], boundary_edges=3, non_manifold_edges=0,
-                    crease_edges=0, watertight=False)
 
 
 def store_for(server: RedisServer, ttl_s: int = 3600) -> RedisMeshStore:

@@ -14,8 +14,8 @@ from typing import Any
 from pydantic import ValidationError
 
 from api_schemas.request import RenderRequest
-from service.errors import field_errors, summarize
 from service.exceptions import InvalidParams, NotAcceptable
+from service.http.problems import field_errors, summarize
 from service.settings import Settings
 
 MEDIA_TYPES = {"png": "image/png", "svg": "image/svg+xml"}

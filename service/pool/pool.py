@@ -2,7 +2,7 @@
 
 Lives on the event loop of the API process. A job waits in one FIFO queue (at most
 ``queue_depth``; beyond that :class:`Unavailable` at once, a 503 with Retry-After) until an
-idle worker takes it, mesh affinity first (:mod:`service.dispatch`). A worker runs one job
+idle worker takes it, mesh affinity first (:mod:`service.pool.dispatch`). A worker runs one job
 at a time under ``render_timeout_s``: past it the worker is killed and replaced and that
 job alone fails with :class:`RenderTimeout`. A worker that dies mid-job fails that job with
 :class:`WorkerCrashed` and is replaced. Restarts are counted and logged.
@@ -21,11 +21,11 @@ from dataclasses import dataclass, field, replace
 from api_schemas.health import Readiness, WorkerState
 from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError, RenderTimeout
-from service.dispatch import IdleWorker, assign
 from service.exceptions import ServiceError, Unavailable, WorkerCrashed
 from service.metrics import Metrics
-from service.process import WorkerProcess
-from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.dispatch import IdleWorker, assign
+from service.pool.process import WorkerProcess
+from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
 from service.settings import Settings
 
 log = logging.getLogger("inkmesh.pool")
@@ -315,10 +315,6 @@ class RenderPool:
                                restarts=s.restarts, detail=s.detail) for s in self._slots]
         renderer = next((s.renderer for s in self._slots if s.renderer), None)
         return Readiness(status="ready" if self.ready else "starting", renderer=renderer, workers=workers)
-
-    @property
-    def renderer(self) -> str | None:
-        return next((s.renderer for s in self._slots if s.renderer), None)
 
 
 def _error(reply: Failed) -> Exception:

@@ -14,8 +14,8 @@ import threading
 from collections.abc import Callable
 from multiprocessing.context import SpawnContext, SpawnProcess
 
-from service import worker
-from service.protocol import Job, WorkerConfig
+from service.pool import worker
+from service.pool.protocol import Job, WorkerConfig
 
 log = logging.getLogger("inkmesh.pool")
 _REAP_TIMEOUT_S = 10.0

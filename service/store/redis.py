@@ -175,6 +175,5 @@ class RedisMeshStore:
                         policy)
 
 
-
 def _text(value: object) -> str:
     return value.decode() if isinstance(value, bytes) else str(value)

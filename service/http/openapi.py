@@ -55,11 +55,12 @@ def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
     return out
 
 
-def image(description: str) -> dict[int | str, dict[str, Any]]:
-    """The 200 image response, with its caching and provenance headers (and a 304)."""
+def image(*codes: int) -> dict[int | str, dict[str, Any]]:
+    """``responses=`` of a render route: the 200 image, with its caching and provenance
+    headers, a 304, then the problem+json entries for ``codes``."""
     binary = {"schema": {"type": "string", "format": "binary"}}
     return {
-        200: {"description": description,
+        200: {"description": "The rendered image.",
               "content": {"image/png": binary, "image/svg+xml": binary},
               "headers": {
                   "ETag": {"schema": {"type": "string"}, "description": "Weak tag of mesh + resolved params."},
@@ -67,6 +68,7 @@ def image(description: str) -> dict[int | str, dict[str, Any]]:
                   "X-Inkmesh-Renderer": {"schema": {"type": "string"}, "description": "GL renderer string of the worker."},
               }},
         304: {"description": "If-None-Match matched: the image is unchanged."},
+        **errors(*codes),
     }
 
 

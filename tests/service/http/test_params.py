@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from service.exceptions import InvalidParams, NotAcceptable
-from service.params import finalize, negotiate, parse_params
+from service.http.params import finalize, negotiate, parse_params
 from service.settings import Settings
 
 

@@ -1,8 +1,9 @@
 """What runs inside one worker process: its own EGL context, a mesh cache, a job loop.
 
-Started by :mod:`service.pool` with the ``spawn`` method, so no GL state or thread is
-inherited. Untrusted mesh bytes are parsed only here, under the pool's deadline and this
-process's memory limit.
+:func:`main` is the ``spawn`` target :mod:`service.pool.process` starts, so no GL state or
+thread is inherited. The mesh cache is the Renderer's own (``cached``, ``load``, ``held``),
+keyed by content hash, which is the service's mesh id. Untrusted mesh bytes are parsed only
+here, under the pool's deadline and this process's memory limit.
 """
 
 from __future__ import annotations
@@ -14,16 +15,17 @@ import signal
 import time
 from multiprocessing.connection import Connection
 
+from api_schemas.lines import Crease
 from api_schemas.meshes import MeshStats
 from renderer.engine import Renderer
 from renderer.errors import InkmeshError, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
-from service.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
-from service.warmup import warm_up
+from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.warmup import warm_up
 
 log = logging.getLogger("inkmesh.worker")
-DEFAULT_CREASE_DEG = 60.0
+DEFAULT_CREASE_DEG = Crease().angle  # the angle MeshStats.crease_edges counts at
 
 
 def main(conn: Connection, config: WorkerConfig) -> None:
@@ -68,19 +70,19 @@ class Worker:
             if prepared is None:
                 prepared = self._load(job)
             if job.kind == "stats":
-                return Stats(mesh_stats(prepared), parsed, self.held())
+                return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
             body, media_type = self.renderer.render(prepared, job.request).encode(level=self.config.png_level)
-            return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.held())
+            return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held())
         except InkmeshError as exc:
-            return Failed(type(exc).__name__, str(exc), self.held())
+            return Failed(type(exc).__name__, str(exc), self.renderer.held())
         except MemoryError:
             return Failed("LimitExceeded", "the mesh needs more memory than a worker may use "
-                          f"({self.config.memory_mb:,} MiB); send a smaller mesh", self.held())
+                          f"({self.config.memory_mb:,} MiB); send a smaller mesh", self.renderer.held())
         except Exception as exc:  # a bug: log it here, tell the client only that it failed
             log.exception("worker %d: unexpected error", self.config.index)
             return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
-                          "the error is logged on the server", self.held())
+                          "the error is logged on the server", self.renderer.held())
 
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
@@ -90,9 +92,6 @@ class Worker:
             raise RenderError(f"worker {self.config.index}: mesh {job.mesh_id} arrived as "
                               f"{prepared.mesh.content_hash} (format {job.fmt!r})")
         return prepared
-
-    def held(self) -> tuple[str, ...]:
-        return self.renderer.held()
 
     def close(self) -> None:
         self.renderer.close()

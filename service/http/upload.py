@@ -8,8 +8,7 @@ from dataclasses import dataclass
 from fastapi import UploadFile
 
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.mesh import detect_format, supported_formats
-from service.responses import mesh_id_of
+from renderer.mesh import content_hash, detect_format, supported_formats
 from service.settings import Settings
 
 MESH_PART = "Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names the format."
@@ -18,7 +17,7 @@ FORMAT_PART = "Mesh format (`obj`, `stl`, ...) when the file name has no usable 
 
 @dataclass(frozen=True)
 class Upload:
-    mesh_id: str
+    mesh_id: str  # renderer.mesh.content_hash of the bytes and format
     fmt: str
     data: bytes
 
@@ -36,4 +35,4 @@ async def read_upload(mesh: UploadFile, fmt: str | None, settings: Settings) -> 
                             "limit (INKMESH_MAX_UPLOAD_BYTES)")
     if not data:
         raise MeshError("mesh file is empty (0 bytes)")
-    return Upload(mesh_id_of(detected, data), detected, data)
+    return Upload(content_hash(data, detected), detected, data)

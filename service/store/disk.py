@@ -1,9 +1,4 @@
-"""The mesh store: uploaded mesh files and their stats, by id, bounded in bytes.
-
-:class:`MeshStore` is the interface the routes use; :class:`DiskMeshStore` is the embedded
-default (one directory, least-recently-used eviction past a byte cap). A store shared by
-several replicas implements the same four methods (``service/store_redis.py``);
-:func:`open_store` picks one from the settings.
+"""The embedded mesh store: one local directory, least recently used evicted past a byte cap.
 
 Layout of a :class:`DiskMeshStore` directory::
 
@@ -22,35 +17,12 @@ import tempfile
 import threading
 from collections import OrderedDict
 from pathlib import Path
-from typing import Protocol
 
 from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.exceptions import NotFound
-from service.settings import Settings
 
 log = logging.getLogger("inkmesh.store")
-
-
-class MeshStore(Protocol):
-    def get(self, mesh_id: str) -> MeshInfo | None:
-        """The entry's info (marking it recently used), or None."""
-        ...
-
-    def read(self, mesh_id: str) -> bytes:
-        """The mesh file's bytes; raises :class:`NotFound`."""
-        ...
-
-    def put(self, info: MeshInfo, data: bytes) -> None:
-        """Store ``data`` under ``info.id``, evicting old entries past the cap."""
-        ...
-
-    def delete(self, mesh_id: str) -> bool:
-        """Remove the entry; False if there was none."""
-        ...
-
-    @property
-    def total_bytes(self) -> int: ...
 
 
 class DiskMeshStore:
@@ -115,6 +87,9 @@ class DiskMeshStore:
         self._unlink(mesh_id)
         return True
 
+    def close(self) -> None:
+        """Nothing to release: every call opens and closes its own files."""
+
     def _evict_locked(self) -> list[str]:
         evicted: list[str] = []
         while self._bytes > self.max_bytes and len(self._entries) > 1:
@@ -164,13 +139,3 @@ class DiskMeshStore:
 
     def _meta_path(self, mesh_id: str) -> Path:
         return self.directory / f"{mesh_id}.json"
-
-
-def open_store(settings: Settings) -> MeshStore:
-    """The store ``INKMESH_MESH_STORE`` names: the disk directory, or a shared Redis."""
-    if settings.mesh_store == "disk":
-        return DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes)
-    from service.store_redis import RedisMeshStore  # only deployments that use Redis import it
-
-    return RedisMeshStore(settings.mesh_store, ttl_s=settings.mesh_store_ttl_s,
-                          retry_after_s=settings.retry_after_s)

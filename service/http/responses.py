@@ -1,22 +1,22 @@
-"""Image responses: bytes from a worker plus the caching and provenance headers."""
+"""Image responses: bytes from a worker plus the caching and provenance headers.
+
+:func:`render_image` is what both render routes end with: a 304 when ``If-None-Match``
+names the ETag (no render at all), else the job on the pool and the image.
+"""
 
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 
 from fastapi import Response
 
 from api_schemas.request import RenderRequest
-from renderer.mesh import content_hash
-from service.protocol import Rendered
+from service.pool.pool import RenderPool
+from service.pool.protocol import Job, Rendered
 from service.version import package_version
 
 RENDERER_HEADER = "X-Inkmesh-Renderer"
-
-
-def mesh_id_of(fmt: str, data: bytes) -> str:
-    """The mesh id: :func:`renderer.mesh.content_hash` (= ``Mesh.content_hash``)."""
-    return content_hash(data, fmt)
 
 
 def etag_of(mesh_id: str, request: RenderRequest) -> str:
@@ -50,3 +50,18 @@ def image_response(reply: Rendered, etag: str, max_age_s: int) -> Response:
     headers = cache_headers(etag, max_age_s)
     headers[RENDERER_HEADER] = reply.renderer.encode("ascii", "replace").decode()
     return Response(reply.body, media_type=reply.media_type, headers=headers)
+
+
+async def render_image(pool: RenderPool, job: Job, *, if_none_match: str | None, max_age_s: int,
+                       load: Callable[[], bytes] | None = None) -> Response:
+    """``job`` (kind ``render``) rendered, or a 304 when ``if_none_match`` names its ETag.
+
+    ``load`` supplies the mesh bytes when the worker lacks them (:meth:`RenderPool.run`).
+    """
+    assert job.request is not None
+    etag = etag_of(job.mesh_id, job.request)
+    if matches(if_none_match, etag):
+        return not_modified(etag, max_age_s)
+    reply = await pool.run(job, load=load)
+    assert isinstance(reply, Rendered)
+    return image_response(reply, etag, max_age_s)

@@ -9,7 +9,6 @@ from api_schemas.presets import PRESETS
 from api_schemas.request import RenderRequest
 from renderer.engine import Renderer
 from renderer.mesh import Mesh
-from renderer.prepared import PreparedMesh
 
 # an octahedron: closed, every edge a crease at the default angle
 _VERTICES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], np.float32)
@@ -19,7 +18,7 @@ _SIZE = 64
 
 def warm_up(renderer: Renderer) -> None:
     mesh = Mesh(vertices=_VERTICES, faces=_FACES, content_hash="warmup", source_format="obj")
-    prepared = PreparedMesh.build(mesh)
+    prepared = renderer.prepare(mesh)
     for name in PRESETS:
         request = RenderRequest.model_validate({"preset": name, "output": {"width": _SIZE, "height": _SIZE}})
         renderer.render(prepared, request).png()

@@ -6,17 +6,11 @@ import threading
 from pathlib import Path
 
 import pytest
+from mesh_entries import info
 
-from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.exceptions import NotFound
-from service.store import DiskMeshStore
-
-
-def info(n: int, size: int) -> MeshInfo:
-    return MeshInfo(id=f"{n:064x}", format="obj", bytes=size, vertices=3, faces=1,
-                    bounds=[[0, 0, 0], [1, 1, 0]], boundary_edges=3, non_manifold_edges=0,
-                    crease_edges=0, watertight=False)
+from service.store.disk import DiskMeshStore
 
 
 def test_put_then_get_and_read_return_what_was_stored(tmp_path: Path) -> None:

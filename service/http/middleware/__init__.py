@@ -1,0 +1,1 @@
+"""ASGI middleware, one per file: :mod:`.body_limit`, :mod:`.request_metrics` (on :mod:`.base`)."""
