@@ -14,7 +14,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from api_schemas.request import RenderRequest
-from service.exceptions import InvalidParams, NotAcceptable
+from service.errors import InvalidParams, NotAcceptable
 from service.http.problems import field_errors, summarize
 from service.settings import Settings
 

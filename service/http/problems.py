@@ -1,8 +1,9 @@
 """The one place exceptions become HTTP: RFC 9457 problem+json, never a stack trace.
 
-Every class in the table gets a stable ``type`` URN, a title and a status; the exception's
-message is the ``detail`` (it says what to fix). Anything unexpected is a bare 500 whose
-detail points at the server log; the traceback goes to the log only.
+Every class of the error tree (drawn in ``service/errors.py``) gets a stable ``type`` URN,
+a title and a status from :data:`KINDS`; the exception's message is the ``detail`` (it says
+what to fix). Anything unexpected is a bare 500 whose detail points at the server log; the
+traceback goes to the log only.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from renderer.errors import (
     UnsupportedFormat,
 )
 from renderer.mesh import supported_formats
-from service.exceptions import (
+from service.errors import (
     InvalidParams,
     NotAcceptable,
     NotFound,

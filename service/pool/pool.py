@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 from api_schemas.health import Readiness, WorkerState
 from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError, RenderTimeout
-from service.exceptions import ServiceError, Unavailable, WorkerCrashed
+from service.errors import ServiceError, Unavailable, WorkerCrashed
 from service.metrics import Metrics
 from service.pool.dispatch import IdleWorker, assign
 from service.pool.process import WorkerProcess

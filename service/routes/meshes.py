@@ -10,7 +10,7 @@ from fastapi.concurrency import run_in_threadpool
 from api_schemas.meshes import MeshInfo
 from api_schemas.request import RenderRequest
 from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, MetricsDep, PoolDep, SettingsDep, StoreDep
-from service.exceptions import NotFound
+from service.errors import NotFound
 from service.http import openapi
 from service.http.params import finalize
 from service.http.responses import render_image

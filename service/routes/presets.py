@@ -6,7 +6,7 @@ from fastapi import APIRouter
 
 from api_schemas.presets import PRESETS
 from api_schemas.request import RenderRequest, preset_request
-from service.exceptions import NotFound
+from service.errors import NotFound
 from service.http import openapi
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"])

@@ -16,7 +16,7 @@ from pydantic import BaseModel, Field
 
 from renderer.mesh import supported_formats
 from service.deps import SettingsDep
-from service.exceptions import NotFound
+from service.errors import NotFound
 
 router = APIRouter(prefix="/samples", tags=["web"], include_in_schema=False)
 

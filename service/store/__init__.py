@@ -22,7 +22,7 @@ class MeshStore(Protocol):
         ...
 
     def read(self, mesh_id: str) -> bytes:
-        """The mesh file's bytes; raises :class:`~service.exceptions.NotFound`."""
+        """The mesh file's bytes; raises :class:`~service.errors.NotFound`."""
         ...
 
     def put(self, info: MeshInfo, data: bytes) -> None:

@@ -20,7 +20,7 @@ from pathlib import Path
 
 from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
-from service.exceptions import NotFound
+from service.errors import NotFound
 
 log = logging.getLogger("inkmesh.store")
 

@@ -15,9 +15,9 @@ README.md ("Deploying"):
   ``noeviction`` a full Redis refuses uploads; the store warns at start when it sees that.
 
 A render of an expired or evicted id is a 404 (upload again), as with the disk store.
-Redis unreachable (or refusing writes) is :class:`StoreUnavailable`, a 503 problem+json
-with ``Retry-After``; the client reconnects by itself, so the service recovers as soon as
-Redis answers again. Commands time out after ``SOCKET_TIMEOUT_S``, so an outage costs a
+Redis unreachable (or refusing writes) is :class:`~service.errors.StoreUnavailable`, a 503
+problem+json with ``Retry-After``; the client reconnects by itself, so the service recovers
+as soon as Redis answers again. Commands time out after ``SOCKET_TIMEOUT_S``, so an outage costs a
 request at most that long.
 """
 
@@ -35,7 +35,7 @@ from redis.backoff import NoBackoff
 from redis.retry import Retry
 
 from api_schemas.meshes import MeshInfo
-from service.exceptions import NotFound, Unavailable
+from service.errors import NotFound, StoreUnavailable
 
 log = logging.getLogger("inkmesh.store")
 
@@ -43,10 +43,6 @@ KEY_PREFIX = "inkmesh:mesh:"
 CONNECT_TIMEOUT_S = 1.0
 SOCKET_TIMEOUT_S = 5.0
 STATS_EVERY_S = 5.0
-
-
-class StoreUnavailable(Unavailable):
-    """The shared mesh store cannot be reached or refuses the write (503, Retry-After)."""
 
 
 def redacted(url: str) -> str:

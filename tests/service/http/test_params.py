@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from service.exceptions import InvalidParams, NotAcceptable
+from service.errors import InvalidParams, NotAcceptable
 from service.http.params import finalize, negotiate, parse_params
 from service.settings import Settings
 

@@ -9,7 +9,7 @@ import pytest
 from mesh_entries import info
 
 from renderer.errors import LimitExceeded
-from service.exceptions import NotFound
+from service.errors import NotFound
 from service.store.disk import DiskMeshStore
 
 

@@ -16,7 +16,7 @@ from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, f
 from mesh_entries import info
 from sysdeps import ensure_apt
 
-from service.exceptions import NotFound
+from service.errors import NotFound
 from service.store.redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
 
 

@@ -1,6 +1,6 @@
 """Errors the service itself raises, beside the renderer's tree (``renderer/errors.py``).
 
-``service/errors.py`` alone turns every one of them into problem+json::
+``service/http/problems.py`` alone turns every one of them into problem+json::
 
     InkmeshError                         (renderer.errors)
       MeshError            400
@@ -13,6 +13,7 @@
         NotAcceptable      406  Accept names no format inkmesh writes
         InvalidParams      422  params failed a check of this server (or malformed JSON)
         Unavailable        503  queue full, no worker free in time, shutting down
+          StoreUnavailable 503  the shared (Redis) mesh store is unreachable or full
         WorkerCrashed      500  the worker rendering this request died
 """
 
@@ -49,6 +50,10 @@ class Unavailable(ServiceError):
     def __init__(self, message: str, *, retry_after_s: int) -> None:
         super().__init__(message)
         self.retry_after_s = retry_after_s
+
+
+class StoreUnavailable(Unavailable):
+    """The shared mesh store cannot be reached or refuses the write (503, Retry-After)."""
 
 
 class WorkerCrashed(ServiceError):
