@@ -1,20 +1,27 @@
-"""Errors the service itself raises, beside the renderer's tree (``renderer/errors.py``).
+"""The service's exceptions, and the one drawing of inkmesh's whole error tree.
 
-``service/http/problems.py`` alone turns every one of them into problem+json::
+The renderer raises its own classes (``renderer/errors.py``); the HTTP layer and the worker
+pool raise the :class:`ServiceError` branch defined here. Each class answers with one HTTP
+status, as ``service/http/problems.py`` maps it to problem+json (a test holds this drawing
+to that table)::
 
-    InkmeshError                         (renderer.errors)
-      MeshError            400
-        UnsupportedFormat  415
-      LimitExceeded        413
-      RenderTimeout        504
-      RenderError          500
-      ServiceError
-        NotFound           404  unknown mesh id or preset
-        NotAcceptable      406  Accept names no format inkmesh writes
-        InvalidParams      422  params failed a check of this server (or malformed JSON)
-        Unavailable        503  queue full, no worker free in time, shutting down
-          StoreUnavailable 503  the shared (Redis) mesh store is unreachable or full
-        WorkerCrashed      500  the worker rendering this request died
+    InkmeshError                 renderer.errors
+      MeshError            400   bad mesh: empty, unparsable, NaN/inf, no faces, bad indices
+        UnsupportedFormat  415   a format inkmesh does not read; a compressed request body
+      LimitExceeded        413   over a configured limit: upload bytes, faces, store, memory
+      CameraError          422   a camera that sees nothing (eye at the target, overflow)
+      RenderTimeout        504   a render overran INKMESH_RENDER_TIMEOUT_S
+      RenderError          500   the GL side failed (context, driver)
+        ShaderError        500   a shader failed to load, include or compile
+      ServiceError         500   service.errors (this module)
+        NotFound           404   unknown mesh id, preset or sample
+        NotAcceptable      406   Accept names no format inkmesh writes
+        InvalidParams      422   params failed a check of this server (or malformed JSON)
+        Unavailable        503   queue full, no worker free in time, shutting down
+          StoreUnavailable 503   the shared (Redis) mesh store is unreachable or full
+        WorkerCrashed      500   the worker rendering this request died
+
+Messages say what to change; a 503 carries ``retry_after_s`` (also the Retry-After header).
 """
 
 from __future__ import annotations
@@ -29,7 +36,7 @@ class ServiceError(InkmeshError):
 
 
 class NotFound(ServiceError):
-    """No such mesh id or preset name."""
+    """No such mesh id, preset name or sample."""
 
 
 class NotAcceptable(ServiceError):
@@ -45,7 +52,7 @@ class InvalidParams(ServiceError):
 
 
 class Unavailable(ServiceError):
-    """No capacity now; ``retry_after_s`` tells the client when to try again."""
+    """No capacity now; ``retry_after_s`` (int, seconds) tells the client when to try again."""
 
     def __init__(self, message: str, *, retry_after_s: int) -> None:
         super().__init__(message)

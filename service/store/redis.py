@@ -17,8 +17,8 @@ README.md ("Deploying"):
 A render of an expired or evicted id is a 404 (upload again), as with the disk store.
 Redis unreachable (or refusing writes) is :class:`~service.errors.StoreUnavailable`, a 503
 problem+json with ``Retry-After``; the client reconnects by itself, so the service recovers
-as soon as Redis answers again. Commands time out after ``SOCKET_TIMEOUT_S``, so an outage costs a
-request at most that long.
+as soon as Redis answers again. Commands time out after ``SOCKET_TIMEOUT_S``, so an outage
+costs a request at most that long.
 """
 
 from __future__ import annotations
