@@ -7,7 +7,6 @@ from collections.abc import Iterator
 
 import httpx
 import pytest
-
 from liveserver import LiveServer, assert_problem
 from meshgen import cube_obj
 

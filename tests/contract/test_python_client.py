@@ -10,14 +10,19 @@ from pathlib import Path
 
 import httpx
 import pytest
-
 from images import png_size, svg_size
 from inkmesh_client import Client
 from inkmesh_client.api.meshes import delete_mesh, get_mesh, render_mesh, upload_mesh
 from inkmesh_client.api.presets import get_preset, list_presets
 from inkmesh_client.api.render import render
 from inkmesh_client.models import (
-    MeshInfo, MeshUploadForm, Output, Problem, RenderForm, RenderRequest, ValidationProblem,
+    MeshInfo,
+    MeshUploadForm,
+    Output,
+    Problem,
+    RenderForm,
+    RenderRequest,
+    ValidationProblem,
 )
 from inkmesh_client.types import File
 from liveserver import LiveServer

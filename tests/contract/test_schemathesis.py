@@ -28,14 +28,14 @@ from typing import Any
 
 import httpx
 import pytest
+import schemathesis
 from hypothesis import HealthCheck, settings
 from hypothesis.stateful import run_state_machine_as_test
-import schemathesis
+from liveserver import LiveServer, base_settings, start_server, stop_server
+from meshgen import cube_obj
 from schemathesis import Case
 from schemathesis.config import SchemathesisConfig
 
-from liveserver import LiveServer, base_settings, start_server, stop_server
-from meshgen import cube_obj
 from renderer.mesh import content_hash
 
 HERE = Path(__file__).resolve().parent
