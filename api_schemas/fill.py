@@ -8,6 +8,17 @@ from pydantic import Field
 
 from api_schemas.base import Color, Strict, Unit
 
+FillSource = Literal["auto", "asset", "uniform"]
+
+
+def _source() -> FillSource:
+    return Field(
+        "auto",
+        description="Where the surface color comes from. `auto`: the asset's own colors (material "
+        "base colors x textures x vertex colors) when the mesh has any, else this fill's color; "
+        "`asset`: always the asset's (white where it has none); `uniform`: always this fill's color.",
+    )
+
 
 class NoFill(Strict):
     """Background only; the surface still writes depth so hidden lines are removed."""
@@ -20,6 +31,7 @@ class FlatFill(Strict):
 
     mode: Literal["flat"] = "flat"
     color: Color = Field("#d0d0d0", description="Surface color (CSS hex).")
+    source: FillSource = _source()
 
 
 class LambertFill(Strict):
@@ -27,6 +39,7 @@ class LambertFill(Strict):
 
     mode: Literal["lambert"] = "lambert"
     color: Color = Field("#d0d0d0", description="Surface color (CSS hex).")
+    source: FillSource = _source()
     ambient: Unit = Field(0.15, description="Fraction of the color on unlit parts.")
 
 
@@ -64,6 +77,7 @@ class ToonFill(Strict):
     ramp_filter: Literal["nearest", "linear"] = Field(
         "nearest", description="`nearest`: hard bands; `linear`: band edges smoothed."
     )
+    source: FillSource = _source()
     specular: Specular = Field(default_factory=Specular)
 
 
@@ -72,6 +86,7 @@ class GoochFill(Strict):
 
     mode: Literal["gooch"] = "gooch"
     color: Color = Field("#c8c8c8", description="Object color mixed into both ends (CSS hex).")
+    source: FillSource = _source()
     cool: Color = Field("#1f3fa8", description="Color facing away from the light (CSS hex).")
     warm: Color = Field("#d8b030", description="Color facing the light (CSS hex).")
     alpha: Unit = Field(0.35, description="How much of `color` the cool end takes.")

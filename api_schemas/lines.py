@@ -76,6 +76,12 @@ class Boundary(LineStyle):
     """Edges with a single face (holes, open borders)."""
 
 
+class MaterialBoundary(LineStyle):
+    """Edges between faces of different materials or parts (Blender's "material borders")."""
+
+    enabled: bool = False
+
+
 class Wireframe(LineStyle):
     enabled: bool = False
     width: Pixels = 1.0
@@ -123,6 +129,9 @@ class Lines(Strict):
     )
     crease: Crease = Field(default_factory=Crease, description="Sharp edges, found once per mesh.")
     boundary: Boundary = Field(default_factory=Boundary, description="Open borders and holes.")
+    material_boundary: MaterialBoundary = Field(
+        default_factory=MaterialBoundary,
+        description="Where two materials or two parts of the asset meet, found once per mesh.")
     wireframe: Wireframe = Field(default_factory=Wireframe, description="Every triangle edge.")
     hidden: Hidden = Field(default_factory=Hidden, description="What happens to lines behind the surface.")
     halo: Halo = Field(default_factory=Halo, description="Gaps cut in lines that pass behind nearer lines.")

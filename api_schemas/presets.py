@@ -59,6 +59,7 @@ PRESETS: dict[str, dict[str, Any]] = {
         "lines": {
             "silhouette": {"width": 2.0},
             "crease": {"angle": 35.0, "width": 1.5},
+            "material_boundary": {"enabled": True, "width": 1.5},
             "hidden": {"mode": "dashed", "color": "#5a5a5a"},
         },
     },

@@ -20,7 +20,7 @@ from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.lru import LRU
 from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
-from renderer.plan import FramePlan, plan_fill_layer, plan_frame
+from renderer.plan import FramePlan, asset_colors, plan_fill_layer, plan_frame
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
 from renderer.raster.frame import draw_frame
@@ -139,7 +139,8 @@ class Renderer:
         entry = self.meshes.get_or_make(prepared.mesh.content_hash, lambda: _Cached(prepared))
         if entry.gpu is None:
             mesh = entry.prepared.mesh
-            entry.gpu = GpuMesh(self.ctx, mesh.vertices, mesh.faces, entry.prepared.features.corner_normals)
+            entry.gpu = GpuMesh(self.ctx, mesh.vertices, mesh.faces, entry.prepared.features.corner_normals,
+                                look=mesh)
         return entry.gpu
 
     def _release_cached(self, entry: _Cached) -> None:
@@ -203,7 +204,11 @@ class Renderer:
         shading = piecewise_constant(fill) if vector else fill
         sampling = Sampling.choose(1 if vector else out.antialias, self.info.max_samples)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
-        image = self._raster(prepared, plan_fill_layer(request, shading, view, scale=sampling.scale), size, sampling)
+        # The raster layer keeps the asset's colors; the traced (vector) layer is made of the
+        # fill's own tones (tracing per material color is not done yet).
+        asset = not vector and asset_colors(prepared, fill)
+        plan = plan_fill_layer(request, shading, view, scale=sampling.scale, asset=asset)
+        image = self._raster(prepared, plan, size, sampling)
         if not vector:
             return Fill(raster=encode_png(image))
         colors = palette(piecewise_constant(fill))

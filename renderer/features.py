@@ -85,6 +85,21 @@ def crease_edges(features: MeshFeatures, angle_deg: float) -> Edges:
     return edges
 
 
+def material_boundary_edges(features: MeshFeatures, face_material: NDArray[np.int32],
+                            face_part: NDArray[np.int32]) -> Edges:
+    """Manifold edges whose two faces carry different materials or belong to different parts.
+
+    Returns
+    -------
+    (k, 2) int32, rows sorted, in the order of ``features.edges``.
+    """
+    ef = features.edge_faces
+    f0, f1 = ef[:, 0], np.maximum(ef[:, 1], 0)  # a missing second face is masked out below
+    differ = (face_material[f0] != face_material[f1]) | (face_part[f0] != face_part[f1])
+    edges: Edges = features.edges[features.manifold & differ]
+    return edges
+
+
 def compute_features(mesh: Mesh) -> MeshFeatures:
     """Edges, faces per edge, dihedral angles and normals of ``mesh``. Vectorised, no loops."""
     faces, n_vertices = mesh.faces, len(mesh.vertices)

@@ -12,7 +12,7 @@ from renderer.prepared import PreparedMesh
 from renderer.silhouettes import silhouette_edges
 from renderer.types import Edges
 
-LineKind = Literal["wireframe", "crease", "boundary", "silhouette"]
+LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "silhouette"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,6 +42,9 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
         out.append(LineSet("crease", lines.crease, crease_edges(features, angle), ("crease", angle)))
     if lines.boundary.enabled:
         out.append(LineSet("boundary", lines.boundary, features.boundary_edges, ("boundary",)))
+    if lines.material_boundary.enabled:
+        out.append(LineSet("material_boundary", lines.material_boundary, prepared.material_boundary,
+                           ("material_boundary",)))
     if silhouette is not None:
         out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view, prepared.manifold)))
     return out

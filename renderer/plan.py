@@ -97,13 +97,15 @@ SurfaceMethod = Literal["fill", "stencil_wireframe", "texture_wireframe", "none"
 class SurfacePlan:
     """The surface pass. ``fill``: the shading (``NoFill`` writes depth only);
     ``writes_depth``: False under ``hidden.mode = show``; ``offset``: the fill's push behind
-    the lines; ``wire``: the wireframe ink of the stencil and texture methods."""
+    the lines; ``wire``: the wireframe ink of the stencil and texture methods; ``asset``: the
+    color comes from the asset (``fill.source``), not from the fill's uniform color."""
 
     method: SurfaceMethod
     fill: Fill
     writes_depth: bool
     offset: PolygonOffset
     wire: Ink | None = None
+    asset: bool = False
 
 
 @dataclass(frozen=True)
@@ -162,7 +164,8 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
         method = "none"
     surface = SurfacePlan(method, request.fill, writes_depth=hidden.removed,
                           offset=fill_offset(lines.offset, plans),
-                          wire=Ink.of(wire, scale) if surface_wire else None)
+                          wire=Ink.of(wire, scale) if surface_wire else None,
+                          asset=asset_colors(prepared, request.fill))
     passes = None
     if silhouette.enabled and not edge_silhouette:
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
@@ -175,7 +178,16 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     )
 
 
-def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: int) -> FramePlan:
+def asset_colors(prepared: PreparedMesh, fill: Fill) -> bool:
+    """Whether ``fill`` shades with the asset's colors: ``source`` asset, or auto on a mesh
+    that has colors of its own."""
+    if isinstance(fill, NoFill):
+        return False
+    return fill.source == "asset" or (fill.source == "auto" and prepared.has_colors)
+
+
+def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: int,
+                    asset: bool = False) -> FramePlan:
     """The surface of ``request`` alone, shaded by ``fill``, on a transparent background: the
     fill layer under an SVG's lines. Nothing else is drawn; depth is written as usual, pushed
     by the default offset (there are no lines to keep clear of)."""
@@ -184,7 +196,7 @@ def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: in
     return FramePlan(
         view=view, light=light_direction(request.light, view), scale=scale,
         clear=background_rgba("transparent"), background="transparent",
-        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ())),
+        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset),
         silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
         hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
     )

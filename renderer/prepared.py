@@ -6,9 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from renderer.features import MeshFeatures, compute_features
+from renderer.features import MeshFeatures, compute_features, material_boundary_edges
 from renderer.mesh import Mesh
 from renderer.types import Edges, Points
+
 
 @dataclass(frozen=True, eq=False)
 class PreparedMesh:
@@ -20,6 +21,8 @@ class PreparedMesh:
     center: np.ndarray  # (3,) float64 bounding-sphere center
     radius: float
     manifold: tuple[Edges, np.ndarray]  # manifold edges (k, 2) and their two faces (k, 2)
+    material_boundary: Edges  # (k, 2) edges between materials or parts, view independent
+    has_colors: bool  # the asset has colors of its own (what fill.source = auto uses)
 
     @staticmethod
     def build(mesh: Mesh) -> PreparedMesh:
@@ -28,5 +31,12 @@ class PreparedMesh:
         features = compute_features(mesh)
         mask = features.edge_face_count == 2
         manifold = (features.edges[mask], features.edge_faces[mask])
-        return PreparedMesh(mesh, features, centroids, center, radius, manifold)
+        boundary = material_boundary_edges(features, mesh.face_material, mesh.face_part)
+        return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh))
+
+
+def has_colors(mesh: Mesh) -> bool:
+    """Vertex colors, a texture, or a material whose base color is not white."""
+    return mesh.corner_color is not None or any(
+        m.texture is not None or m.base_color != (1.0, 1.0, 1.0, 1.0) for m in mesh.materials)
 

@@ -46,3 +46,19 @@ def gooch_tints(fill: GoochFill) -> tuple[np.ndarray, np.ndarray]:
     cool = np.clip(np.array(rgba(fill.cool)[:3]) + fill.alpha * color, 0, 1)
     warm = np.clip(np.array(rgba(fill.warm)[:3]) + fill.beta * color, 0, 1)
     return cool, warm
+
+
+def tone_profile(tones: list[str] | ToneCount) -> np.ndarray:
+    """(k, 4) uint8 gray brightness of each tone, dark to light, for an asset's colors.
+
+    A count gives ``dark``..1 evenly (tone *k* is then ``asset color × b_k``); a list gives
+    each color's luminance (Rec. 709 weights) relative to the lightest one's.
+    """
+    if isinstance(tones, ToneCount):
+        b = np.linspace(tones.dark, 1.0, tones.count)
+    else:
+        rgb = np.array([rgba(c)[:3] for c in tones])
+        luminance = rgb @ np.array([0.2126, 0.7152, 0.0722])
+        b = luminance / max(float(luminance.max()), 1e-6)
+    gray = np.round(np.clip(b, 0.0, 1.0) * 255).astype(np.uint8)
+    return np.stack([gray, gray, gray, np.full_like(gray, 255)], axis=1)

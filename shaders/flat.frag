@@ -1,5 +1,6 @@
 #version 330 core
-// The base color, unlit.
+// The base color (or the asset's), unlit.
+#include "asset.glsl"
 #include "wire_texture.glsl"
 uniform vec4 u_color;
 in vec3 v_normal;
@@ -7,5 +8,5 @@ in vec3 v_view_pos;
 out vec4 out_color;
 
 void main() {
-    out_color = apply_wire(u_color);
+    out_color = apply_wire(surface_color(u_color));
 }

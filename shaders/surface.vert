@@ -8,6 +8,12 @@ in vec3 in_normal;
 out vec3 v_normal;
 out vec3 v_view_pos;
 out vec3 v_bary;
+#ifdef ASSET_COLOR
+in vec4 in_color;
+in vec2 in_uv;
+out vec4 v_color;
+out vec2 v_uv;
+#endif
 
 void main() {
     gl_Position = u_mvp * vec4(in_position, 1.0);
@@ -15,4 +21,8 @@ void main() {
     v_view_pos = (u_view * vec4(in_position, 1.0)).xyz;
     int corner = gl_VertexID % 3;
     v_bary = vec3(corner == 0, corner == 1, corner == 2);
+#ifdef ASSET_COLOR
+    v_color = in_color;
+    v_uv = in_uv;
+#endif
 }

@@ -5,7 +5,9 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from renderer.gl.appearance import GpuAppearance
 from renderer.lru import LRU
+from renderer.mesh import Mesh
 from renderer.types import Edges, Faces, Points
 
 
@@ -20,9 +22,12 @@ class GpuMesh:
     """
 
     def __init__(
-        self, ctx: moderngl.Context, vertices: Points, faces: Faces, corner_normals: np.ndarray
+        self, ctx: moderngl.Context, vertices: Points, faces: Faces, corner_normals: np.ndarray,
+        *, look: Mesh | None = None,
     ) -> None:
         self.ctx = ctx
+        self._look = look  # the mesh whose appearance (colors, UVs, materials) may be drawn
+        self._appearance: GpuAppearance | None = None
         corners = vertices[faces].reshape(-1, 3)
         soup = np.hstack([corners, corner_normals.reshape(-1, 3)]).astype(np.float32)
         self.surface = ctx.buffer(np.ascontiguousarray(soup).tobytes())
@@ -48,6 +53,15 @@ class GpuMesh:
             vao = self.ctx.vertex_array(program, [(self.surface, layout, *names)])
             self._surface_vaos[key] = vao
         return vao
+
+    def appearance(self) -> GpuAppearance:
+        """The asset's look buffers (:mod:`renderer.gl.appearance`), made on first use."""
+        if self._appearance is None:
+            if self._look is None:
+                raise ValueError("this GpuMesh was made without its mesh's appearance")
+            self._appearance = GpuAppearance(self.ctx, self._look)
+            self.nbytes += self._appearance.nbytes
+        return self._appearance
 
     def _smooth_normals(self, vertex_normals: np.ndarray) -> tuple[moderngl.Buffer, moderngl.Buffer]:
         if self._smooth is None:
@@ -104,6 +118,8 @@ class GpuMesh:
 
     def release(self) -> None:
         self._line_cache.clear()
+        if self._appearance is not None:
+            self._appearance.release()
         for vao in (*self._surface_vaos.values(), *self._smooth_vaos.values()):
             vao.release()
         if self._smooth is not None:

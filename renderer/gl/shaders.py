@@ -33,13 +33,19 @@ class ProgramSpec:
 _FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
           "gooch": "gooch.frag", "depth": "depth_only.frag"}
 _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
+_ASSET = (("ASSET_COLOR", "1"),)
+_LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
-# ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in.
+# ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in; ``_asset`` takes
+# the color from the asset (material, texture, vertex colors) instead of a uniform.
 PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
        for mode, frag in _FILLS.items()},
+    **{f"fill_{mode}_asset": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET) for mode in _LIT},
+    **{f"fill_{mode}_asset_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _WIRE_TEXTURE)
+       for mode in _LIT},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).

@@ -9,7 +9,7 @@ mesh parser; each adjustment states the rule JSON Schema cannot express that it 
 Findings, each fixed and kept by a test in ``test_contract_findings.py``:
 
 - a fill offset factor near its bound with wide lines: 500 (the renderer re-validated a GL
-  value against the request's bound) - fixed in ``renderer/frame.py``;
+  value against the request's bound) - fixed in ``renderer/plan.py``;
 - ``camera.eye`` at the point looked at, or so far out the matrices overflow: 500 (NaN
   matrices) - now ``CameraError``, a 422;
 - a positive ``camera.fov`` so small it rounds to 0: 500 - the schema now says ``>= 0.01``;

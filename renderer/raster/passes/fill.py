@@ -19,8 +19,9 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
             ToonFill: "fill_toon", GoochFill: "fill_gooch"}
 
 
-def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False) -> moderngl.Program:
-    return programs[_PROGRAM[type(fill)] + ("_wire" if wire else "")]
+def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
+                 asset: bool = False) -> moderngl.Program:
+    return programs[_PROGRAM[type(fill)] + ("_asset" if asset else "") + ("_wire" if wire else "")]
 
 
 def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
@@ -29,8 +30,8 @@ def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
     wireframe (``surface.wire``) in the same pass."""
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
-    program = fill_program(t.programs, fill, wire=wire is not None)
-    release = set_fill_uniforms(t.ctx, program, t.view, fill, light)
+    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset)
+    release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
     depth_only = isinstance(fill, NoFill)
@@ -38,15 +39,20 @@ def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
                     polygon_offset=(surface.offset.factor, surface.offset.units))
     with t.state(state):
-        t.gpu.surface_vao(program).render(moderngl.TRIANGLES)
+        if surface.asset:
+            t.gpu.appearance().draw(program, t.gpu.surface)
+        else:
+            t.gpu.surface_vao(program).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
 
 
 def set_fill_uniforms(
-    ctx: moderngl.Context, program: moderngl.Program, view: View, fill: Fill, light: np.ndarray
+    ctx: moderngl.Context, program: moderngl.Program, view: View, fill: Fill, light: np.ndarray,
+    *, asset: bool = False,
 ) -> list[moderngl.Texture]:
-    """Uniforms of the fill program; returns textures to release after drawing."""
+    """Uniforms of the fill program; returns textures to release after drawing. ``asset``:
+    the program takes its color from the asset (the fill's colors become tints/profiles)."""
     write_matrix(program, "u_mvp", view.mvp)
     if "u_view" in program:
         write_matrix(program, "u_view", view.view)
@@ -54,14 +60,19 @@ def set_fill_uniforms(
         uniform(program, "u_light").value = tuple(float(x) for x in light)
     release: list[moderngl.Texture] = []
     if isinstance(fill, (FlatFill, LambertFill)):
-        uniform(program, "u_color").value = rgba(fill.color)
+        if not asset:
+            uniform(program, "u_color").value = rgba(fill.color)
         if isinstance(fill, LambertFill):
             uniform(program, "u_ambient").value = fill.ambient
+    elif isinstance(fill, GoochFill) and asset:
+        uniform(program, "u_cool_base").value = rgba(fill.cool)[:3]
+        uniform(program, "u_warm_base").value = rgba(fill.warm)[:3]
+        uniform(program, "u_tint").value = (fill.alpha, fill.beta)
     elif isinstance(fill, GoochFill):
         cool, warm = gooch_tints(fill)
         uniform(program, "u_cool").value = tuple(cool)
         uniform(program, "u_warm").value = tuple(warm)
         uniform(program, "u_alpha").value = rgba(fill.color)[3]
     elif isinstance(fill, ToonFill):
-        release = bind_toon(ctx, program, fill, view.orthographic)
+        release = bind_toon(ctx, program, fill, view.orthographic, profile=asset)
     return release

@@ -8,15 +8,16 @@ import numpy as np
 
 from api_schemas.fill import ToonFill
 from renderer.gl.shaders import uniform
-from renderer.style import rgba, tone_colors
+from renderer.style import rgba, tone_colors, tone_profile
 
 # Texels per tone: with linear filtering a band edge blends over one texel, 1/16 of a band.
 _TEXELS_PER_TONE = 16
 _SPECULAR_TEXELS = 256
 
 
-def tone_ramp(ctx: moderngl.Context, fill: ToonFill) -> moderngl.Texture:
-    colors = tone_colors(fill.tones)
+def tone_ramp(ctx: moderngl.Context, fill: ToonFill, *, profile: bool = False) -> moderngl.Texture:
+    """The tones as a ramp; ``profile``: their brightness profile instead (for asset colors)."""
+    colors = tone_profile(fill.tones) if profile else tone_colors(fill.tones)
     repeat = 1 if fill.ramp_filter == "nearest" else _TEXELS_PER_TONE
     texels = np.repeat(colors, repeat, axis=0)
     tex = ctx.texture((len(texels), 1), 4, np.ascontiguousarray(texels).tobytes())
@@ -36,10 +37,11 @@ def specular_ramp(ctx: moderngl.Context, threshold: float) -> moderngl.Texture:
 
 
 def bind_toon(
-    ctx: moderngl.Context, program: moderngl.Program, fill: ToonFill, orthographic: bool
+    ctx: moderngl.Context, program: moderngl.Program, fill: ToonFill, orthographic: bool,
+    *, profile: bool = False,
 ) -> list[moderngl.Texture]:
     """Bind both ramps to ``program``; returns the textures to release after drawing."""
-    tones = tone_ramp(ctx, fill)
+    tones = tone_ramp(ctx, fill, profile=profile)
     spec = specular_ramp(ctx, fill.specular.threshold)
     tones.use(location=0)
     spec.use(location=1)

@@ -8,17 +8,21 @@ from .camera_projection import CameraProjection
 from .crease import Crease
 from .field_error import FieldError
 from .flat_fill import FlatFill
+from .flat_fill_source import FlatFillSource
 from .gooch_fill import GoochFill
+from .gooch_fill_source import GoochFillSource
 from .halo import Halo
 from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
 from .lambert_fill import LambertFill
+from .lambert_fill_source import LambertFillSource
 from .light import Light
 from .light_space import LightSpace
 from .lines import Lines
 from .list_presets_response_list_presets import ListPresetsResponseListPresets
+from .material_boundary import MaterialBoundary
 from .mesh_info import MeshInfo
 from .mesh_upload_form import MeshUploadForm
 from .no_fill import NoFill
@@ -40,6 +44,7 @@ from .texture_silhouette import TextureSilhouette
 from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
+from .toon_fill_source import ToonFillSource
 from .unavailable_problem import UnavailableProblem
 from .unsupported_format_problem import UnsupportedFormatProblem
 from .validation_problem import ValidationProblem
@@ -57,17 +62,21 @@ __all__ = (
     "Crease",
     "FieldError",
     "FlatFill",
+    "FlatFillSource",
     "GoochFill",
+    "GoochFillSource",
     "Halo",
     "Health",
     "Hidden",
     "HiddenMode",
     "ImageSpace",
     "LambertFill",
+    "LambertFillSource",
     "Light",
     "LightSpace",
     "Lines",
     "ListPresetsResponseListPresets",
+    "MaterialBoundary",
     "MeshInfo",
     "MeshUploadForm",
     "NoFill",
@@ -89,6 +98,7 @@ __all__ = (
     "ToneCount",
     "ToonFill",
     "ToonFillRampFilter",
+    "ToonFillSource",
     "UnavailableProblem",
     "UnsupportedFormatProblem",
     "ValidationProblem",

@@ -11,6 +11,7 @@ from typing import (
 
 from attrs import define as _attrs_define
 
+from ..models.flat_fill_source import FlatFillSource, check_flat_fill_source
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="FlatFill")
@@ -23,15 +24,23 @@ class FlatFill:
     Attributes:
         mode (Literal['flat']):  Default: 'flat'.
         color (str | Unset): Surface color (CSS hex). Default: '#d0d0d0'.
+        source (FlatFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
+            base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
+            asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
     """
 
     mode: Literal["flat"] = "flat"
     color: str | Unset = "#d0d0d0"
+    source: FlatFillSource | Unset = "auto"
 
     def to_dict(self) -> dict[str, Any]:
         mode = self.mode
 
         color = self.color
+
+        source: str | Unset = UNSET
+        if not isinstance(self.source, Unset):
+            source = self.source
 
         field_dict: dict[str, Any] = {}
 
@@ -42,6 +51,8 @@ class FlatFill:
         )
         if color is not UNSET:
             field_dict["color"] = color
+        if source is not UNSET:
+            field_dict["source"] = source
 
         return field_dict
 
@@ -54,9 +65,17 @@ class FlatFill:
 
         color = d.pop("color", UNSET)
 
+        _source = d.pop("source", UNSET)
+        source: FlatFillSource | Unset
+        if isinstance(_source, Unset):
+            source = UNSET
+        else:
+            source = check_flat_fill_source(_source)
+
         flat_fill = cls(
             mode=mode,
             color=color,
+            source=source,
         )
 
         return flat_fill

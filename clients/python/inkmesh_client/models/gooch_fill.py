@@ -11,6 +11,7 @@ from typing import (
 
 from attrs import define as _attrs_define
 
+from ..models.gooch_fill_source import GoochFillSource, check_gooch_fill_source
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="GoochFill")
@@ -23,6 +24,9 @@ class GoochFill:
     Attributes:
         mode (Literal['gooch']):  Default: 'gooch'.
         color (str | Unset): Object color mixed into both ends (CSS hex). Default: '#c8c8c8'.
+        source (GoochFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
+            base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
+            asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
         cool (str | Unset): Color facing away from the light (CSS hex). Default: '#1f3fa8'.
         warm (str | Unset): Color facing the light (CSS hex). Default: '#d8b030'.
         alpha (float | Unset): How much of `color` the cool end takes. Default: 0.35.
@@ -31,6 +35,7 @@ class GoochFill:
 
     mode: Literal["gooch"] = "gooch"
     color: str | Unset = "#c8c8c8"
+    source: GoochFillSource | Unset = "auto"
     cool: str | Unset = "#1f3fa8"
     warm: str | Unset = "#d8b030"
     alpha: float | Unset = 0.35
@@ -40,6 +45,10 @@ class GoochFill:
         mode = self.mode
 
         color = self.color
+
+        source: str | Unset = UNSET
+        if not isinstance(self.source, Unset):
+            source = self.source
 
         cool = self.cool
 
@@ -58,6 +67,8 @@ class GoochFill:
         )
         if color is not UNSET:
             field_dict["color"] = color
+        if source is not UNSET:
+            field_dict["source"] = source
         if cool is not UNSET:
             field_dict["cool"] = cool
         if warm is not UNSET:
@@ -78,6 +89,13 @@ class GoochFill:
 
         color = d.pop("color", UNSET)
 
+        _source = d.pop("source", UNSET)
+        source: GoochFillSource | Unset
+        if isinstance(_source, Unset):
+            source = UNSET
+        else:
+            source = check_gooch_fill_source(_source)
+
         cool = d.pop("cool", UNSET)
 
         warm = d.pop("warm", UNSET)
@@ -89,6 +107,7 @@ class GoochFill:
         gooch_fill = cls(
             mode=mode,
             color=color,
+            source=source,
             cool=cool,
             warm=warm,
             alpha=alpha,

@@ -11,6 +11,7 @@ from typing import (
 
 from attrs import define as _attrs_define
 
+from ..models.lambert_fill_source import LambertFillSource, check_lambert_fill_source
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="LambertFill")
@@ -23,17 +24,25 @@ class LambertFill:
     Attributes:
         mode (Literal['lambert']):  Default: 'lambert'.
         color (str | Unset): Surface color (CSS hex). Default: '#d0d0d0'.
+        source (LambertFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
+            base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
+            asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
         ambient (float | Unset): Fraction of the color on unlit parts. Default: 0.15.
     """
 
     mode: Literal["lambert"] = "lambert"
     color: str | Unset = "#d0d0d0"
+    source: LambertFillSource | Unset = "auto"
     ambient: float | Unset = 0.15
 
     def to_dict(self) -> dict[str, Any]:
         mode = self.mode
 
         color = self.color
+
+        source: str | Unset = UNSET
+        if not isinstance(self.source, Unset):
+            source = self.source
 
         ambient = self.ambient
 
@@ -46,6 +55,8 @@ class LambertFill:
         )
         if color is not UNSET:
             field_dict["color"] = color
+        if source is not UNSET:
+            field_dict["source"] = source
         if ambient is not UNSET:
             field_dict["ambient"] = ambient
 
@@ -60,11 +71,19 @@ class LambertFill:
 
         color = d.pop("color", UNSET)
 
+        _source = d.pop("source", UNSET)
+        source: LambertFillSource | Unset
+        if isinstance(_source, Unset):
+            source = UNSET
+        else:
+            source = check_lambert_fill_source(_source)
+
         ambient = d.pop("ambient", UNSET)
 
         lambert_fill = cls(
             mode=mode,
             color=color,
+            source=source,
             ambient=ambient,
         )
 

@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from ..models.halo import Halo
     from ..models.hidden import Hidden
     from ..models.image_space import ImageSpace
+    from ..models.material_boundary import MaterialBoundary
     from ..models.object_space import ObjectSpace
     from ..models.offset import Offset
     from ..models.texture_silhouette import TextureSilhouette
@@ -32,6 +33,8 @@ class Lines:
             the surface turns away; `method` picks the technique.
         crease (Crease | Unset):
         boundary (Boundary | Unset): Edges with a single face (holes, open borders).
+        material_boundary (MaterialBoundary | Unset): Edges between faces of different materials or parts (Blender's
+            "material borders").
         wireframe (Wireframe | Unset):
         hidden (Hidden | Unset):
         halo (Halo | Unset):
@@ -48,6 +51,7 @@ class Lines:
     ) = UNSET
     crease: Crease | Unset = UNSET
     boundary: Boundary | Unset = UNSET
+    material_boundary: MaterialBoundary | Unset = UNSET
     wireframe: Wireframe | Unset = UNSET
     hidden: Hidden | Unset = UNSET
     halo: Halo | Unset = UNSET
@@ -80,6 +84,10 @@ class Lines:
         if not isinstance(self.boundary, Unset):
             boundary = self.boundary.to_dict()
 
+        material_boundary: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.material_boundary, Unset):
+            material_boundary = self.material_boundary.to_dict()
+
         wireframe: dict[str, Any] | Unset = UNSET
         if not isinstance(self.wireframe, Unset):
             wireframe = self.wireframe.to_dict()
@@ -105,6 +113,8 @@ class Lines:
             field_dict["crease"] = crease
         if boundary is not UNSET:
             field_dict["boundary"] = boundary
+        if material_boundary is not UNSET:
+            field_dict["material_boundary"] = material_boundary
         if wireframe is not UNSET:
             field_dict["wireframe"] = wireframe
         if hidden is not UNSET:
@@ -125,6 +135,7 @@ class Lines:
         from ..models.halo import Halo
         from ..models.hidden import Hidden
         from ..models.image_space import ImageSpace
+        from ..models.material_boundary import MaterialBoundary
         from ..models.object_space import ObjectSpace
         from ..models.offset import Offset
         from ..models.texture_silhouette import TextureSilhouette
@@ -198,6 +209,13 @@ class Lines:
         else:
             boundary = Boundary.from_dict(_boundary)
 
+        _material_boundary = d.pop("material_boundary", UNSET)
+        material_boundary: MaterialBoundary | Unset
+        if isinstance(_material_boundary, Unset):
+            material_boundary = UNSET
+        else:
+            material_boundary = MaterialBoundary.from_dict(_material_boundary)
+
         _wireframe = d.pop("wireframe", UNSET)
         wireframe: Wireframe | Unset
         if isinstance(_wireframe, Unset):
@@ -230,6 +248,7 @@ class Lines:
             silhouette=silhouette,
             crease=crease,
             boundary=boundary,
+            material_boundary=material_boundary,
             wireframe=wireframe,
             hidden=hidden,
             halo=halo,

@@ -16,6 +16,7 @@ from ..models.toon_fill_ramp_filter import (
     ToonFillRampFilter,
     check_toon_fill_ramp_filter,
 )
+from ..models.toon_fill_source import ToonFillSource, check_toon_fill_source
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -36,12 +37,16 @@ class ToonFill:
             color.
         ramp_filter (ToonFillRampFilter | Unset): `nearest`: hard bands; `linear`: band edges smoothed. Default:
             'nearest'.
+        source (ToonFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
+            base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
+            asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
         specular (Specular | Unset): One-tone highlight through a second 1D ramp on s = h·n (linear filtering).
     """
 
     mode: Literal["toon"] | Unset = "toon"
     tones: list[str] | ToneCount | Unset = UNSET
     ramp_filter: ToonFillRampFilter | Unset = "nearest"
+    source: ToonFillSource | Unset = "auto"
     specular: Specular | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -60,6 +65,10 @@ class ToonFill:
         if not isinstance(self.ramp_filter, Unset):
             ramp_filter = self.ramp_filter
 
+        source: str | Unset = UNSET
+        if not isinstance(self.source, Unset):
+            source = self.source
+
         specular: dict[str, Any] | Unset = UNSET
         if not isinstance(self.specular, Unset):
             specular = self.specular.to_dict()
@@ -73,6 +82,8 @@ class ToonFill:
             field_dict["tones"] = tones
         if ramp_filter is not UNSET:
             field_dict["ramp_filter"] = ramp_filter
+        if source is not UNSET:
+            field_dict["source"] = source
         if specular is not UNSET:
             field_dict["specular"] = specular
 
@@ -114,6 +125,13 @@ class ToonFill:
         else:
             ramp_filter = check_toon_fill_ramp_filter(_ramp_filter)
 
+        _source = d.pop("source", UNSET)
+        source: ToonFillSource | Unset
+        if isinstance(_source, Unset):
+            source = UNSET
+        else:
+            source = check_toon_fill_source(_source)
+
         _specular = d.pop("specular", UNSET)
         specular: Specular | Unset
         if isinstance(_specular, Unset):
@@ -125,6 +143,7 @@ class ToonFill:
             mode=mode,
             tones=tones,
             ramp_filter=ramp_filter,
+            source=source,
             specular=specular,
         )
 

@@ -210,6 +210,12 @@ export type FlatFill = {
      * Surface color (CSS hex).
      */
     color?: string;
+    /**
+     * Source
+     *
+     * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
+     */
+    source?: 'auto' | 'asset' | 'uniform';
 };
 
 /**
@@ -228,6 +234,12 @@ export type GoochFill = {
      * Object color mixed into both ends (CSS hex).
      */
     color?: string;
+    /**
+     * Source
+     *
+     * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
+     */
+    source?: 'auto' | 'asset' | 'uniform';
     /**
      * Cool
      *
@@ -371,6 +383,12 @@ export type LambertFill = {
      */
     color?: string;
     /**
+     * Source
+     *
+     * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
+     */
+    source?: 'auto' | 'asset' | 'uniform';
+    /**
      * Ambient
      *
      * Fraction of the color on unlit parts.
@@ -429,6 +447,10 @@ export type Lines = {
      */
     boundary?: Boundary;
     /**
+     * Where two materials or two parts of the asset meet, found once per mesh.
+     */
+    material_boundary?: MaterialBoundary;
+    /**
      * Every triangle edge.
      */
     wireframe?: Wireframe;
@@ -444,6 +466,30 @@ export type Lines = {
      * How far the fill is pushed behind the lines.
      */
     offset?: Offset;
+};
+
+/**
+ * MaterialBoundary
+ *
+ * Edges between faces of different materials or parts (Blender's "material borders").
+ */
+export type MaterialBoundary = {
+    /**
+     * Enabled
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
 };
 
 /**
@@ -792,6 +838,12 @@ export type ToonFill = {
      * `nearest`: hard bands; `linear`: band edges smoothed.
      */
     ramp_filter?: 'nearest' | 'linear';
+    /**
+     * Source
+     *
+     * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
+     */
+    source?: 'auto' | 'asset' | 'uniform';
     specular?: Specular;
 };
 

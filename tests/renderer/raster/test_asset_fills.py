@@ -1,0 +1,163 @@
+"""Fills in the asset's own colors (``fill.source``), against independent oracles.
+
+The oracle casts a ray through each pixel centre (trimesh's ray module, from the PNG's own
+provenance matrices), interpolates the hit face's corner colors and UVs at the hit point and
+samples the texture bilinearly in numpy: what the asset says the pixel is, computed without GL.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import trimesh
+
+sys.path.append(str(Path(__file__).resolve().parents[2]))  # tests/: assetgen, meshgen
+from assetgen import RED_FACTOR, two_material_glb, vertex_colored_ply  # noqa: E402
+from meshgen import CUBE_CORNERS, CUBE_QUADS  # noqa: E402
+
+from api_schemas.request import RenderRequest  # noqa: E402
+from renderer import Renderer  # noqa: E402
+from renderer.mesh import Mesh  # noqa: E402
+from renderer.prepared import PreparedMesh  # noqa: E402
+from renderer.raster.png import read_png_text  # noqa: E402
+
+NO_LINES = {"silhouette": {"enabled": False}, "crease": {"enabled": False}, "boundary": {"enabled": False}}
+SIZE = 96
+
+
+def render(renderer: Renderer, prepared: PreparedMesh, params: dict[str, Any]) -> tuple[np.ndarray, dict[str, Any]]:
+    request = RenderRequest.model_validate({
+        "camera": {"azimuth": 35, "elevation": 25}, "lines": NO_LINES,
+        **params, "output": {"width": SIZE, "height": SIZE, "antialias": 1},
+    })
+    result = renderer.render(prepared, request)
+    return result.image, json.loads(read_png_text(result.png())["inkmesh"])
+
+
+def cast(mesh: Mesh, meta: dict[str, Any]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per pixel centre: the face hit (-1: none) and the hit point, (h*w,) and (h*w, 3)."""
+    inverse = np.linalg.inv(np.array(meta["projection"]) @ np.array(meta["view"]))
+    j, i = np.mgrid[0:SIZE, 0:SIZE]
+    ndc = np.stack([(i + 0.5) / SIZE * 2 - 1, 1 - (j + 0.5) / SIZE * 2], axis=-1).reshape(-1, 2)
+    ends = []
+    for z in (-1.0, 1.0):
+        clip = np.c_[ndc, np.full(len(ndc), z), np.ones(len(ndc))] @ inverse.T
+        ends.append(clip[:, :3] / clip[:, 3:])
+    origins, directions = ends[0], ends[1] - ends[0]
+    tm = trimesh.Trimesh(mesh.vertices, mesh.faces, process=False)
+    face, ray, location = tm.ray.intersects_id(origins, directions, multiple_hits=False, return_locations=True)
+    hit = np.full(len(ndc), -1)
+    points = np.zeros((len(ndc), 3))
+    hit[ray], points[ray] = face, location
+    return hit, points, tm.triangles
+
+
+def bary(triangles: np.ndarray, face: np.ndarray, points: np.ndarray) -> np.ndarray:
+    return trimesh.triangles.points_to_barycentric(triangles[face], points)
+
+
+def bilinear(pixels: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """GL_LINEAR with GL_REPEAT at ``uv`` (n, 2), row 0 = v 0: (n, 4) float 0..255."""
+    h, w = pixels.shape[:2]
+    x, y = uv[:, 0] * w - 0.5, uv[:, 1] * h - 0.5
+    x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    p = pixels.astype(np.float64)
+
+    def at(yy: np.ndarray, xx: np.ndarray) -> np.ndarray:
+        return p[yy % h, xx % w]
+
+    top = at(y0, x0) * (1 - fx) + at(y0, x0 + 1) * fx
+    bottom = at(y0 + 1, x0) * (1 - fx) + at(y0 + 1, x0 + 1) * fx
+    out: np.ndarray = top * (1 - fy) + bottom * fy
+    return out
+
+
+def interior(hit: np.ndarray) -> np.ndarray:
+    """Pixels whose 3x3 neighbourhood all hit the same face (no edge, no outline)."""
+    grid = np.pad(hit.reshape(SIZE, SIZE), 1, constant_values=-2)
+    same = np.ones((SIZE, SIZE), bool)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            same &= grid[1 + dy : 1 + dy + SIZE, 1 + dx : 1 + dx + SIZE] == grid[1:-1, 1:-1]
+    keep: np.ndarray = same.ravel() & (hit >= 0)
+    return keep
+
+
+def expected_flat(mesh: Mesh, hit: np.ndarray, points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(n, 3) 0..255: base color x texture x vertex color at each hit (rows with hit >= 0)."""
+    face = hit[hit >= 0]
+    w = bary(triangles, face, points[hit >= 0])
+    color = np.ones((len(face), 4))
+    if mesh.corner_color is not None:
+        color *= np.einsum("nk,nkc->nc", w, mesh.corner_color[face])
+    for m_index, material in enumerate(mesh.materials):
+        on = mesh.face_material[face] == m_index
+        color[on] *= material.base_color
+        if material.texture is not None and mesh.corner_uv is not None:
+            uv = np.einsum("nk,nkc->nc", w[on], mesh.corner_uv[face[on]])
+            uv = (np.c_[uv, np.ones(len(uv))] @ material.texture.uv_transform.T)[:, :2]
+            color[on] *= bilinear(material.texture.pixels, uv) / 255
+    out: np.ndarray = color[:, :3] * 255
+    return out
+
+
+@pytest.mark.parametrize("asset", ["vertex-colored ply", "textured two-material glb"])
+def test_flat_is_the_asset_color_at_every_interior_pixel(renderer: Renderer, asset: str) -> None:
+    data, name = (vertex_colored_ply(), "cube.ply") if asset.startswith("vertex") else (two_material_glb(), "a.glb")
+    prepared = renderer.load(data, name)
+    image, meta = render(renderer, prepared, {"fill": {"mode": "flat"}})
+    hit, points, triangles = cast(prepared.mesh, meta)
+    keep = interior(hit)
+    expected = expected_flat(prepared.mesh, hit, points, triangles)[keep[hit >= 0]]
+    got = image.reshape(-1, 4)[keep, :3].astype(np.float64)
+    within = (np.abs(got - expected) <= 24).all(axis=1)
+    assert keep.sum() > 500 and within.mean() >= 0.95, within.mean()
+
+
+def test_uniform_source_ignores_the_asset_and_auto_equals_asset_here(renderer: Renderer) -> None:
+    prepared = renderer.load(vertex_colored_ply(), "cube.ply")
+    uniform, meta = render(renderer, prepared, {"fill": {"mode": "flat", "color": "#3366cc", "source": "uniform"}})
+    covered = interior(cast(prepared.mesh, meta)[0]).reshape(SIZE, SIZE)
+    assert covered.sum() > 500 and np.all(uniform[covered][:, :3] == [0x33, 0x66, 0xCC])
+    auto, _ = render(renderer, prepared, {"fill": {"mode": "flat"}})
+    asset, _ = render(renderer, prepared, {"fill": {"mode": "flat", "source": "asset"}})
+    assert np.array_equal(auto, asset) and not np.array_equal(auto, uniform)
+    assert len(np.unique(auto[covered][:, :3], axis=0)) > 100  # interpolated vertex colors
+
+
+def test_toon_nearest_gives_count_levels_of_each_material_color(renderer: Renderer) -> None:
+    prepared = renderer.load(two_material_glb(), "a.glb")
+    tones = {"count": 4, "dark": 0.3}
+    image, meta = render(renderer, prepared, {
+        "camera": {"azimuth": 200, "elevation": 35}, "light": {"direction": [0.3, 0.9, 0.4], "space": "world"},
+        "fill": {"mode": "toon", "tones": tones, "ramp_filter": "nearest", "specular": {"enabled": False}},
+    })
+    hit, _, _ = cast(prepared.mesh, meta)
+    red = prepared.mesh.materials.index(next(m for m in prepared.mesh.materials if m.name == "red"))
+    box = interior(hit) & (prepared.mesh.face_material[np.maximum(hit, 0)] == red)
+    colors = np.unique(image.reshape(-1, 4)[box, :3], axis=0)
+    profile = np.linspace(0.3, 1.0, 4)
+    allowed = np.round(np.outer(profile, np.array(RED_FACTOR[:3])) * 255)
+    assert 2 <= len(colors) <= 4, colors  # the faces a box shows fall in a few of the 4 bands
+    assert all(np.abs(allowed - c).max(axis=1).min() <= 1 for c in colors), (colors, allowed)
+
+
+def test_material_boundaries_are_the_edges_between_materials() -> None:
+    # a cube whose top and bottom quads use material b: the boundary is their two rims
+    lines = [f"v {x:g} {y:g} {z:g}" for x, y, z in CUBE_CORNERS]
+    for name, quads in (("a", CUBE_QUADS[:2].tolist() + CUBE_QUADS[4:].tolist()), ("b", CUBE_QUADS[2:4].tolist())):
+        lines.append(f"usemtl {name}")
+        lines += ["f " + " ".join(str(i + 1) for i in q) for q in quads]
+    r = Renderer()
+    prepared = r.load("\n".join(lines).encode(), "cube.obj")
+    r.close()
+    edges = prepared.material_boundary
+    assert len(edges) == 8
+    y = prepared.mesh.vertices[:, 1]
+    assert np.all(y[edges[:, 0]] == y[edges[:, 1]])  # each rim edge lies in the plane y = +-1
