@@ -1,24 +1,43 @@
 """Load a mesh file into plain arrays: parse with trimesh, validate, merge by position.
 
-Every problem with the input becomes a :class:`MeshError` (or :class:`UnsupportedFormat`,
-:class:`LimitExceeded`) whose message says what is wrong; no trimesh or numpy exception leaks.
+Positions merge for adjacency; appearance (UVs, vertex colors, material and part of each
+face) stays per corner, read by :mod:`renderer.assets`. A ``.zip`` upload carries a model with
+the files it references. Every problem with the input becomes a :class:`MeshError` (or
+:class:`UnsupportedFormat`, :class:`LimitExceeded`) whose message says what is wrong; no
+trimesh or numpy exception leaks.
 """
 
 from __future__ import annotations
 
 import hashlib
 import io
-import json
-import zipfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
+from typing import Any
 
 import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
+from renderer.assets import gltf, obj
+from renderer.assets.archive import ArchiveLimits, read_entries
+from renderer.assets.materials import Material
+from renderer.assets.off import attach_coff_colors
+from renderer.assets.scene import (
+    DEFAULT_PART,
+    Appearance,
+    Baked,
+    CornerColor,
+    CornerUV,
+    FaceIds,
+    Look,
+    bake,
+    read_only,
+)
+from renderer.assets.trimesh_look import PlainLook
+from renderer.assets.upload import Upload, open_upload
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.types import Faces, Points
+from renderer.types import Faces, Mask, Points
 
 # normalised name -> (trimesh file_type, name for messages); 3MF needs trimesh's lxml extra
 _FORMATS: dict[str, tuple[str, str]] = {
@@ -29,14 +48,19 @@ _FORMATS: dict[str, tuple[str, str]] = {
     "glb": ("glb", "GLB"),
     "gltf": ("gltf", "glTF"),
     "3mf": ("3mf", "3MF"),
+    "zip": ("zip", "zip archive"),  # a model with the files it references
 }
 _TEXT_FORMATS = frozenset({"obj", "off", "gltf"})
 _AREA_RTOL = 1e-12  # a face is degenerate when |cross| <= this * (largest bbox side)^2
+_NOT_GIVEN: FaceIds = np.zeros(0, dtype=np.int32)  # Mesh field default: filled in __post_init__
 
 
 @dataclass(frozen=True, eq=False)
 class Mesh:
-    """A validated triangle mesh, vertices merged by position.
+    """A validated triangle mesh, vertices merged by position, appearance kept per corner.
+
+    Every array is read-only. Only the first four fields are required: built without the
+    rest, a mesh has no UVs, colors or materials and one part.
 
     Attributes
     ----------
@@ -47,13 +71,60 @@ class Mesh:
     content_hash : str
         sha256 hex of the format name and the input bytes: the mesh id and cache key.
     source_format : str
-        Normalised format name, one of ``"obj" "stl" "ply" "off" "glb" "gltf" "3mf"``.
+        Normalised format of the model read, one of ``"obj" "stl" "ply" "off" "glb" "gltf"
+        "3mf"`` (for a ``.zip`` upload, the format of the model inside it).
+    corner_uv : (f, 3, 2) float32 or None
+        Base color texture coordinates at each face's corners, in glTF's convention: u to
+        the right, v down, (0, 0) the top-left corner of ``Texture.pixels`` (OBJ/PLY v is
+        flipped to this). Corners of geometry without UVs hold (0, 0). None if no geometry
+        has UVs.
+    corner_color : (f, 3, 4) float32 or None
+        Vertex colors (glTF ``COLOR_0``, PLY/OFF/OBJ colors, PLY face colors on all three
+        corners) as RGBA in [0, 1]: the file's values scaled linearly (8-bit / 255, 16-bit /
+        65535, floats as written), no color-space conversion. White on geometry without
+        colors. None if no geometry has any.
+    face_material : (f,) int32
+        Index into ``materials``; -1 where the file gives the face no material.
+    face_part : (f,) int32
+        Index into ``parts``.
+    materials : tuple of Material
+        The materials at least one face uses, in the order their faces first appear.
+    parts : tuple of str
+        Named pieces: glTF nodes, OBJ objects/groups, 3MF objects; ``("mesh",)`` for formats
+        without names. Every part has faces.
+    warnings : tuple of str
+        What was read differently than written (a texture not in the upload, an
+        unsupported texture coordinate set), each saying what was done instead.
     """
 
     vertices: Points
     faces: Faces
     content_hash: str
     source_format: str
+    corner_uv: CornerUV | None = None
+    corner_color: CornerColor | None = None
+    face_material: FaceIds = field(default_factory=lambda: _NOT_GIVEN)
+    face_part: FaceIds = field(default_factory=lambda: _NOT_GIVEN)
+    materials: tuple[Material, ...] = ()
+    parts: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        f = len(self.faces)
+        if self.face_material is _NOT_GIVEN:
+            object.__setattr__(self, "face_material", read_only(np.full(f, -1, dtype=np.int32)))
+        if self.face_part is _NOT_GIVEN:
+            object.__setattr__(self, "face_part", read_only(np.zeros(f, dtype=np.int32)))
+            object.__setattr__(self, "parts", self.parts or (DEFAULT_PART,))
+        shapes = {
+            "corner_uv": (self.corner_uv, (f, 3, 2)),
+            "corner_color": (self.corner_color, (f, 3, 4)),
+            "face_material": (self.face_material, (f,)),
+            "face_part": (self.face_part, (f,)),
+        }
+        for name, (array, shape) in shapes.items():
+            if array is not None and array.shape != shape:
+                raise ValueError(f"Mesh.{name} has shape {array.shape}; {f} faces need {shape}")
 
     @property
     def bounds(self) -> NDArray[np.float64]:
@@ -67,13 +138,15 @@ class Mesh:
         return center, radius
 
 
-def content_hash(data: bytes, fmt: str) -> str:
+def content_hash(data: bytes, fmt: str, *, model: str | None = None) -> str:
     """sha256 hex of the normalised format name, a NUL and the file bytes.
 
     The one identity of a mesh: ``Mesh.content_hash``, the Renderer's cache key and the
-    service's mesh id.
+    service's mesh id. A zip upload's ``model`` choice is part of it, as ``"zip:<model>"``
+    in place of the format name.
     """
-    return hashlib.sha256(fmt.encode() + b"\0" + data).hexdigest()
+    key = fmt if model is None else f"{fmt}:{model}"
+    return hashlib.sha256(key.encode() + b"\0" + data).hexdigest()
 
 
 @cache
@@ -113,11 +186,15 @@ def load_mesh(
     *,
     max_faces: int = 2_000_000,
     max_bytes: int = 200 * 2**20,
+    model: str | None = None,
 ) -> Mesh:
     """Parse, validate and merge a mesh file given as bytes.
 
     A scene is flattened with its transforms; vertices are merged by exact float32
-    position; faces with a repeated vertex or zero area are dropped, as are unused vertices.
+    position; faces with a repeated vertex or zero area are dropped with their appearance,
+    as are unused vertices. A ``.zip`` is unpacked in memory (``max_bytes`` bounds it
+    unpacked too); ``model`` names the model file in it when it holds several (ignored for
+    other formats). Files a model references are read only from the archive, never from disk.
 
     Raises
     ------
@@ -129,38 +206,57 @@ def load_mesh(
         raise LimitExceeded(f"mesh file is {len(data):,} bytes; the limit is {max_bytes:,} bytes")
     if len(data) == 0:
         raise MeshError("mesh file is empty (0 bytes)")
-    digest = content_hash(data, fmt)
-    if fmt == "3mf":
-        _check_archive(data, max_bytes)
-    baked_vertices, baked_faces = _flatten(_parse(data, fmt), fmt, max_faces)
-    vertices, faces = _merge_and_clean(baked_vertices, baked_faces)
-    vertices.flags.writeable = False
-    faces.flags.writeable = False
-    return Mesh(vertices=vertices, faces=faces, content_hash=digest, source_format=fmt)
+    model = model if fmt == "zip" else None
+    digest = content_hash(data, fmt, model=model)
+    limits = ArchiveLimits(max_bytes=max_bytes)
+    upload = open_upload(data, fmt, model, limits)
+    if upload.fmt == "3mf":
+        read_entries(upload.data, limits, "3MF")
+    scene, look = _parse(upload)
+    baked = _flatten(scene, upload.fmt, max_faces, look)
+    vertices, faces, keep = _merge_and_clean(baked.vertices, baked.faces)
+    appearance: Appearance = baked.appearance.select(keep)
+    return Mesh(
+        vertices=read_only(vertices),
+        faces=read_only(faces),
+        content_hash=digest,
+        source_format=upload.fmt,
+        corner_uv=appearance.corner_uv,
+        corner_color=appearance.corner_color,
+        face_material=appearance.face_material,
+        face_part=appearance.face_part,
+        materials=appearance.materials,
+        parts=appearance.parts,
+        warnings=tuple(upload.resolver.warnings() + look.warnings + list(baked.warnings)),
+    )
 
 
 def _check_archive(data: bytes, max_bytes: int) -> None:
-    """Refuse a zip container (3MF) that is unreadable or expands beyond ``max_bytes``."""
-    try:
-        expanded = sum(info.file_size for info in zipfile.ZipFile(io.BytesIO(data)).infolist())
-    except (zipfile.BadZipFile, ValueError) as exc:
-        reason = f"not a valid zip archive ({exc})"
-        raise MeshError(f"could not parse the file as 3MF: {reason}") from exc
-    if expanded > max_bytes:
-        raise LimitExceeded(
-            f"archive expands to {expanded:,} bytes; the limit is {max_bytes:,} bytes"
-        )
+    """Refuse a 3MF container that is no zip or is over the archive limits."""
+    read_entries(data, ArchiveLimits(max_bytes=max_bytes), "3MF")
 
 
-def _parse(data: bytes, fmt: str) -> trimesh.Scene:
-    """Run trimesh's reader; any failure becomes a MeshError naming the format."""
+def _parse(upload: Upload) -> tuple[trimesh.Scene, Look]:
+    """Run trimesh's reader, then pick the format's look; any failure becomes a MeshError.
+
+    glTF: its JSON is read first (buffers checked, materials tagged for the look); OBJ:
+    split by object and group; OFF: COFF colors added to what trimesh read.
+    """
+    fmt, data, resolver = upload.fmt, upload.data, upload.resolver
     ttype, label = _FORMATS[fmt]
     if fmt in _TEXT_FORMATS:
         data = _as_utf8_text(data, label)
-    if fmt == "gltf":
-        _check_gltf_buffers(data)
+    look: Look = PlainLook(named_nodes=fmt == "3mf")
+    if fmt in ("gltf", "glb"):
+        doc = gltf.read_document(data, fmt)
+        gltf.check_buffers(doc, resolver)
+        look = gltf.GltfLook(doc, resolver)
+        data = gltf.tag_materials(data, fmt, doc)
+    options: dict[str, Any] = obj.READ_OPTIONS if fmt == "obj" else {}
     try:
-        return trimesh.load_scene(io.BytesIO(data), file_type=ttype, process=False)
+        scene = trimesh.load_scene(
+            io.BytesIO(data), file_type=ttype, process=False, resolver=resolver, **options
+        )
     except MemoryError:
         raise
     except IndexError as exc:
@@ -171,6 +267,11 @@ def _parse(data: bytes, fmt: str) -> trimesh.Scene:
     except Exception as exc:  # trimesh readers raise anything: ValueError, KeyError, TypeError
         reason = str(exc) or type(exc).__name__
         raise MeshError(f"could not parse the file as {label}: {reason}") from exc
+    if fmt == "obj":  # after parsing: it counts the materials of the library trimesh fetched
+        look = obj.ObjLook(resolver)
+    if fmt == "off":
+        attach_coff_colors(scene, data)
+    return scene, look
 
 
 def _as_utf8_text(data: bytes, label: str) -> bytes:
@@ -184,25 +285,7 @@ def _as_utf8_text(data: bytes, label: str) -> bytes:
     return data
 
 
-def _check_gltf_buffers(data: bytes) -> None:
-    """A .gltf upload is self-contained: every buffer must be an embedded ``data:`` URI."""
-    try:
-        doc = json.loads(data)
-    except ValueError as exc:
-        raise MeshError(f"could not parse the file as glTF: not valid JSON ({exc})") from exc
-    buffers = doc.get("buffers", []) if isinstance(doc, dict) else []
-    external = [b.get("uri") for b in buffers if isinstance(b, dict)]
-    external = [uri for uri in external if isinstance(uri, str) and not uri.startswith("data:")]
-    if external:
-        raise MeshError(
-            f"glTF file refers to an external buffer {external[0]!r}; upload a .glb, or a "
-            ".gltf whose buffers are embedded as data: URIs"
-        )
-
-
-def _flatten(
-    scene: trimesh.Scene, fmt: str, max_faces: int
-) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def _flatten(scene: trimesh.Scene, fmt: str, max_faces: int, look: Look) -> Baked:
     """Validate each geometry, check the face limit, then bake the scene into one mesh."""
     meshes = [g for g in scene.geometry.values() if isinstance(g, trimesh.Trimesh)]
     if not scene.geometry:
@@ -222,14 +305,16 @@ def _flatten(
         raise MeshError(f"mesh has {_vertices(nonfinite)} with NaN or infinite coordinates")
     if total > max_faces:
         raise LimitExceeded(f"mesh has {total:,} faces; the limit is {max_faces:,}")
-    baked = scene.to_mesh()
-    return np.asarray(baked.vertices, dtype=np.float64), np.asarray(baked.faces, dtype=np.int64)
+    return bake(scene, look)
 
 
 def _merge_and_clean(
     vertices: NDArray[np.float64], faces: NDArray[np.int64]
-) -> tuple[Points, Faces]:
-    """Merge equal float32 positions, drop degenerate faces and unused vertices."""
+) -> tuple[Points, Faces, Mask]:
+    """Merge equal float32 positions, drop degenerate faces and unused vertices.
+
+    Returns the positions, the faces kept and (f,) bool: which input faces were kept.
+    """
     with np.errstate(over="ignore"):
         v32 = vertices.astype(np.float32) + np.float32(0.0)  # + 0 turns -0.0 into 0.0
     overflow = int((~np.isfinite(v32).all(axis=1)).sum())
@@ -254,7 +339,7 @@ def _merge_and_clean(
     used = np.zeros(len(v32), dtype=bool)
     used[faces.ravel()] = True
     remap = np.cumsum(used) - 1
-    return np.ascontiguousarray(v32[used]), remap[faces].astype(np.int32)
+    return np.ascontiguousarray(v32[used]), remap[faces].astype(np.int32), keep
 
 
 def _vertices(count: int) -> str:
