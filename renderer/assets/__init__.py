@@ -11,12 +11,14 @@ re-exported here. No GL and no HTTP in this package.
     gltf.py        what glTF JSON says beyond trimesh
     obj.py         OBJ parts, MTL materials     off.py       COFF colors
     trimesh_look.py  trimesh's materials, nameless formats
+    summary.py     asset_summary(mesh) for the mesh info
 """
 
 from __future__ import annotations
 
 from renderer.assets.archive import ArchiveLimits
 from renderer.assets.materials import RGBA, AlphaMode, Material
+from renderer.assets.summary import asset_summary
 from renderer.assets.textures import Filter, Sampler, Texture, Wrap
 
-__all__ = ["RGBA", "AlphaMode", "ArchiveLimits", "Filter", "Material", "Sampler", "Texture", "Wrap"]
+__all__ = ["RGBA", "AlphaMode", "ArchiveLimits", "Filter", "Material", "Sampler", "Texture", "Wrap", "asset_summary"]
