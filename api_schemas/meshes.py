@@ -7,6 +7,27 @@ from pydantic import Field
 from api_schemas.base import ResponseBody
 
 
+class MaterialSummary(ResponseBody):
+    name: str = Field(description="As in the file (`material <index>` when it has none).")
+    base_color: str = Field(description="Base color factor as #rrggbb (alpha left out).")
+    textured: bool = Field(description="Has a base color texture that could be read.")
+
+
+class Materials(ResponseBody):
+    count: int = Field(0, description="Materials used by at least one face.")
+    items: list[MaterialSummary] = Field(default_factory=list)
+
+
+class PartSummary(ResponseBody):
+    name: str = Field(description="glTF node, OBJ object/group, 3MF object; `mesh` for formats without names.")
+    faces: int = Field(description="Triangles of this part.")
+
+
+class Textures(ResponseBody):
+    count: int = Field(0, description="Distinct base color textures.")
+    sizes: list[list[int]] = Field(default_factory=list, description="[width, height] of each, pixels.")
+
+
 class MeshStats(ResponseBody):
     """What a worker found when it parsed a mesh (after merging vertices by position)."""
 
@@ -17,6 +38,13 @@ class MeshStats(ResponseBody):
     non_manifold_edges: int = Field(description="Edges with more than two faces.")
     crease_edges: int = Field(description="Manifold edges sharper than the default crease angle (60°).")
     watertight: bool = Field(description="No boundary and no non-manifold edge.")
+    material_boundary_edges: int = Field(0, description="Manifold edges between two materials or parts.")
+    materials: Materials = Field(default_factory=Materials, description="The asset's materials.")
+    parts: list[PartSummary] = Field(default_factory=list, description="Named parts with their face counts.")
+    vertex_colors: bool = Field(False, description="The asset has vertex colors.")
+    textures: Textures = Field(default_factory=Textures, description="Base color textures.")
+    warnings: list[str] = Field(default_factory=list, description="What was read differently than written "
+                                "(a texture missing from the upload, ...), each saying what was done instead.")
 
 
 class MeshInfo(MeshStats):

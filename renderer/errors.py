@@ -1,15 +1,7 @@
-"""The renderer's exception tree. ``service/errors.py`` alone maps it to HTTP.
+"""The renderer's exceptions. The whole tree, the service's classes and every HTTP status
+included, is drawn once in ``service/errors.py``; ``service/http/problems.py`` maps it.
 
-::
-
-    InkmeshError
-      MeshError            400  bad mesh: empty, unparsable, NaN/inf, no faces, bad indices
-        UnsupportedFormat  415  a format trimesh cannot read
-      LimitExceeded        413  over a configured limit (faces, size, method face cap)
-      CameraError          422  a camera that sees nothing: eye at the target, coordinates overflowing
-      RenderTimeout        504  a render overran its deadline
-      RenderError          500  the GL side failed (context, shader, driver)
-        ShaderError        500  a shader failed to load, include or compile
+Each class's docstring says when it is raised; the messages say what to fix.
 """
 
 from __future__ import annotations

@@ -17,6 +17,7 @@ from multiprocessing.connection import Connection
 
 from api_schemas.lines import Crease
 from api_schemas.meshes import MeshStats
+from renderer.assets import asset_summary
 from renderer.engine import Renderer
 from renderer.errors import InkmeshError, RenderError
 from renderer.features import crease_edges
@@ -106,6 +107,8 @@ def mesh_stats(prepared: PreparedMesh) -> MeshStats:
         boundary_edges=boundary, non_manifold_edges=non_manifold,
         crease_edges=len(crease_edges(features, DEFAULT_CREASE_DEG)),
         watertight=boundary == 0 and non_manifold == 0,
+        material_boundary_edges=len(prepared.material_boundary),
+        **asset_summary(mesh),
     )
 
 

@@ -151,3 +151,19 @@ def test_a_mesh_larger_than_the_whole_store_is_413(tight_server: LiveServer) -> 
         big = CUBE + b"# " + b"x" * 4_000 + b"\n"
         assert_problem(upload(client, big), 413, "mesh store holds at most 3,000 bytes")
         assert_still_serves(client)
+
+
+def test_mesh_info_lists_the_assets_materials_parts_and_textures(client: httpx.Client) -> None:
+    from assetgen import RED_FACTOR, obj_zip, two_material_glb
+
+    info = upload(client, two_material_glb(), "scene.glb").json()
+    red = "#" + "".join(f"{round(c * 255):02x}" for c in RED_FACTOR[:3])
+    assert info["materials"]["count"] == 2
+    assert {(m["name"], m["base_color"], m["textured"]) for m in info["materials"]["items"]} == {
+        ("checker", "#ffffff", True), ("red", red, False)}
+    assert {p["name"]: p["faces"] for p in info["parts"]} == {"checker_quad": 2, "red_box": 12}
+    assert info["textures"] == {"count": 1, "sizes": [[8, 8]]} and not info["vertex_colors"]
+    zipped = upload(client, obj_zip(), "model.zip").json()
+    assert zipped["format"] == "zip" and zipped["material_boundary_edges"] > 0
+    again = client.get(f"/v1/meshes/{info['id']}").json()
+    assert again["materials"] == info["materials"] and again["parts"] == info["parts"]

@@ -23,6 +23,8 @@ from .light_space import LightSpace
 from .lines import Lines
 from .list_presets_response_list_presets import ListPresetsResponseListPresets
 from .material_boundary import MaterialBoundary
+from .material_summary import MaterialSummary
+from .materials import Materials
 from .mesh_info import MeshInfo
 from .mesh_upload_form import MeshUploadForm
 from .no_fill import NoFill
@@ -33,6 +35,7 @@ from .output_antialias import OutputAntialias
 from .output_background_type_1 import OutputBackgroundType1
 from .output_format import OutputFormat
 from .output_svg_fill import OutputSvgFill
+from .part_summary import PartSummary
 from .problem import Problem
 from .readiness import Readiness
 from .readiness_status import ReadinessStatus
@@ -41,6 +44,7 @@ from .render_request import RenderRequest
 from .render_request_preset_type_0 import RenderRequestPresetType0
 from .specular import Specular
 from .texture_silhouette import TextureSilhouette
+from .textures import Textures
 from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
@@ -77,6 +81,8 @@ __all__ = (
     "Lines",
     "ListPresetsResponseListPresets",
     "MaterialBoundary",
+    "MaterialSummary",
+    "Materials",
     "MeshInfo",
     "MeshUploadForm",
     "NoFill",
@@ -87,6 +93,7 @@ __all__ = (
     "OutputBackgroundType1",
     "OutputFormat",
     "OutputSvgFill",
+    "PartSummary",
     "Problem",
     "Readiness",
     "ReadinessStatus",
@@ -95,6 +102,7 @@ __all__ = (
     "RenderRequestPresetType0",
     "Specular",
     "TextureSilhouette",
+    "Textures",
     "ToneCount",
     "ToonFill",
     "ToonFillRampFilter",

@@ -1,9 +1,17 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, Self, TypeVar, cast
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.materials import Materials
+    from ..models.part_summary import PartSummary
+    from ..models.textures import Textures
+
 
 T = TypeVar("T", bound="MeshInfo")
 
@@ -23,6 +31,13 @@ class MeshInfo:
         id (str): sha256 hex of the format name and the file bytes.
         format_ (str): Mesh format, from the file name (or the `format` field).
         bytes_ (int): Size of the uploaded file.
+        material_boundary_edges (int | Unset): Manifold edges between two materials or parts. Default: 0.
+        materials (Materials | Unset):
+        parts (list[PartSummary] | Unset): Named parts with their face counts.
+        vertex_colors (bool | Unset): The asset has vertex colors. Default: False.
+        textures (Textures | Unset):
+        warnings (list[str] | Unset): What was read differently than written (a texture missing from the upload, ...),
+            each saying what was done instead.
     """
 
     vertices: int
@@ -35,6 +50,12 @@ class MeshInfo:
     id: str
     format_: str
     bytes_: int
+    material_boundary_edges: int | Unset = 0
+    materials: Materials | Unset = UNSET
+    parts: list[PartSummary] | Unset = UNSET
+    vertex_colors: bool | Unset = False
+    textures: Textures | Unset = UNSET
+    warnings: list[str] | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         vertices = self.vertices
@@ -61,6 +82,29 @@ class MeshInfo:
 
         bytes_ = self.bytes_
 
+        material_boundary_edges = self.material_boundary_edges
+
+        materials: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.materials, Unset):
+            materials = self.materials.to_dict()
+
+        parts: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.parts, Unset):
+            parts = []
+            for parts_item_data in self.parts:
+                parts_item = parts_item_data.to_dict()
+                parts.append(parts_item)
+
+        vertex_colors = self.vertex_colors
+
+        textures: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.textures, Unset):
+            textures = self.textures.to_dict()
+
+        warnings: list[str] | Unset = UNSET
+        if not isinstance(self.warnings, Unset):
+            warnings = self.warnings
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -77,11 +121,27 @@ class MeshInfo:
                 "bytes": bytes_,
             }
         )
+        if material_boundary_edges is not UNSET:
+            field_dict["material_boundary_edges"] = material_boundary_edges
+        if materials is not UNSET:
+            field_dict["materials"] = materials
+        if parts is not UNSET:
+            field_dict["parts"] = parts
+        if vertex_colors is not UNSET:
+            field_dict["vertex_colors"] = vertex_colors
+        if textures is not UNSET:
+            field_dict["textures"] = textures
+        if warnings is not UNSET:
+            field_dict["warnings"] = warnings
 
         return field_dict
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.materials import Materials
+        from ..models.part_summary import PartSummary
+        from ..models.textures import Textures
+
         d = dict(src_dict)
         vertices = d.pop("vertices")
 
@@ -108,6 +168,35 @@ class MeshInfo:
 
         bytes_ = d.pop("bytes")
 
+        material_boundary_edges = d.pop("material_boundary_edges", UNSET)
+
+        _materials = d.pop("materials", UNSET)
+        materials: Materials | Unset
+        if isinstance(_materials, Unset):
+            materials = UNSET
+        else:
+            materials = Materials.from_dict(_materials)
+
+        _parts = d.pop("parts", UNSET)
+        parts: list[PartSummary] | Unset = UNSET
+        if _parts is not UNSET:
+            parts = []
+            for parts_item_data in _parts:
+                parts_item = PartSummary.from_dict(parts_item_data)
+
+                parts.append(parts_item)
+
+        vertex_colors = d.pop("vertex_colors", UNSET)
+
+        _textures = d.pop("textures", UNSET)
+        textures: Textures | Unset
+        if isinstance(_textures, Unset):
+            textures = UNSET
+        else:
+            textures = Textures.from_dict(_textures)
+
+        warnings = cast(list[str], d.pop("warnings", UNSET))
+
         mesh_info = cls(
             vertices=vertices,
             faces=faces,
@@ -119,6 +208,12 @@ class MeshInfo:
             id=id,
             format_=format_,
             bytes_=bytes_,
+            material_boundary_edges=material_boundary_edges,
+            materials=materials,
+            parts=parts,
+            vertex_colors=vertex_colors,
+            textures=textures,
+            warnings=warnings,
         )
 
         return mesh_info

@@ -493,6 +493,46 @@ export type MaterialBoundary = {
 };
 
 /**
+ * MaterialSummary
+ */
+export type MaterialSummary = {
+    /**
+     * Name
+     *
+     * As in the file (`material <index>` when it has none).
+     */
+    name: string;
+    /**
+     * Base Color
+     *
+     * Base color factor as #rrggbb (alpha left out).
+     */
+    base_color: string;
+    /**
+     * Textured
+     *
+     * Has a base color texture that could be read.
+     */
+    textured: boolean;
+};
+
+/**
+ * Materials
+ */
+export type Materials = {
+    /**
+     * Count
+     *
+     * Materials used by at least one face.
+     */
+    count?: number;
+    /**
+     * Items
+     */
+    items?: Array<MaterialSummary>;
+};
+
+/**
  * MeshInfo
  *
  * A stored mesh: its id (the content hash) and its stats.
@@ -540,6 +580,38 @@ export type MeshInfo = {
      * No boundary and no non-manifold edge.
      */
     watertight: boolean;
+    /**
+     * Material Boundary Edges
+     *
+     * Manifold edges between two materials or parts.
+     */
+    material_boundary_edges?: number;
+    /**
+     * The asset's materials.
+     */
+    materials?: Materials;
+    /**
+     * Parts
+     *
+     * Named parts with their face counts.
+     */
+    parts?: Array<PartSummary>;
+    /**
+     * Vertex Colors
+     *
+     * The asset has vertex colors.
+     */
+    vertex_colors?: boolean;
+    /**
+     * Base color textures.
+     */
+    textures?: Textures;
+    /**
+     * Warnings
+     *
+     * What was read differently than written (a texture missing from the upload, ...), each saying what was done instead.
+     */
+    warnings?: Array<string>;
     /**
      * Id
      *
@@ -667,6 +739,24 @@ export type Output = {
 };
 
 /**
+ * PartSummary
+ */
+export type PartSummary = {
+    /**
+     * Name
+     *
+     * glTF node, OBJ object/group, 3MF object; `mesh` for formats without names.
+     */
+    name: string;
+    /**
+     * Faces
+     *
+     * Triangles of this part.
+     */
+    faces: number;
+};
+
+/**
  * Readiness
  */
 export type Readiness = {
@@ -788,6 +878,24 @@ export type TextureSilhouette = {
      * Method
      */
     method: 'texture';
+};
+
+/**
+ * Textures
+ */
+export type Textures = {
+    /**
+     * Count
+     *
+     * Distinct base color textures.
+     */
+    count?: number;
+    /**
+     * Sizes
+     *
+     * [width, height] of each, pixels.
+     */
+    sizes?: Array<Array<number>>;
 };
 
 /**
