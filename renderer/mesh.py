@@ -20,7 +20,7 @@ import trimesh
 from numpy.typing import NDArray
 
 from renderer.assets import gltf, obj
-from renderer.assets.archive import ArchiveLimits, read_entries
+from renderer.assets.archive import ArchiveLimits, open_archive
 from renderer.assets.materials import Material
 from renderer.assets.off import attach_coff_colors
 from renderer.assets.scene import (
@@ -211,7 +211,7 @@ def load_mesh(
     limits = ArchiveLimits(max_bytes=max_bytes)
     upload = open_upload(data, fmt, model, limits)
     if upload.fmt == "3mf":
-        read_entries(upload.data, limits, "3MF")
+        open_archive(upload.data, limits, "3MF")
     scene, look = _parse(upload)
     baked = _flatten(scene, upload.fmt, max_faces, look)
     vertices, faces, keep = _merge_and_clean(baked.vertices, baked.faces)
@@ -233,7 +233,7 @@ def load_mesh(
 
 def _check_archive(data: bytes, max_bytes: int) -> None:
     """Refuse a 3MF container that is no zip or is over the archive limits."""
-    read_entries(data, ArchiveLimits(max_bytes=max_bytes), "3MF")
+    open_archive(data, ArchiveLimits(max_bytes=max_bytes), "3MF")
 
 
 def _parse(upload: Upload) -> tuple[trimesh.Scene, Look]:

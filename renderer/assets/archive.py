@@ -2,9 +2,10 @@
 
 One set of limits serves both a ``.zip`` upload (a model with the files it references) and a
 3MF container (a zip by design). Checks run on the central directory before anything is
-decompressed, in this order: entry count, total uncompressed bytes, then per entry its
-path, kind and compression ratio. ``zipfile`` never yields more than an entry's declared
-size (a lying header fails its CRC check), so the declared sizes bound memory.
+decompressed, in this order: entry count, total uncompressed bytes, each entry's compression
+ratio, then each name (path, link, kind); an entry that unpacks to a zip is refused too.
+``zipfile`` never yields more than an entry's declared size (a lying header fails its CRC
+check), so the declared sizes bound memory.
 
 ::
 
@@ -53,8 +54,8 @@ class ArchiveLimits:
     ratio_floor: int = 1 << 20
 
 
-def read_entries(data: bytes, limits: ArchiveLimits, label: str) -> list[zipfile.ZipInfo]:
-    """The archive's entries, checked against ``limits`` (count, total bytes, ratio).
+def open_archive(data: bytes, limits: ArchiveLimits, label: str) -> zipfile.ZipFile:
+    """The archive, its central directory checked against ``limits`` (count, bytes, ratio).
 
     ``label`` names the file kind in the parse error ("3MF", "zip archive").
 
@@ -66,9 +67,10 @@ def read_entries(data: bytes, limits: ArchiveLimits, label: str) -> list[zipfile
         Over a limit; the message names it.
     """
     try:
-        entries = zipfile.ZipFile(io.BytesIO(data)).infolist()
+        archive = zipfile.ZipFile(io.BytesIO(data))
     except (zipfile.BadZipFile, ValueError) as exc:
         raise MeshError(f"could not parse the file as {label}: not a valid zip archive ({exc})") from exc
+    entries = archive.infolist()
     if len(entries) > limits.max_entries:
         raise LimitExceeded(
             f"archive has {len(entries):,} entries; the limit is {limits.max_entries:,}: "
@@ -84,7 +86,7 @@ def read_entries(data: bytes, limits: ArchiveLimits, label: str) -> list[zipfile
                 f"archive entry {info.filename!r} expands {ratio:,.0f}x ({info.file_size:,} bytes "
                 f"from {info.compress_size:,}); the limit is {limits.max_ratio:,.0f}x"
             )
-    return entries
+    return archive
 
 
 def unpack(data: bytes, limits: ArchiveLimits) -> dict[str, bytes]:
@@ -97,15 +99,17 @@ def unpack(data: bytes, limits: ArchiveLimits) -> dict[str, bytes]:
     MeshError, LimitExceeded
         As the module docstring lists; the message names the entry and what to do.
     """
-    entries = read_entries(data, limits, "zip archive")
-    archive = zipfile.ZipFile(io.BytesIO(data))
-    files: dict[str, bytes] = {}
-    for info in entries:
+    archive = open_archive(data, limits, "zip archive")
+    wanted: dict[str, zipfile.ZipInfo] = {}
+    for info in archive.infolist():  # every name is checked before anything is decompressed
         if info.is_dir() or info.filename.startswith(_JUNK_FOLDER):
             continue
         name = _checked_name(info)
-        if name in files:
+        if name in wanted:
             raise MeshError(f"archive holds {name!r} twice; keep one copy")
+        wanted[name] = info
+    files: dict[str, bytes] = {}
+    for name, info in wanted.items():
         try:
             content = archive.read(info)
         except (zipfile.BadZipFile, ValueError, NotImplementedError) as exc:

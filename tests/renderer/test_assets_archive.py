@@ -11,7 +11,7 @@ import pytest
 from assetgen import obj_zip, two_material_glb, zip_files, zip_with
 from meshgen import cube_obj
 
-from renderer.assets.archive import ArchiveLimits, read_entries
+from renderer.assets.archive import ArchiveLimits, open_archive
 from renderer.errors import LimitExceeded, MeshError
 from renderer.mesh import content_hash, detect_format, load_mesh, supported_formats
 
@@ -160,6 +160,6 @@ def test_model_is_ignored_for_single_files() -> None:
 def test_3mf_containers_share_the_archive_limits() -> None:
     bomb = zip_files({"3D/3dmodel.model": b"\0" * 5_000_000})
     with pytest.raises(LimitExceeded, match="entry '3D/3dmodel.model' expands"):
-        read_entries(bomb, ArchiveLimits(), "3MF")
+        open_archive(bomb, ArchiveLimits(), "3MF")
     with pytest.raises(LimitExceeded, match="archive has 3 entries; the limit is 2"):
-        read_entries(zip_files({"a": b"", "b": b"", "c": b""}), ArchiveLimits(max_entries=2), "3MF")
+        open_archive(zip_files({"a": b"", "b": b"", "c": b""}), ArchiveLimits(max_entries=2), "3MF")
