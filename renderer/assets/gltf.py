@@ -13,6 +13,7 @@ import json
 import math
 import struct
 from collections.abc import Mapping
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -22,6 +23,7 @@ import trimesh
 from renderer.assets.materials import AlphaMode, Material
 from renderer.assets.resolver import UploadResolver
 from renderer.assets.textures import Filter, Sampler, Texture, UVTransform, Wrap
+from renderer.assets.trimesh_look import material_from_trimesh
 from renderer.errors import MeshError
 
 Json = dict[str, Any]
@@ -30,6 +32,7 @@ _GLB_MAGIC = b"glTF"
 _JSON_CHUNK = 0x4E4F534A
 _TAG = "inkmesh-material-"
 _MAG_FILTERS = (Filter.NEAREST, Filter.LINEAR)
+_SPECULAR_GLOSSINESS = "KHR_materials_pbrSpecularGlossiness"
 
 
 def read_document(data: bytes, fmt: str) -> Json:
@@ -88,8 +91,8 @@ def check_buffers(doc: Json, resolver: UploadResolver) -> None:
                 "add it with a path relative to the .gltf"
             )
         raise MeshError(
-            f"glTF file refers to an external buffer {uri!r}; upload a .glb, a .gltf whose "
-            "buffers are embedded as data: URIs, or a .zip holding the .gltf and its files"
+            f"glTF file refers to an external buffer {uri!r}; embed its buffers (a .glb, or "
+            "data: URIs) or upload a .zip holding the model and the files it references"
         )
 
 
@@ -101,6 +104,7 @@ class GltfLook:
         self.resolver = resolver
         self.warnings: list[str] = []
         self._materials: dict[int, Material] = {}
+        self._textures: dict[str, Texture] = {}  # one per texture and transform: decoded once
 
     def material(self, visual_material: object) -> Material | None:
         """The glTF material a trimesh material stands for, read once per index."""
@@ -109,9 +113,7 @@ class GltfLook:
             return None
         index = int(name.removeprefix(_TAG))
         if index not in self._materials:
-            image = getattr(visual_material, "baseColorTexture", None)
-            image = image if isinstance(image, PIL.Image.Image) else None
-            self._materials[index] = self._read_material(index, image)
+            self._materials[index] = self._read_material(index, visual_material)
         return self._materials[index]
 
     def part(self, scene: trimesh.Scene, node: str, geometry: trimesh.Trimesh) -> str:
@@ -123,25 +125,34 @@ class GltfLook:
                 return parent
         return node
 
-    def _read_material(self, index: int, image: PIL.Image.Image | None) -> Material:
+    def _read_material(self, index: int, visual_material: object) -> Material:
+        """Material ``index`` from the JSON; the image is the one trimesh opened for it."""
         raw = _item(self.doc, "materials", index)
         written = raw.get("name")
         name = written if isinstance(written, str) and written else f"material {index}"
-        pbr = raw.get("pbrMetallicRoughness")
-        pbr = pbr if isinstance(pbr, dict) else {}
         mode = raw.get("alphaMode", "OPAQUE")
-        if mode not in AlphaMode.__members__:
+        if not isinstance(mode, str) or mode not in AlphaMode.__members__:
             self.warnings.append(f"material {name!r} has an unknown alphaMode {mode!r}; drawn OPAQUE")
             mode = "OPAQUE"
         extensions = raw.get("extensions")
-        return Material(
+        extensions = extensions if isinstance(extensions, dict) else {}
+        read = Material(
             name=name,
-            base_color=_rgba(pbr.get("baseColorFactor")),
-            texture=self._texture(name, pbr.get("baseColorTexture"), image),
             alpha_mode=AlphaMode(mode),
             alpha_cutoff=_number(raw.get("alphaCutoff"), 0.5),
-            unlit=isinstance(extensions, dict) and "KHR_materials_unlit" in extensions,
+            unlit="KHR_materials_unlit" in extensions,
         )
+        pbr = raw.get("pbrMetallicRoughness")
+        if not isinstance(pbr, dict) and _SPECULAR_GLOSSINESS in extensions:
+            # trimesh turns the old extension's diffuse factor and texture into base color
+            converted = material_from_trimesh(visual_material, index)
+            if converted is not None:
+                return replace(read, base_color=converted.base_color, texture=converted.texture)
+        pbr = pbr if isinstance(pbr, dict) else {}
+        image = getattr(visual_material, "baseColorTexture", None)
+        image = image if isinstance(image, PIL.Image.Image) else None
+        texture = self._texture(name, pbr.get("baseColorTexture"), image)
+        return replace(read, base_color=_rgba(pbr.get("baseColorFactor")), texture=texture)
 
     def _texture(self, material: str, info: object, image: PIL.Image.Image | None) -> Texture | None:
         """The material's base color texture, or None with a warning saying why."""
@@ -170,8 +181,11 @@ class GltfLook:
                     "its flat color"
                 )
             return None
-        sampler = _item(self.doc, "samplers", texture.get("sampler"))
-        return Texture.from_image(image, name, sampler=_sampler(sampler), uv_transform=uv_transform(transform))
+        key = json.dumps([info.get("index"), transform], sort_keys=True)
+        if key not in self._textures:
+            sampler = _sampler(_item(self.doc, "samplers", texture.get("sampler")))
+            self._textures[key] = Texture.from_image(image, name, sampler=sampler, uv_transform=uv_transform(transform))
+        return self._textures[key]
 
 
 def uv_transform(extension: Mapping[str, object]) -> UVTransform:

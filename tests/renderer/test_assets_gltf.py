@@ -263,3 +263,33 @@ def test_parsing_decodes_no_texture(monkeypatch: pytest.MonkeyPatch) -> None:
         mesh = load_mesh(data, name)
         assert decodes == [], name
         assert any(m.texture is not None for m in mesh.materials)
+
+
+def test_specular_glossiness_materials_use_trimesh_conversion_to_base_color() -> None:
+    def edit(doc: dict[str, Any]) -> None:
+        red = material_named(doc, "red")
+        del red["pbrMetallicRoughness"]
+        gloss = {"diffuseFactor": [0.2, 0.4, 0.6, 1.0], "specularFactor": [0, 0, 0]}
+        red["extensions"] = {"KHR_materials_pbrSpecularGlossiness": gloss}
+        board = material_named(doc, "checker")
+        diffuse = board.pop("pbrMetallicRoughness")["baseColorTexture"]
+        board["extensions"] = {"KHR_materials_pbrSpecularGlossiness": {"diffuseTexture": diffuse}}
+        use_extension(doc, "KHR_materials_pbrSpecularGlossiness")
+
+    mesh = load_mesh(edit_glb(two_material_glb(), edit), "a.glb")
+    assert material(mesh, "red")[1].base_color == pytest.approx((0.2, 0.4, 0.6, 1.0), abs=0.03)
+    assert material(mesh, "checker")[1].texture is not None and mesh.warnings == ()
+
+
+def test_materials_sharing_a_texture_share_one_decode() -> None:
+    def edit(doc: dict[str, Any]) -> None:
+        red = material_named(doc, "red")["pbrMetallicRoughness"]
+        red["baseColorTexture"] = dict(texture_info(doc, "checker"))
+        red["baseColorFactor"] = [1.0, 0.0, 0.0, 1.0]
+        quad = doc["meshes"][0]["primitives"][0]  # the box becomes a second, red-tinted quad with UVs
+        doc["meshes"][1]["primitives"] = [dict(quad, material=doc["materials"].index(material_named(doc, "red")))]
+
+    mesh = load_mesh(edit_glb(two_material_glb(), edit), "a.glb")
+    board, red = material(mesh, "checker")[1], material(mesh, "red")[1]
+    assert board.texture is not None and board.texture is red.texture
+    assert red.base_color == (1.0, 0.0, 0.0, 1.0)
