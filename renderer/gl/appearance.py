@@ -15,7 +15,7 @@ import numpy as np
 
 from renderer.assets.materials import AlphaMode, Material
 from renderer.assets.textures import Filter, Texture, Wrap
-from renderer.gl.shaders import uniform
+from renderer.gl.shaders import uniform, write_matrix
 from renderer.mesh import Mesh
 
 WHITE = Material(name="default")  # faces without a material: base color white, untextured
@@ -91,8 +91,7 @@ class GpuAppearance:
             uniform(program, "u_textured").value = m.texture is not None
             if m.texture is not None:
                 self._texture(m.texture).use(location=_TEXTURE_UNIT)
-                # column-major for GL: the transpose of the row-major (3, 3)
-                uniform(program, "u_uv_transform").write(m.texture.uv_transform.T.astype("f4").tobytes())
+                write_matrix(program, "u_uv_transform", m.texture.uv_transform)
             vao.render(moderngl.TRIANGLES, vertices=r.count, first=r.first)
 
     def _texture(self, texture: Texture) -> moderngl.Texture:

@@ -157,5 +157,6 @@ def uniform(program: moderngl.Program, name: str) -> moderngl.Uniform:
 
 
 def write_matrix(program: moderngl.Program, name: str, m: Matrix4) -> None:
-    """Upload the row-major (4, 4) ``m`` to the mat4 uniform ``name`` (GL reads columns)."""
+    """Upload the row-major square ``m`` ((4, 4) or (3, 3)) to the matrix uniform ``name``
+    (GL reads columns)."""
     uniform(program, name).write(m.T.astype("f4").tobytes())
