@@ -26,23 +26,32 @@ class ObjLook:
         self._resolver = resolver
         self._count = 0
         self._textures: set[str] = set()
-        # trimesh suffixes the material only when the library defines more than one
-        self._suffixed = _library_size(resolver) > 1
+        self._read = 0  # materials that came through from the library
+        self._defined = _library_size(resolver)
+        self._suffixed = self._defined > 1  # trimesh suffixes the material only then
 
     @property
     def warnings(self) -> list[str]:
-        """Images the library named and the upload holds that did not decode (trimesh drops
-        them silently)."""
-        images = [name for name in self._resolver.fetched if kind_of(name) == "texture"]
-        return [
+        """What trimesh drops silently: a library none of whose materials came through, images
+        that did not decode."""
+        fetched = list(self._resolver.fetched)  # the library first, then its images
+        unread = self._defined > 0 and self._read == 0
+        notes = [
+            f"no face got a material of the library {name!r} (trimesh could not read it, or no "
+            "usemtl names one of its materials); the model is read without its materials"
+            for name in fetched[:1]
+            if kind_of(name) == "material library" and unread
+        ]
+        return notes + [
             f"texture {name!r} could not be decoded (not an image Pillow reads); its material keeps its flat color"
-            for name in images
-            if name not in self._textures
+            for name in fetched
+            if kind_of(name) == "texture" and name not in self._textures
         ]
 
     def material(self, visual_material: object) -> Material | None:
         self._count += 1
         material = material_from_trimesh(visual_material, self._count - 1)
+        self._read += material is not None
         if material is not None and material.texture is not None:
             self._textures.add(material.texture.name)
         return material

@@ -4,6 +4,8 @@ of formats whose only names are trimesh's node names (3MF objects) or none (STL,
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import PIL.Image
 import trimesh
@@ -27,8 +29,7 @@ def material_from_trimesh(material: object, index: int) -> Material | None:
     name = name if isinstance(name, str) and name else f"material {index}"
     if isinstance(material, SimpleMaterial):
         extra = material.kwargs
-        kd = extra.get("kd")  # parse_mtl's floats, or one float for gray
-        rgb = [float(kd)] * 3 if isinstance(kd, int | float) else [float(x) for x in (kd or [1, 1, 1])[:3]]
+        rgb = _kd(extra.get("kd"))
         alpha = _alpha(extra)
         image = material.image if isinstance(material.image, PIL.Image.Image) else None
         return Material(
@@ -70,6 +71,14 @@ class PlainLook:
         return node if self.named_nodes else DEFAULT_PART
 
 
+def _kd(value: object) -> tuple[float, float, float]:
+    """MTL ``Kd`` as trimesh's ``parse_mtl`` keeps it (three floats); white when absent or
+    malformed (the texture then shows as it is)."""
+    if isinstance(value, list) and len(value) >= 3 and all(isinstance(x, int | float) for x in value[:3]):
+        return float(value[0]), float(value[1]), float(value[2])
+    return 1.0, 1.0, 1.0
+
+
 def _alpha(extra: dict[str, object]) -> float:
     """MTL dissolve: ``d`` (1 opaque), else ``1 - Tr``; 1.0 when absent or unreadable."""
     for key, flip in (("d", False), ("tr", True)):
@@ -78,7 +87,8 @@ def _alpha(extra: dict[str, object]) -> float:
             number = float(value[0] if isinstance(value, list) else value)  # type: ignore[arg-type]
         except (TypeError, ValueError, IndexError):
             continue
-        return 1.0 - number if flip else number
+        if math.isfinite(number):
+            return 1.0 - number if flip else number
     return 1.0
 
 

@@ -123,3 +123,22 @@ def test_faces_outside_any_object_are_the_default_part() -> None:
     mtl = "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n"
     mesh = load_mesh(zip_files({"m.obj": text.encode(), "m.mtl": mtl.encode()}), "m.zip")
     assert mesh.parts == ("mesh",) and sorted(m.name for m in mesh.materials) == ["a", "b"]
+
+
+TRIANGLE_OBJ = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl g\nf 1 2 3\n"
+
+
+def test_tr_is_transparency() -> None:
+    mtl = "newmtl g\nKd 0.25 0.5 1\nTr 0.75\n"
+    (glass,) = load_mesh(zip_files({"m.obj": TRIANGLE_OBJ.encode(), "m.mtl": mtl.encode()}), "m.zip").materials
+    assert glass.base_color == (0.25, 0.5, 1.0, 0.25) and glass.alpha_mode is AlphaMode.BLEND
+
+
+def test_a_library_trimesh_cannot_read_warns() -> None:
+    mtl = "newmtl g\nKd 0.25\n"  # one-value Kd: trimesh's reader gives up on the whole library
+    mesh = load_mesh(zip_files({"m.obj": TRIANGLE_OBJ.encode(), "m.mtl": mtl.encode()}), "m.zip")
+    assert mesh.materials == ()
+    assert mesh.warnings == (
+        "no face got a material of the library 'm.mtl' (trimesh could not read it, or no usemtl "
+        "names one of its materials); the model is read without its materials",
+    )
