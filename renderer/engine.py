@@ -28,7 +28,9 @@ from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
 from renderer.vector.drawing import Fill, build_drawing, visibility_scale
-from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
+from renderer.vector.fill import (
+    VECTOR_SCALE, material_color_index, palette, piecewise_constant, tone_index, tone_regions,
+)
 from renderer.vector.svg import Drawing, write_svg
 
 
@@ -204,15 +206,21 @@ class Renderer:
         shading = piecewise_constant(fill) if vector else fill
         sampling = Sampling.choose(1 if vector else out.antialias, self.info.max_samples)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
-        # The raster layer keeps the asset's colors; the traced (vector) layer is made of the
-        # fill's own tones (tracing per material color is not done yet).
-        asset = not vector and asset_colors(prepared, fill)
+        asset = asset_colors(prepared, fill)
         plan = plan_fill_layer(request, shading, view, scale=sampling.scale, asset=asset)
         image = self._raster(prepared, plan, size, sampling)
         if not vector:
             return Fill(raster=encode_png(image))
-        colors = palette(piecewise_constant(fill))
-        return Fill(vector=tone_regions(tone_index(image, colors), colors, factor))
+        if asset:
+            # one region per (material, color) present: the face under each pixel says which
+            # material it is (item buffer at the fill's size, same rasterization)
+            target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
+            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp)
+            index, colors = material_color_index(image, items, prepared.mesh.face_material)
+        else:
+            colors = palette(piecewise_constant(fill))
+            index = tone_index(image, colors)
+        return Fill(vector=tone_regions(index, colors, factor))
 
     def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
         wire = request.lines.wireframe

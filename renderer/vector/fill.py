@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import contourpy
 import numpy as np
+import PIL.Image
 from numpy.typing import NDArray
 
 from api_schemas.fill import FlatFill, GoochFill, LambertFill, Specular, ToonFill
@@ -29,6 +30,7 @@ from renderer.vector.polylines import Polylines, simplify
 
 VECTOR_SCALE = 2  # tone buffer pixels per output pixel
 POSTER_BANDS = 8  # bands of a posterized lambert or gooch fill
+MAX_COLORS_PER_MATERIAL = 16  # a textured or vertex-colored material is posterized to these
 TRACE_TOLERANCE = 0.2  # output pixels: simplification of the traced outlines
 
 
@@ -95,6 +97,47 @@ def tone_index(image: Image, colors: NDArray[np.uint8]) -> NDArray[np.int16]:
         index[odd] = np.argmin((diff * diff).sum(axis=-1), axis=1)
     index[~covered] = -1
     return index
+
+
+def material_color_index(image: Image, items: NDArray[np.uint32], face_material: NDArray[np.int32],
+                         *, max_colors: int = MAX_COLORS_PER_MATERIAL) -> tuple[NDArray[np.int16], NDArray[np.uint8]]:
+    """Index image and palette of an asset-colored fill: per material, its exact colors, or
+    at most ``max_colors`` of them (median cut, Pillow) when it has more (textures, vertex
+    colors).
+
+    Parameters
+    ----------
+    image : (h, w, 4) uint8 the piecewise-constant fill in the asset's colors.
+    items : (h, w) uint32 face id + 1 per pixel (0 = background), same size.
+    face_material : (f,) int32 material of each face (-1 = none).
+
+    Returns
+    -------
+    (h, w) int16 palette index (-1 where nothing is drawn), (k, 4) uint8 RGBA palette.
+    """
+    covered = (image[..., 3] > 0) & (items > 0)
+    material = np.where(covered, face_material[np.maximum(items.astype(np.int64) - 1, 0)], -2)
+    index = np.full(image.shape[:2], -1, dtype=np.int16)
+    colors: list[NDArray[np.uint8]] = []
+    count = 0
+    for m in np.unique(material[covered]):  # one pass per material present, not per face
+        sel = material == m
+        rgb = image[sel][:, :3]
+        packed = _pack(rgb)
+        unique, inverse = np.unique(packed, return_inverse=True)
+        if len(unique) > max_colors:
+            strip = PIL.Image.fromarray(np.ascontiguousarray(rgb[None, :, :]), "RGB")
+            quantized = strip.quantize(colors=max_colors, method=PIL.Image.Quantize.MEDIANCUT)
+            inverse = np.asarray(quantized, dtype=np.int64)[0]
+            used = np.asarray(quantized.getpalette()[: 3 * max_colors], np.uint8).reshape(-1, 3)
+            table = used[: int(inverse.max()) + 1]
+        else:
+            table = np.stack([(unique >> 16) & 255, (unique >> 8) & 255, unique & 255], axis=1).astype(np.uint8)
+        index[sel] = count + inverse
+        colors.append(np.hstack([table, np.full((len(table), 1), 255, np.uint8)]))
+        count += len(table)
+    palette_ = np.vstack(colors) if colors else np.zeros((0, 4), np.uint8)
+    return index, palette_
 
 
 def _pack(rgb: NDArray[np.uint8]) -> NDArray[np.int64]:
