@@ -29,7 +29,12 @@ from renderer.raster.target import PassTarget
 from renderer.types import Image
 from renderer.vector.drawing import Fill, build_drawing, visibility_scale
 from renderer.vector.fill import (
-    VECTOR_SCALE, material_color_index, palette, piecewise_constant, tone_index, tone_regions,
+    VECTOR_SCALE,
+    material_color_index,
+    palette,
+    piecewise_constant,
+    tone_index,
+    tone_regions,
 )
 from renderer.vector.svg import Drawing, write_svg
 
@@ -113,11 +118,12 @@ class Renderer:
         self.pass_cache = PassCache()
 
     @in_context
-    def load(self, data: bytes, filename_or_format: str) -> PreparedMesh:
-        """Parse and prepare ``data``; the same bytes again come from the cache."""
-        key = content_hash(data, detect_format(filename_or_format))
-        entry = self.meshes.get_or_make(key, lambda: _Cached(PreparedMesh.build(
-            load_mesh(data, filename_or_format, max_faces=self.max_faces, max_bytes=self.max_bytes))))
+    def load(self, data: bytes, filename_or_format: str, *, model: str | None = None) -> PreparedMesh:
+        """Parse and prepare ``data``; the same bytes again come from the cache. ``model``:
+        which model file of a ``.zip`` upload holding several."""
+        key = content_hash(data, detect_format(filename_or_format), model=model)
+        entry = self.meshes.get_or_make(key, lambda: _Cached(PreparedMesh.build(load_mesh(
+            data, filename_or_format, max_faces=self.max_faces, max_bytes=self.max_bytes, model=model))))
         return entry.prepared
 
     def prepare(self, mesh: Mesh) -> PreparedMesh:

@@ -52,7 +52,7 @@ def _render(args: argparse.Namespace) -> int:
         raise SystemExit(f"inkmesh: cannot read {mesh_path}: {exc.strerror}") from exc
     try:
         renderer = Renderer()
-        prepared = renderer.load(data, mesh_path.name)
+        prepared = renderer.load(data, mesh_path.name, model=args.model)
         result = renderer.render(prepared, request)
         out.write_bytes(result.svg() if fmt == "svg" else result.png())
     except InkmeshError as exc:
@@ -91,7 +91,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="inkmesh", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     render = sub.add_parser("render", help="render a mesh file to PNG or SVG")
-    render.add_argument("mesh", help="mesh file: OBJ, STL, PLY, OFF, GLB/glTF, 3MF")
+    render.add_argument("mesh", help="mesh file: OBJ, STL, PLY, OFF, GLB/glTF, 3MF, or a .zip of a model "
+                        "and the files it references (OBJ + MTL + images, glTF + .bin + images)")
+    render.add_argument("--model", help="in a .zip holding several models: the one to render (its path in the zip)")
     render.add_argument("-o", "--output", required=True, help="output file; .png or .svg decides the format")
     render.add_argument("--preset", help="named preset (see `inkmesh presets`)")
     render.add_argument("--params", help="RenderRequest fields as JSON, or a JSON file")
