@@ -20,6 +20,14 @@ def _source() -> FillSource:
     )
 
 
+Smoothing = Annotated[int, Field(
+    ge=0, le=64,
+    description="Shading-normal smoothing: steps of area-weighted normal diffusion over each "
+    "vertex's one-ring (computed once per mesh and level), so the tones of a scanned surface "
+    "follow its shape, not every bump of the scan. 0 = off. Lines stay on the true geometry.",
+)]
+
+
 class NoFill(Strict):
     """Background only; the surface still writes depth so hidden lines are removed."""
 
@@ -40,6 +48,7 @@ class LambertFill(Strict):
     mode: Literal["lambert"] = "lambert"
     color: Color = Field("#d0d0d0", description="Surface color (CSS hex).")
     source: FillSource = _source()
+    smoothing: Smoothing = 0
     ambient: Unit = Field(0.15, description="Fraction of the color on unlit parts.")
 
 
@@ -78,6 +87,7 @@ class ToonFill(Strict):
         "nearest", description="`nearest`: hard bands; `linear`: band edges smoothed."
     )
     source: FillSource = _source()
+    smoothing: Smoothing = 0
     specular: Specular = Field(default_factory=Specular)
 
 
@@ -87,6 +97,7 @@ class GoochFill(Strict):
     mode: Literal["gooch"] = "gooch"
     color: Color = Field("#c8c8c8", description="Object color mixed into both ends (CSS hex).")
     source: FillSource = _source()
+    smoothing: Smoothing = 0
     cool: Color = Field("#1f3fa8", description="Color facing away from the light (CSS hex).")
     warm: Color = Field("#d8b030", description="Color facing the light (CSS hex).")
     alpha: Unit = Field(0.35, description="How much of `color` the cool end takes.")

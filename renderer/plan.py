@@ -18,7 +18,7 @@ from typing import Literal
 
 import numpy as np
 
-from api_schemas.fill import Fill, NoFill
+from api_schemas.fill import Fill, GoochFill, LambertFill, NoFill, ToonFill
 from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
@@ -106,6 +106,7 @@ class SurfacePlan:
     offset: PolygonOffset
     wire: Ink | None = None
     asset: bool = False
+    smoothing: int = 0  # shading-normal diffusion steps (lit fills)
 
 
 @dataclass(frozen=True)
@@ -165,7 +166,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     surface = SurfacePlan(method, request.fill, writes_depth=hidden.removed,
                           offset=fill_offset(lines.offset, plans),
                           wire=Ink.of(wire, scale) if surface_wire else None,
-                          asset=asset_colors(prepared, request.fill))
+                          asset=asset_colors(prepared, request.fill), smoothing=smoothing_of(request.fill))
     passes = None
     if silhouette.enabled and not edge_silhouette:
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
@@ -176,6 +177,11 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
         surface=surface, silhouette_pass=passes, line_offset=PolygonOffset.of(lines.offset),
         lines=plans, hidden=hidden, halo=halo_plan(lines.halo, scale),
     )
+
+
+def smoothing_of(fill: Fill) -> int:
+    """The lit fills' ``smoothing`` (0 for flat and none, which have no shading normals)."""
+    return fill.smoothing if isinstance(fill, (LambertFill, ToonFill, GoochFill)) else 0
 
 
 def asset_colors(prepared: PreparedMesh, fill: Fill) -> bool:
@@ -196,7 +202,8 @@ def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: in
     return FramePlan(
         view=view, light=light_direction(request.light, view), scale=scale,
         clear=background_rgba("transparent"), background="transparent",
-        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset),
+        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset,
+                            smoothing=smoothing_of(fill)),
         silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
         hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
     )

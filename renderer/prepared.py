@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from renderer.features import MeshFeatures, compute_features, material_boundary_edges
+from renderer.features import MeshFeatures, compute_features, diffuse_normals, material_boundary_edges
 from renderer.mesh import Mesh
 from renderer.types import Edges, Points
 
@@ -23,6 +23,18 @@ class PreparedMesh:
     manifold: tuple[Edges, np.ndarray]  # manifold edges (k, 2) and their two faces (k, 2)
     material_boundary: Edges  # (k, 2) edges between materials or parts, view independent
     has_colors: bool  # the asset has colors of its own (what fill.source = auto uses)
+    _smoothed: dict[int, np.ndarray] = field(default_factory=dict, repr=False)
+
+    def shading_normals(self, smoothing: int) -> np.ndarray:
+        """(f, 3, 3) float32 corner normals of the fill: the crease-split ones for 0, else the
+        vertex normals after ``smoothing`` diffusion steps (computed once per level)."""
+        if smoothing <= 0:
+            return self.features.corner_normals
+        normals = self._smoothed.get(smoothing)
+        if normals is None:
+            vertex = diffuse_normals(self.features, self.mesh.faces, smoothing)
+            normals = self._smoothed[smoothing] = vertex[self.mesh.faces]
+        return normals
 
     @staticmethod
     def build(mesh: Mesh) -> PreparedMesh:

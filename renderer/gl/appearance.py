@@ -62,11 +62,11 @@ class GpuAppearance:
         self.ranges = [MaterialRange(mesh.materials[i] if i >= 0 else WHITE, 3 * int(s), 3 * int(c))
                        for i, s, c in zip(ids.tolist(), starts.tolist(), counts.tolist(), strict=True)]
         self._textures: dict[int, moderngl.Texture] = {}
-        self._vaos: dict[int, moderngl.VertexArray] = {}
+        self._vaos: dict[tuple[int, int], moderngl.VertexArray] = {}
         self.nbytes = self.look.size + self.index.size
 
     def vao(self, program: moderngl.Program, surface: moderngl.Buffer) -> moderngl.VertexArray:
-        key = program.glo
+        key = (program.glo, surface.glo)
         vao = self._vaos.get(key)
         if vao is None:
             # attributes a program does not read (flat has no normals) are skipped over
@@ -77,6 +77,11 @@ class GpuAppearance:
                 index_buffer=self.index, index_element_size=4)
             self._vaos[key] = vao
         return vao
+
+    def forget_surface(self, glo: int) -> None:
+        """Release the VAOs over the surface buffer ``glo`` (about to be released)."""
+        for key in [k for k in self._vaos if k[1] == glo]:
+            self._vaos.pop(key).release()
 
     def draw(self, program: moderngl.Program, surface: moderngl.Buffer) -> None:
         """Every material's faces with its uniforms and texture (the caller set the rest)."""

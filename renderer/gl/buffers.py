@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import moderngl
 import numpy as np
 
@@ -36,23 +38,37 @@ class GpuMesh:
         self.faces = faces
         self.vertices = vertices
         self.nbytes = self.surface.size + self.points.size
-        self._surface_vaos: dict[int, moderngl.VertexArray] = {}
+        self._surface_vaos: dict[tuple[int, int], moderngl.VertexArray] = {}
+        self._smoothed: LRU[int, moderngl.Buffer] = LRU(2, on_evict=self._release_soup)
         # a slider over crease angles must not pile up index buffers: 16 edge sets at most
         self._line_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = LRU(
             16, on_evict=_release_pair)
         self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
         self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
-    def surface_vao(self, program: moderngl.Program) -> moderngl.VertexArray:
-        """A VAO binding ``surface`` to ``program`` (cached per program)."""
-        key = program.glo
+    def surface_vao(self, program: moderngl.Program, surface: moderngl.Buffer | None = None) -> moderngl.VertexArray:
+        """A VAO binding ``surface`` (default: the crease-split soup) to ``program`` (cached)."""
+        surface = surface or self.surface
+        key = (program.glo, surface.glo)
         vao = self._surface_vaos.get(key)
         if vao is None:
             names = [n for n in ("in_position", "in_normal") if n in program]
             layout = "3f 3f" if len(names) == 2 else "3f 12x"
-            vao = self.ctx.vertex_array(program, [(self.surface, layout, *names)])
+            vao = self.ctx.vertex_array(program, [(surface, layout, *names)])
             self._surface_vaos[key] = vao
         return vao
+
+    def smoothed_surface(self, level: int, corner_normals: Callable[[], np.ndarray]) -> moderngl.Buffer:
+        """The soup with smoothed shading normals of ``level`` (``corner_normals()`` on first use)."""
+        if level <= 0:
+            return self.surface
+
+        def make() -> moderngl.Buffer:
+            corners = self.vertices[self.faces].reshape(-1, 3)
+            soup = np.hstack([corners, corner_normals().reshape(-1, 3)]).astype(np.float32)
+            return self.ctx.buffer(np.ascontiguousarray(soup).tobytes())
+
+        return self._smoothed.get_or_make(level, make)
 
     def appearance(self) -> GpuAppearance:
         """The asset's look buffers (:mod:`renderer.gl.appearance`), made on first use."""
@@ -116,8 +132,16 @@ class GpuMesh:
         creases at one angle, boundaries): built once per (program, key), kept until release."""
         return self._line_cache.get_or_make((program.glo, *key), lambda: self.line_vao(program, edges))[0]
 
+    def _release_soup(self, buffer: moderngl.Buffer) -> None:
+        for key in [k for k in self._surface_vaos if k[1] == buffer.glo]:
+            self._surface_vaos.pop(key).release()
+        if self._appearance is not None:
+            self._appearance.forget_surface(buffer.glo)
+        buffer.release()
+
     def release(self) -> None:
         self._line_cache.clear()
+        self._smoothed.clear()
         if self._appearance is not None:
             self._appearance.release()
         for vao in (*self._surface_vaos.values(), *self._smooth_vaos.values()):

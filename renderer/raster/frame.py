@@ -29,9 +29,9 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
     surface = plan.surface
     if surface.method == "stencil_wireframe":
         assert surface.wire is not None
-        draw_stencil_wireframe(t, surface, plan.light, surface.wire)
+        draw_stencil_wireframe(t, prepared, surface, plan.light, surface.wire)
     elif surface.method != "none":
-        draw_fill(t, surface, plan.light)
+        draw_fill(t, prepared, surface, plan.light)
     if plan.silhouette_pass is not None:
         draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset)
     if plan.halo is not None:

@@ -59,7 +59,8 @@ def piecewise_constant(fill: FlatFill | LambertFill | ToonFill | GoochFill) -> F
         rgb = cool * (1 - k) + warm * k
         alpha = rgba(fill.color)[3]
     tones = [_hex(np.r_[c, alpha]) for c in rgb]
-    return ToonFill(tones=tones, ramp_filter="nearest", specular=Specular(enabled=False))
+    return ToonFill(tones=tones, ramp_filter="nearest", specular=Specular(enabled=False),
+                    source=fill.source, smoothing=fill.smoothing)
 
 
 def _hex(c: NDArray[np.float64]) -> str:
@@ -129,7 +130,7 @@ def material_color_index(image: Image, items: NDArray[np.uint32], face_material:
             strip = PIL.Image.fromarray(np.ascontiguousarray(rgb[None, :, :]), "RGB")
             quantized = strip.quantize(colors=max_colors, method=PIL.Image.Quantize.MEDIANCUT)
             inverse = np.asarray(quantized, dtype=np.int64)[0]
-            used = np.asarray(quantized.getpalette()[: 3 * max_colors], np.uint8).reshape(-1, 3)
+            used = np.asarray((quantized.getpalette() or [])[: 3 * max_colors], np.uint8).reshape(-1, 3)
             table = used[: int(inverse.max()) + 1]
         else:
             table = np.stack([(unique >> 16) & 255, (unique >> 8) & 255, unique & 255], axis=1).astype(np.uint8)

@@ -10,6 +10,7 @@ from renderer.camera import View
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import Ink, SurfacePlan
+from renderer.prepared import PreparedMesh
 from renderer.raster.passes.lines_texture import bind_wire_texture
 from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
@@ -24,7 +25,12 @@ def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
     return programs[_PROGRAM[type(fill)] + ("_asset" if asset else "") + ("_wire" if wire else "")]
 
 
-def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
+def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) -> moderngl.Buffer:
+    """The soup with the plan's shading normals (crease-split, or smoothed)."""
+    return t.gpu.smoothed_surface(surface.smoothing, lambda: prepared.shading_normals(surface.smoothing))
+
+
+def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray) -> None:
     """Fill the surface, writing depth unless ``surface.writes_depth`` is off, pushed back by
     ``surface.offset`` (glPolygonOffset). The ``texture_wireframe`` method draws its 1D-texture
     wireframe (``surface.wire``) in the same pass."""
@@ -39,10 +45,11 @@ def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
                     polygon_offset=(surface.offset.factor, surface.offset.units))
     with t.state(state):
+        soup = surface_buffer(t, prepared, surface)
         if surface.asset:
-            t.gpu.appearance().draw(program, t.gpu.surface)
+            t.gpu.appearance().draw(program, soup)
         else:
-            t.gpu.surface_vao(program).render(moderngl.TRIANGLES)
+            t.gpu.surface_vao(program, soup).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
 

@@ -17,14 +17,16 @@ from api_schemas.fill import NoFill
 from renderer.gl import raw
 from renderer.gl.state import GLState
 from renderer.plan import Ink, SurfacePlan
-from renderer.raster.passes.fill import fill_program, set_fill_uniforms
+from renderer.prepared import PreparedMesh
+from renderer.raster.passes.fill import fill_program, set_fill_uniforms, surface_buffer
 from renderer.raster.passes.lines import LineStroke, set_line_uniforms
 from renderer.raster.target import PassTarget
 
 _REFS = 255
 
 
-def draw_stencil_wireframe(t: PassTarget, surface: SurfacePlan, light: np.ndarray, wire: Ink) -> None:
+def draw_stencil_wireframe(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
+                           wire: Ink) -> None:
     """The surface and its visible wireframe (``wire``), one polygon at a time.
 
     Within the pass's own state (stencil test, blending, depth writes) each polygon switches
@@ -36,7 +38,7 @@ def draw_stencil_wireframe(t: PassTarget, surface: SurfacePlan, light: np.ndarra
     offset = (surface.offset.factor, surface.offset.units)
     program = fill_program(t.programs, fill)
     release = set_fill_uniforms(ctx, program, t.view, fill, light)
-    surface_vao = gpu.surface_vao(program)
+    surface_vao = gpu.surface_vao(program, surface_buffer(t, prepared, surface))
     # Outlines mark whole pixels: no half-covered fringe.
     lines = set_line_uniforms(t, LineStroke(wire.width, wire.rgba, hard=True))
     # Non-indexed (f * 6 endpoints): draw i is then exactly vertices 6i..6i+5.

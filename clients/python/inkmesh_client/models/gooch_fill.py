@@ -27,6 +27,9 @@ class GoochFill:
         source (GoochFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
             base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
             asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
+        smoothing (int | Unset): Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's
+            one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump
+            of the scan. 0 = off. Lines stay on the true geometry. Default: 0.
         cool (str | Unset): Color facing away from the light (CSS hex). Default: '#1f3fa8'.
         warm (str | Unset): Color facing the light (CSS hex). Default: '#d8b030'.
         alpha (float | Unset): How much of `color` the cool end takes. Default: 0.35.
@@ -36,6 +39,7 @@ class GoochFill:
     mode: Literal["gooch"] = "gooch"
     color: str | Unset = "#c8c8c8"
     source: GoochFillSource | Unset = "auto"
+    smoothing: int | Unset = 0
     cool: str | Unset = "#1f3fa8"
     warm: str | Unset = "#d8b030"
     alpha: float | Unset = 0.35
@@ -49,6 +53,8 @@ class GoochFill:
         source: str | Unset = UNSET
         if not isinstance(self.source, Unset):
             source = self.source
+
+        smoothing = self.smoothing
 
         cool = self.cool
 
@@ -69,6 +75,8 @@ class GoochFill:
             field_dict["color"] = color
         if source is not UNSET:
             field_dict["source"] = source
+        if smoothing is not UNSET:
+            field_dict["smoothing"] = smoothing
         if cool is not UNSET:
             field_dict["cool"] = cool
         if warm is not UNSET:
@@ -96,6 +104,8 @@ class GoochFill:
         else:
             source = check_gooch_fill_source(_source)
 
+        smoothing = d.pop("smoothing", UNSET)
+
         cool = d.pop("cool", UNSET)
 
         warm = d.pop("warm", UNSET)
@@ -108,6 +118,7 @@ class GoochFill:
             mode=mode,
             color=color,
             source=source,
+            smoothing=smoothing,
             cool=cool,
             warm=warm,
             alpha=alpha,

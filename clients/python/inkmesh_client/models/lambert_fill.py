@@ -27,12 +27,16 @@ class LambertFill:
         source (LambertFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
             base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
             asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
+        smoothing (int | Unset): Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's
+            one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump
+            of the scan. 0 = off. Lines stay on the true geometry. Default: 0.
         ambient (float | Unset): Fraction of the color on unlit parts. Default: 0.15.
     """
 
     mode: Literal["lambert"] = "lambert"
     color: str | Unset = "#d0d0d0"
     source: LambertFillSource | Unset = "auto"
+    smoothing: int | Unset = 0
     ambient: float | Unset = 0.15
 
     def to_dict(self) -> dict[str, Any]:
@@ -43,6 +47,8 @@ class LambertFill:
         source: str | Unset = UNSET
         if not isinstance(self.source, Unset):
             source = self.source
+
+        smoothing = self.smoothing
 
         ambient = self.ambient
 
@@ -57,6 +63,8 @@ class LambertFill:
             field_dict["color"] = color
         if source is not UNSET:
             field_dict["source"] = source
+        if smoothing is not UNSET:
+            field_dict["smoothing"] = smoothing
         if ambient is not UNSET:
             field_dict["ambient"] = ambient
 
@@ -78,12 +86,15 @@ class LambertFill:
         else:
             source = check_lambert_fill_source(_source)
 
+        smoothing = d.pop("smoothing", UNSET)
+
         ambient = d.pop("ambient", UNSET)
 
         lambert_fill = cls(
             mode=mode,
             color=color,
             source=source,
+            smoothing=smoothing,
             ambient=ambient,
         )
 

@@ -40,6 +40,9 @@ class ToonFill:
         source (ToonFillSource | Unset): Where the surface color comes from. `auto`: the asset's own colors (material
             base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the
             asset's (white where it has none); `uniform`: always this fill's color. Default: 'auto'.
+        smoothing (int | Unset): Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's
+            one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump
+            of the scan. 0 = off. Lines stay on the true geometry. Default: 0.
         specular (Specular | Unset): One-tone highlight through a second 1D ramp on s = h·n (linear filtering).
     """
 
@@ -47,6 +50,7 @@ class ToonFill:
     tones: list[str] | ToneCount | Unset = UNSET
     ramp_filter: ToonFillRampFilter | Unset = "nearest"
     source: ToonFillSource | Unset = "auto"
+    smoothing: int | Unset = 0
     specular: Specular | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -69,6 +73,8 @@ class ToonFill:
         if not isinstance(self.source, Unset):
             source = self.source
 
+        smoothing = self.smoothing
+
         specular: dict[str, Any] | Unset = UNSET
         if not isinstance(self.specular, Unset):
             specular = self.specular.to_dict()
@@ -84,6 +90,8 @@ class ToonFill:
             field_dict["ramp_filter"] = ramp_filter
         if source is not UNSET:
             field_dict["source"] = source
+        if smoothing is not UNSET:
+            field_dict["smoothing"] = smoothing
         if specular is not UNSET:
             field_dict["specular"] = specular
 
@@ -132,6 +140,8 @@ class ToonFill:
         else:
             source = check_toon_fill_source(_source)
 
+        smoothing = d.pop("smoothing", UNSET)
+
         _specular = d.pop("specular", UNSET)
         specular: Specular | Unset
         if isinstance(_specular, Unset):
@@ -144,6 +154,7 @@ class ToonFill:
             tones=tones,
             ramp_filter=ramp_filter,
             source=source,
+            smoothing=smoothing,
             specular=specular,
         )
 

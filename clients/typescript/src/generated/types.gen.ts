@@ -241,6 +241,12 @@ export type GoochFill = {
      */
     source?: 'auto' | 'asset' | 'uniform';
     /**
+     * Smoothing
+     *
+     * Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump of the scan. 0 = off. Lines stay on the true geometry.
+     */
+    smoothing?: number;
+    /**
      * Cool
      *
      * Color facing away from the light (CSS hex).
@@ -388,6 +394,12 @@ export type LambertFill = {
      * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
      */
     source?: 'auto' | 'asset' | 'uniform';
+    /**
+     * Smoothing
+     *
+     * Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump of the scan. 0 = off. Lines stay on the true geometry.
+     */
+    smoothing?: number;
     /**
      * Ambient
      *
@@ -952,6 +964,12 @@ export type ToonFill = {
      * Where the surface color comes from. `auto`: the asset's own colors (material base colors x textures x vertex colors) when the mesh has any, else this fill's color; `asset`: always the asset's (white where it has none); `uniform`: always this fill's color.
      */
     source?: 'auto' | 'asset' | 'uniform';
+    /**
+     * Smoothing
+     *
+     * Shading-normal smoothing: steps of area-weighted normal diffusion over each vertex's one-ring (computed once per mesh and level), so the tones of a scanned surface follow its shape, not every bump of the scan. 0 = off. Lines stay on the true geometry.
+     */
+    smoothing?: number;
     specular?: Specular;
 };
 
