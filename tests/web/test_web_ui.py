@@ -9,11 +9,22 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
+import PIL.Image
 import pytest
-
+import trimesh
+from assetgen import QUAD_UV, checker, quad, textured
 from conftest import WebServer
+from trimesh.visual.material import PBRMaterial
 
 SCENARIO = Path(__file__).with_name("ui_scenario.mjs")
+
+
+def checker_quad_glb() -> bytes:
+    """A quad textured with a 2 x 2 checker of green (0, 200, 80) and magenta (200, 0, 200):
+    colors the front end's default orange never shows (as TEXTURE_COLORS in ui_scenario.mjs)."""
+    pixels = checker(8, 2, (0, 200, 80, 255), (200, 0, 200, 255))
+    material = PBRMaterial(name="checker", baseColorTexture=PIL.Image.fromarray(pixels, "RGBA"))
+    return bytes(trimesh.Scene(textured(quad(), QUAD_UV, material)).export(file_type="glb"))
 TIMEOUT_S = 420
 
 
@@ -22,8 +33,10 @@ def seen(web_server: WebServer, meshes_dir: Path, node: str, chromium: Path,
          tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     """What the browser saw, step by step (ui_scenario.mjs), and where its screenshots are."""
     out = tmp_path_factory.mktemp("web-ui")
+    asset = out / "checker-quad.glb"
+    asset.write_bytes(checker_quad_glb())
     proc = subprocess.run([node, str(SCENARIO), web_server.url, str(meshes_dir / "fandisk.obj"),
-                           str(chromium), str(out)], capture_output=True, text=True, timeout=TIMEOUT_S)
+                           str(chromium), str(out), str(asset)], capture_output=True, text=True, timeout=TIMEOUT_S)
     results_file = out / "results.json"
     if not results_file.is_file():
         pytest.fail(f"ui_scenario.mjs wrote no results (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
@@ -131,3 +144,13 @@ def test_the_narrow_layout_has_no_horizontal_scroll_and_nothing_logged(seen: dic
     for name in ("wide-1280x800.png", "compare-silhouettes-1280x800.png", "narrow-390x844.png"):
         assert (seen["out"] / name).stat().st_size > 10_000
     assert seen["console_errors"] == []
+
+
+def test_an_uploaded_textured_model_shows_its_texture_and_the_colors_control_switches_it_off(
+        seen: dict[str, Any]) -> None:
+    asset = step(seen, "asset_colors")
+    assert "1 material: checker (#ffffff, textured)" in asset["mesh_info"]
+    assert asset["colors"] == "auto"
+    green, magenta = asset["near"]
+    assert green > 500 and magenta > 500, asset["near"]  # both cells of the texture on screen
+    assert asset["uniform_near"] == [0, 0]  # "uniform": the fill color instead

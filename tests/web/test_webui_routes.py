@@ -9,9 +9,9 @@ from pathlib import Path
 
 import httpx
 import pytest
+from conftest import WEB
 from fastapi import FastAPI
 
-from conftest import WEB
 from service.app import create_app
 from service.settings import Settings
 

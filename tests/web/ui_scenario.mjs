@@ -2,7 +2,9 @@
 // playwright-core (from web/node_modules) and writes what it saw to OUT/results.json, plus
 // screenshots. Stops at the first failing step, recording its error and a screenshot.
 //
-//   node ui_scenario.mjs URL MESH_PATH CHROMIUM OUT_DIR
+//   node ui_scenario.mjs URL MESH_PATH CHROMIUM OUT_DIR ASSET_PATH
+//
+// ASSET_PATH: a textured model whose texture colors the last step looks for on screen.
 
 import { createRequire } from "node:module";
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
@@ -14,12 +16,13 @@ const here = dirname(fileURLToPath(import.meta.url));
 const require = createRequire(resolve(here, "../../web/package.json"));
 const { chromium } = require("playwright-core");
 
-const [url, meshPath, executablePath, out] = process.argv.slice(2);
+const [url, meshPath, executablePath, out, assetPath] = process.argv.slice(2);
 const results = { steps: [], console_errors: [] };
 const FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
   "--disable-background-networking", "--disable-component-update", "--disable-sync",
   "--enable-unsafe-swiftshader"];
 const WAIT = { timeout: 60_000 };
+const TEXTURE_COLORS = [[0, 200, 80], [200, 0, 200]]; // the two cells of the asset's checker texture
 
 const userDataDir = mkdtempSync(join(tmpdir(), "inkmesh-chromium-"));
 const context = await chromium.launchPersistentContext(userDataDir, {
@@ -41,6 +44,20 @@ async function waitRender(after, sel = "#view") {
     return Number(el.dataset.renders) > n && el.dataset.status === "done";
   }, [sel, after], WAIT);
 }
+/** How many pixels of the image on screen lie within 24 levels of each of `colors` ([r, g, b]). */
+const pixelsNear = (colors) => page.$eval("#image", (img, targets) => {
+  const canvas = Object.assign(document.createElement("canvas"), { width: img.naturalWidth, height: img.naturalHeight });
+  const g = canvas.getContext("2d");
+  g.drawImage(img, 0, 0);
+  const data = g.getImageData(0, 0, canvas.width, canvas.height).data;
+  return targets.map((t) => {
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (Math.abs(data[i] - t[0]) <= 24 && Math.abs(data[i + 1] - t[1]) <= 24 && Math.abs(data[i + 2] - t[2]) <= 24) n++;
+    }
+    return n;
+  });
+}, colors);
 /** sha-256 and media type of the image on screen (its blob: URL). */
 const shown = () => page.$eval("#image", async (img) => {
   const blob = await (await fetch(img.src)).blob();
@@ -208,6 +225,22 @@ try {
     await waitRender(n);
     return { mesh_info: await page.textContent("#mesh-info"), error_hidden: await page.$eval("#mesh-error", (el) => el.hidden) };
   });
+
+  await step("asset_colors", async () => {
+    let n = await renders();
+    await page.selectOption("#fill-mode", "flat"); // flat: exactly the asset's color on every pixel
+    await waitRender(n);
+    n = await renders();
+    await page.setInputFiles("#mesh-file", assetPath);
+    await waitRender(n);
+    const asset = { mesh_info: await page.textContent("#mesh-info"), colors: await page.inputValue("#fill-source"),
+                    near: await pixelsNear(TEXTURE_COLORS) };
+    const m = await renders();
+    await page.selectOption("#fill-source", "uniform");
+    await waitRender(m);
+    return { ...asset, uniform_near: await pixelsNear(TEXTURE_COLORS) };
+  });
+  await page.screenshot({ path: join(out, "asset-colors-1280x800.png") });
 
 } catch {
   // recorded in results.failed

@@ -27,6 +27,8 @@ export type Section = { id: string; title: string; fields: Field[] };
 
 const TOON = { path: "fill.mode", values: ["toon"] };
 const COLORED = { path: "fill.mode", values: ["flat", "lambert", "gooch"] };
+const SHADED = { path: "fill.mode", values: ["flat", "lambert", "toon", "gooch"] };
+const LIT = { path: "fill.mode", values: ["lambert", "toon", "gooch"] };
 
 export const SILHOUETTE_METHODS: [string, string][] = [
   ["object_space", "object space (edges)"],
@@ -47,6 +49,11 @@ export const SECTIONS: Section[] = [
     id: "fill", title: "Fill", fields: [
       { id: "fill-mode", label: "Fill mode", path: "fill.mode", kind: "select", initial: "toon",
         options: [["none", "none (lines only)"], ["flat", "flat"], ["lambert", "Lambert"], ["toon", "toon"], ["gooch", "Gooch (cool to warm)"]] },
+      { id: "fill-source", label: "Colors", path: "fill.source", kind: "select", initial: "auto", when: SHADED,
+        options: [["auto", "asset (when it has colors)"], ["asset", "asset (always)"], ["uniform", "uniform (the color below)"]],
+        help: "The uploaded model's own materials, textures and vertex colors, or one color for all." },
+      { id: "fill-smoothing", label: "Shading smoothing", path: "fill.smoothing", kind: "range", initial: 0, min: 0, max: 32, step: 1, when: LIT,
+        help: "Smooths the shading normals of scanned surfaces; the lines stay on the geometry." },
       { id: "tone-count", label: "Tones", path: "fill.tones.count", kind: "number", initial: 3, min: 2, max: 16, step: 1, when: TOON },
       { id: "tone-color", label: "Lightest tone", path: "fill.tones.color", kind: "color", initial: "#f0a040", when: TOON },
       { id: "tone-dark", label: "Darkest tone brightness", path: "fill.tones.dark", kind: "range", initial: 0.35, min: 0, max: 1, step: 0.05, when: TOON },
@@ -78,6 +85,9 @@ export const SECTIONS: Section[] = [
       { id: "crease-width", label: "Crease width", path: "lines.crease.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.crease.enabled" },
       { id: "boundary-on", label: "Draw boundaries", path: "lines.boundary.enabled", kind: "checkbox", initial: true },
       { id: "boundary-width", label: "Boundary width", path: "lines.boundary.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.boundary.enabled" },
+      { id: "matb-on", label: "Draw material boundaries", path: "lines.material_boundary.enabled", kind: "checkbox", initial: false,
+        help: "Where two materials or two parts of the model meet." },
+      { id: "matb-width", label: "Material boundary width", path: "lines.material_boundary.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.material_boundary.enabled" },
     ],
   },
   {

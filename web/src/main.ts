@@ -114,8 +114,19 @@ function rerender(delay?: number): void {
 
 function describeMesh(info: MeshInfo, name: string): string {
   const n = (x: number): string => x.toLocaleString("en");
-  return `${name}: ${n(info.vertices)} vertices, ${n(info.faces)} faces, ${n(info.crease_edges)} crease edges, `
+  const plural = (k: number, word: string): string => `${n(k)} ${word}${k === 1 ? "" : "s"}`;
+  let text = `${name}: ${n(info.vertices)} vertices, ${n(info.faces)} faces, ${n(info.crease_edges)} crease edges, `
     + `${n(info.boundary_edges)} boundary edges${info.watertight ? ", watertight" : ""}.`;
+  const materials = info.materials?.items ?? [];
+  if (materials.length) {
+    text += ` ${plural(materials.length, "material")}: `
+      + materials.map((m) => `${m.name} (${m.base_color}${m.textured ? ", textured" : ""})`).join(", ") + ".";
+  }
+  const parts = info.parts ?? [];
+  if (parts.length > 1) text += ` ${plural(parts.length, "part")}: ` + parts.map((p) => `${p.name} (${n(p.faces)} faces)`).join(", ") + ".";
+  if (info.vertex_colors) text += " Vertex colors.";
+  for (const warning of info.warnings ?? []) text += ` Warning: ${warning}`;
+  return text;
 }
 
 async function upload(file: File): Promise<MeshInfo | null> {
