@@ -52,5 +52,6 @@ class MeshInfo(MeshStats):
 
     id: str = Field(description="sha256 hex of the format name and the file bytes.",
                     pattern="^[0-9a-f]{64}$")
-    format: str = Field(description="Mesh format, from the file name (or the `format` field).")
+    format: str = Field(description="Mesh format, from the file name (or the `format` field); `zip` for an archive.")
+    model: str | None = Field(None, description="The model file chosen in a .zip upload (the `model` field).")
     bytes: int = Field(description="Size of the uploaded file.")

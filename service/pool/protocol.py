@@ -43,6 +43,7 @@ class Job:
     data: bytes | None  # the mesh file; None when the worker already holds ``mesh_id``
     request: RenderRequest | None  # for kind "render"
     fault: str | None = None  # test-only fault, honoured when the worker's config allows
+    model: str | None = None  # in a .zip upload holding several models: which one
 
 
 @dataclass(frozen=True)

@@ -88,7 +88,7 @@ class Worker:
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
-        prepared = self.renderer.load(job.data, job.fmt)
+        prepared = self.renderer.load(job.data, job.fmt, model=job.model)
         if prepared.mesh.content_hash != job.mesh_id:
             raise RenderError(f"worker {self.config.index}: mesh {job.mesh_id} arrived as "
                               f"{prepared.mesh.content_hash} (format {job.fmt!r})")

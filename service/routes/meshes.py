@@ -14,7 +14,7 @@ from service.errors import NotFound
 from service.http import openapi
 from service.http.params import finalize
 from service.http.responses import render_image
-from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.http.upload import FORMAT_PART, MESH_PART, MODEL_PART, read_upload
 from service.pool.protocol import Job, Stats
 from service.store import MeshStore
 
@@ -47,19 +47,21 @@ async def upload_mesh(
     metrics: MetricsDep,
     fault: FaultDep,
     format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
+    model: Annotated[str | None, Form(description=MODEL_PART)] = None,
 ) -> MeshInfo:
     """Parse and store a mesh; its id is the sha256 of its format and bytes, so the same
     file always gets the same id, and a second upload is not parsed again."""
-    upload = await read_upload(mesh, format, settings)
+    upload = await read_upload(mesh, format, settings, model)
     response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
     known = await run_in_threadpool(store.get, upload.mesh_id)
     if known is not None:
         metrics.store_meshes_uploaded.labels("existing").inc()
         response.status_code = 200
         return known
-    reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, upload.data, None, fault))
+    reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, upload.data, None, fault, upload.model))
     assert isinstance(reply, Stats)
-    info = MeshInfo(id=upload.mesh_id, format=upload.fmt, bytes=len(upload.data), **reply.stats.model_dump())
+    info = MeshInfo(id=upload.mesh_id, format=upload.fmt, model=upload.model, bytes=len(upload.data),
+                    **reply.stats.model_dump())
     await run_in_threadpool(store.put, info, upload.data)
     metrics.store_meshes_uploaded.labels("new").inc()
     metrics.store_bytes.set(store.total_bytes)
@@ -96,6 +98,6 @@ async def render_mesh(
     absent for all defaults. The worker that already holds the mesh is preferred."""
     info = await _info(store, mesh_id)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
-    return await render_image(pool, Job("render", mesh_id, info.format, None, request, fault),
+    return await render_image(pool, Job("render", mesh_id, info.format, None, request, fault, info.model),
                               if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
                               load=lambda: store.read(mesh_id))

@@ -10,7 +10,7 @@ from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, PoolDep, Set
 from service.http import openapi
 from service.http.params import finalize, parse_params
 from service.http.responses import render_image
-from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.http.upload import FORMAT_PART, MESH_PART, MODEL_PART, read_upload
 from service.pool.protocol import Job
 
 router = APIRouter(tags=["render"])
@@ -26,6 +26,7 @@ async def render(
     params: Annotated[str | None, Form(description="RenderRequest as JSON (optional: defaults "
                                        "apply; a `preset` is merged under the other fields).")] = None,
     format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
+    model: Annotated[str | None, Form(description=MODEL_PART)] = None,
     accept: AcceptHeader = None,
     if_none_match: IfNoneMatchHeader = None,
 ) -> Response:
@@ -33,6 +34,6 @@ async def render(
     the Accept header). For repeated renders of one mesh, upload it once with
     `POST /v1/meshes`."""
     request = finalize(parse_params(params), accept=accept, settings=settings, loc=("params",))
-    upload = await read_upload(mesh, format, settings)
-    return await render_image(pool, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault),
+    upload = await read_upload(mesh, format, settings, model)
+    return await render_image(pool, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault, model),
                               if_none_match=if_none_match, max_age_s=settings.cache_max_age_s)

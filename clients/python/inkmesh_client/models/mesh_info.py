@@ -29,7 +29,7 @@ class MeshInfo:
         crease_edges (int): Manifold edges sharper than the default crease angle (60°).
         watertight (bool): No boundary and no non-manifold edge.
         id (str): sha256 hex of the format name and the file bytes.
-        format_ (str): Mesh format, from the file name (or the `format` field).
+        format_ (str): Mesh format, from the file name (or the `format` field); `zip` for an archive.
         bytes_ (int): Size of the uploaded file.
         material_boundary_edges (int | Unset): Manifold edges between two materials or parts. Default: 0.
         materials (Materials | Unset):
@@ -38,6 +38,7 @@ class MeshInfo:
         textures (Textures | Unset):
         warnings (list[str] | Unset): What was read differently than written (a texture missing from the upload, ...),
             each saying what was done instead.
+        model (None | str | Unset): The model file chosen in a .zip upload (the `model` field).
     """
 
     vertices: int
@@ -56,6 +57,7 @@ class MeshInfo:
     vertex_colors: bool | Unset = False
     textures: Textures | Unset = UNSET
     warnings: list[str] | Unset = UNSET
+    model: None | str | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         vertices = self.vertices
@@ -105,6 +107,12 @@ class MeshInfo:
         if not isinstance(self.warnings, Unset):
             warnings = self.warnings
 
+        model: None | str | Unset
+        if isinstance(self.model, Unset):
+            model = UNSET
+        else:
+            model = self.model
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -133,6 +141,8 @@ class MeshInfo:
             field_dict["textures"] = textures
         if warnings is not UNSET:
             field_dict["warnings"] = warnings
+        if model is not UNSET:
+            field_dict["model"] = model
 
         return field_dict
 
@@ -197,6 +207,15 @@ class MeshInfo:
 
         warnings = cast(list[str], d.pop("warnings", UNSET))
 
+        def _parse_model(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        model = _parse_model(d.pop("model", UNSET))
+
         mesh_info = cls(
             vertices=vertices,
             faces=faces,
@@ -214,6 +233,7 @@ class MeshInfo:
             vertex_colors=vertex_colors,
             textures=textures,
             warnings=warnings,
+            model=model,
         )
 
         return mesh_info

@@ -17,19 +17,24 @@ T = TypeVar("T", bound="MeshUploadForm")
 class MeshUploadForm:
     """
     Attributes:
-        mesh (File): Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names
-            the format.
+        mesh (File): Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF, or a .zip holding a model and the
+            files it references (OBJ + MTL + images, glTF + .bin + images). The file name's extension names the format.
         format_ (str | Unset): Mesh format (`obj`, `stl`, ...) when the file name has no usable extension.
+        model (str | Unset): In a .zip upload holding more than one model file: the path of the one to use, as in the
+            archive. A single-file upload is its own model: there the field has no effect.
     """
 
     mesh: File
     format_: str | Unset = UNSET
+    model: str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         mesh = self.mesh.to_tuple()
 
         format_ = self.format_
+
+        model = self.model
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -40,6 +45,8 @@ class MeshUploadForm:
         )
         if format_ is not UNSET:
             field_dict["format"] = format_
+        if model is not UNSET:
+            field_dict["model"] = model
 
         return field_dict
 
@@ -50,6 +57,9 @@ class MeshUploadForm:
 
         if not isinstance(self.format_, Unset):
             files.append(("format", (None, str(self.format_).encode(), "text/plain")))
+
+        if not isinstance(self.model, Unset):
+            files.append(("model", (None, str(self.model).encode(), "text/plain")))
 
         for prop_name, prop in self.additional_properties.items():
             files.append((prop_name, (None, str(prop).encode(), "text/plain")))
@@ -63,9 +73,12 @@ class MeshUploadForm:
 
         format_ = d.pop("format", UNSET)
 
+        model = d.pop("model", UNSET)
+
         mesh_upload_form = cls(
             mesh=mesh,
             format_=format_,
+            model=model,
         )
 
         mesh_upload_form.additional_properties = d

@@ -22,18 +22,21 @@ T = TypeVar("T", bound="RenderForm")
 class RenderForm:
     """
     Attributes:
-        mesh (File): Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names
-            the format.
+        mesh (File): Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF, or a .zip holding a model and the
+            files it references (OBJ + MTL + images, glTF + .bin + images). The file name's extension names the format.
         params (RenderRequest | Unset): Everything that decides a render. Every field has a default; a preset's fields
             sit
             under the caller's (deep merge), so ``{"preset": "technical", "output": {"width": 512}}``
             is the technical preset at 512 px wide.
         format_ (str | Unset): Mesh format (`obj`, `stl`, ...) when the file name has no usable extension.
+        model (str | Unset): In a .zip upload holding more than one model file: the path of the one to use, as in the
+            archive. A single-file upload is its own model: there the field has no effect.
     """
 
     mesh: File
     params: RenderRequest | Unset = UNSET
     format_: str | Unset = UNSET
+    model: str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -44,6 +47,8 @@ class RenderForm:
             params = self.params.to_dict()
 
         format_ = self.format_
+
+        model = self.model
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -56,6 +61,8 @@ class RenderForm:
             field_dict["params"] = params
         if format_ is not UNSET:
             field_dict["format"] = format_
+        if model is not UNSET:
+            field_dict["model"] = model
 
         return field_dict
 
@@ -79,6 +86,9 @@ class RenderForm:
         if not isinstance(self.format_, Unset):
             files.append(("format", (None, str(self.format_).encode(), "text/plain")))
 
+        if not isinstance(self.model, Unset):
+            files.append(("model", (None, str(self.model).encode(), "text/plain")))
+
         for prop_name, prop in self.additional_properties.items():
             files.append((prop_name, (None, str(prop).encode(), "text/plain")))
 
@@ -100,10 +110,13 @@ class RenderForm:
 
         format_ = d.pop("format", UNSET)
 
+        model = d.pop("model", UNSET)
+
         render_form = cls(
             mesh=mesh,
             params=params,
             format_=format_,
+            model=model,
         )
 
         render_form.additional_properties = d

@@ -633,9 +633,15 @@ export type MeshInfo = {
     /**
      * Format
      *
-     * Mesh format, from the file name (or the `format` field).
+     * Mesh format, from the file name (or the `format` field); `zip` for an archive.
      */
     format: string;
+    /**
+     * Model
+     *
+     * The model file chosen in a .zip upload (the `model` field).
+     */
+    model?: string | null;
     /**
      * Bytes
      *
@@ -1230,7 +1236,7 @@ export type RenderForm = {
     /**
      * Mesh
      *
-     * Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names the format.
+     * Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF, or a .zip holding a model and the files it references (OBJ + MTL + images, glTF + .bin + images). The file name's extension names the format.
      */
     mesh: Blob | File;
     /**
@@ -1243,6 +1249,12 @@ export type RenderForm = {
      * Mesh format (`obj`, `stl`, ...) when the file name has no usable extension.
      */
     format?: string;
+    /**
+     * Model
+     *
+     * In a .zip upload holding more than one model file: the path of the one to use, as in the archive. A single-file upload is its own model: there the field has no effect.
+     */
+    model?: string;
 };
 
 /**
@@ -1252,7 +1264,7 @@ export type MeshUploadForm = {
     /**
      * Mesh
      *
-     * Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF. The file name's extension names the format.
+     * Mesh file: OBJ, STL, PLY, OFF, GLB, glTF (buffers embedded), 3MF, or a .zip holding a model and the files it references (OBJ + MTL + images, glTF + .bin + images). The file name's extension names the format.
      */
     mesh: Blob | File;
     /**
@@ -1261,6 +1273,12 @@ export type MeshUploadForm = {
      * Mesh format (`obj`, `stl`, ...) when the file name has no usable extension.
      */
     format?: string;
+    /**
+     * Model
+     *
+     * In a .zip upload holding more than one model file: the path of the one to use, as in the archive. A single-file upload is its own model: there the field has no effect.
+     */
+    model?: string;
 };
 
 export type RenderData = {
