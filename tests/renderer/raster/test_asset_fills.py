@@ -17,7 +17,7 @@ import pytest
 import trimesh
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))  # tests/: assetgen, meshgen
-from assetgen import RED_FACTOR, two_material_glb, vertex_colored_ply  # noqa: E402
+from assetgen import RED_FACTOR, masked_glb, two_material_glb, vertex_colored_ply  # noqa: E402
 from meshgen import CUBE_CORNERS, CUBE_QUADS  # noqa: E402
 
 from api_schemas.request import RenderRequest  # noqa: E402
@@ -33,7 +33,7 @@ SIZE = 96
 def render(renderer: Renderer, prepared: PreparedMesh, params: dict[str, Any]) -> tuple[np.ndarray, dict[str, Any]]:
     request = RenderRequest.model_validate({
         "camera": {"azimuth": 35, "elevation": 25}, "lines": NO_LINES,
-        **params, "output": {"width": SIZE, "height": SIZE, "antialias": 1},
+        **params, "output": {**params.get("output", {}), "width": SIZE, "height": SIZE, "antialias": 1},
     })
     result = renderer.render(prepared, request)
     return result.image, json.loads(read_png_text(result.png())["inkmesh"])
@@ -146,6 +146,58 @@ def test_toon_nearest_gives_count_levels_of_each_material_color(renderer: Render
     allowed = np.round(np.outer(profile, np.array(RED_FACTOR[:3])) * 255)
     assert 2 <= len(colors) <= 4, colors  # the faces a box shows fall in a few of the 4 bands
     assert all(np.abs(allowed - c).max(axis=1).min() <= 1 for c in colors), (colors, allowed)
+
+
+def two_color_sphere() -> tuple[bytes, list[tuple[float, float, float, float]]]:
+    """An icosphere whose halves (x < 0, x > 0 by face centroid) are two materials."""
+    sphere = trimesh.creation.icosphere(subdivisions=3)
+    colors = [(0.8, 0.2, 0.2, 1.0), (0.2, 0.4, 0.8, 1.0)]
+    scene = trimesh.Scene()
+    left = sphere.triangles_center[:, 0] < 0
+    for k, faces in enumerate((left, ~left)):
+        half = sphere.submesh([np.flatnonzero(faces)], append=True)
+        half.visual = trimesh.visual.TextureVisuals(
+            material=trimesh.visual.material.PBRMaterial(name=f"half{k}", baseColorFactor=colors[k]))
+        scene.add_geometry(half, node_name=f"half{k}")
+    return bytes(scene.export(file_type="glb")), colors
+
+
+def test_toon_nearest_gives_exactly_count_levels_per_material(renderer: Renderer) -> None:
+    data, factors = two_color_sphere()
+    prepared = renderer.load(data, "halves.glb")
+    # lit from above: each half shows every band from the lit top to the unlit bottom
+    image, meta = render(renderer, prepared, {
+        "camera": {"azimuth": 0, "elevation": 0}, "light": {"direction": [0.0, 1.0, 0.3], "space": "view"},
+        "fill": {"mode": "toon", "tones": {"count": 4, "dark": 0.3}, "ramp_filter": "nearest",
+                 "specular": {"enabled": False}},
+    })
+    hit, _, _ = cast(prepared.mesh, meta)
+    keep = interior(hit)
+    profile = np.linspace(0.3, 1.0, 4)
+    for k, material in enumerate(prepared.mesh.materials):
+        on = keep & (prepared.mesh.face_material[np.maximum(hit, 0)] == k)
+        colors = np.unique(image.reshape(-1, 4)[on, :3], axis=0)
+        expected = np.round(np.outer(profile, np.array(material.base_color[:3])) * 255)
+        assert len(colors) == 4, (material.name, colors)
+        assert np.abs(np.sort(colors, axis=0) - np.sort(expected, axis=0)).max() <= 1, (colors, expected)
+    assert {m.base_color for m in prepared.mesh.materials} == {tuple(f) for f in factors}
+
+
+def test_masked_texels_are_not_drawn(renderer: Renderer) -> None:
+    glb, pixels = masked_glb(cutoff=0.3)
+    prepared = renderer.load(glb, "leaf.glb")
+    image, meta = render(renderer, prepared, {"camera": {"azimuth": 0, "elevation": 0}, "fill": {"mode": "flat"},
+                                              "output": {"background": "transparent"}})
+    hit, points, triangles = cast(prepared.mesh, meta)
+    keep = interior(hit)
+    face = hit[keep]
+    w = bary(triangles, face, points[keep])
+    u = np.einsum("nk,nkc->nc", w, prepared.mesh.corner_uv[face])[:, 0]
+    alpha = image.reshape(-1, 4)[keep, 3]
+    clear, solid = u < 0.45, u > 0.55  # the texture's left half has alpha 0, its right half 255
+    assert clear.sum() > 200 and solid.sum() > 200
+    assert np.all(alpha[clear] == 0) and np.all(alpha[solid] == 255)
+    assert pixels[:, :4, 3].max() == 0
 
 
 def test_material_boundaries_are_the_edges_between_materials() -> None:
