@@ -1,13 +1,15 @@
-"""An asset's look on the GPU: per-corner color and UV beside the surface soup, the corners
-sorted by material into one index buffer, and each material's texture.
+"""An asset's look on the GPU: a soup of the corners sorted by material, with per-corner color
+and UV, and each material's texture.
 
-A fill with asset colors draws one range of that index buffer per material (its base color,
-texture, alpha cutoff and unlit flag as uniforms): a draw per material, not per face group.
-The soup itself keeps the face order, so face ids (the item buffer) are unchanged.
+A fill with asset colors draws one range of its soup per material (its base color, texture,
+alpha cutoff and unlit flag as uniforms): a draw per material, not per face group. The
+surface soup of :class:`GpuMesh` keeps the face order, so face ids (the item buffer) are
+unchanged.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import moderngl
@@ -16,6 +18,7 @@ import numpy as np
 from renderer.assets.materials import AlphaMode, Material
 from renderer.assets.textures import Filter, Texture, Wrap
 from renderer.gl.shaders import uniform, write_matrix
+from renderer.lru import LRU
 from renderer.mesh import Mesh
 
 WHITE = Material(name="default")  # faces without a material: base color white, untextured
@@ -46,57 +49,73 @@ def _gl_texture(ctx: moderngl.Context, texture: Texture) -> moderngl.Texture:
 
 
 class GpuAppearance:
-    """The look buffers of one mesh in one context (made on the first asset-colored fill)."""
+    """The look of one mesh in one context (made on the first asset-colored fill).
+
+    One non-indexed soup per shading-normal level, its corners sorted by material and
+    interleaved (position, normal, RGBA8 color, UV: 36 bytes a corner): each material is one
+    contiguous range, drawn with ``glDrawArrays`` (an index buffer over the soup cost 20 %
+    of the frame on llvmpipe).
+    """
 
     def __init__(self, ctx: moderngl.Context, mesh: Mesh) -> None:
         self.ctx = ctx
+        self.mesh = mesh
         f = len(mesh.faces)
+        self.order = np.argsort(mesh.face_material, kind="stable")  # faces, by material
         color = mesh.corner_color if mesh.corner_color is not None else np.ones((f, 3, 4), np.float32)
         uv = mesh.corner_uv if mesh.corner_uv is not None else np.zeros((f, 3, 2), np.float32)
-        look = np.concatenate([color, uv], axis=2).reshape(-1, 6).astype(np.float32)
-        self.look = ctx.buffer(np.ascontiguousarray(look).tobytes())
-        order = np.argsort(mesh.face_material, kind="stable")
-        corners = (order[:, None] * 3 + np.arange(3)[None, :]).astype(np.int32)
-        self.index = ctx.buffer(np.ascontiguousarray(corners).tobytes())
-        ids, starts, counts = np.unique(mesh.face_material[order], return_index=True, return_counts=True)
+        self._color = np.round(np.clip(color[self.order], 0, 1) * 255).astype(np.uint8).reshape(-1, 4)
+        self._uv = uv[self.order].reshape(-1, 2).astype(np.float32)
+        ids, starts, counts = np.unique(mesh.face_material[self.order], return_index=True, return_counts=True)
         self.ranges = [MaterialRange(mesh.materials[i] if i >= 0 else WHITE, 3 * int(s), 3 * int(c))
                        for i, s, c in zip(ids.tolist(), starts.tolist(), counts.tolist(), strict=True)]
         self._textures: dict[int, moderngl.Texture] = {}
-        self._vaos: dict[tuple[int, int], moderngl.VertexArray] = {}
-        self.nbytes = self.look.size + self.index.size
+        self._soups: LRU[int, tuple[moderngl.Buffer, dict[int, moderngl.VertexArray]]] = LRU(2, on_evict=_release_soup)
+        self.nbytes = 0
 
-    def vao(self, program: moderngl.Program, surface: moderngl.Buffer) -> moderngl.VertexArray:
-        key = (program.glo, surface.glo)
-        vao = self._vaos.get(key)
+    def _soup(self, level: int, corner_normals: Callable[[], np.ndarray]) -> tuple[moderngl.Buffer, dict[int, moderngl.VertexArray]]:
+        def make() -> tuple[moderngl.Buffer, dict[int, moderngl.VertexArray]]:
+            corners = self.mesh.vertices[self.mesh.faces[self.order]].reshape(-1, 3)
+            normals = corner_normals()[self.order].reshape(-1, 3)
+            record = np.dtype([("p", "<f4", 3), ("n", "<f4", 3), ("c", "u1", 4), ("uv", "<f4", 2)])
+            soup = np.empty(len(corners), dtype=record)
+            soup["p"], soup["n"], soup["c"], soup["uv"] = corners, normals, self._color, self._uv
+            buffer = self.ctx.buffer(soup.tobytes())
+            self.nbytes += buffer.size
+            return buffer, {}
+
+        return self._soups.get_or_make(level, make)
+
+    def vao(self, program: moderngl.Program, level: int, corner_normals: Callable[[], np.ndarray]) -> moderngl.VertexArray:
+        """The soup of shading-normal ``level`` (``corner_normals()``: its (f, 3, 3) normals)
+        bound to ``program``; corner ``3k..3k+2`` is face ``order[k]``."""
+        buffer, vaos = self._soup(level, corner_normals)
+        vao = vaos.get(program.glo)
         if vao is None:
             # attributes a program does not read (flat has no normals) are skipped over
-            normal = "in_normal" in program
-            surface_layout = ("3f 3f", "in_position", "in_normal") if normal else ("3f 12x", "in_position")
-            vao = self.ctx.vertex_array(
-                program, [(surface, *surface_layout), (self.look, "4f 2f", "in_color", "in_uv")],
-                index_buffer=self.index, index_element_size=4)
-            self._vaos[key] = vao
+            layout = ("3f 3f 4f1 2f", "in_position", "in_normal", "in_color", "in_uv") if "in_normal" in program \
+                else ("3f 12x 4f1 2f", "in_position", "in_color", "in_uv")
+            vao = vaos[program.glo] = self.ctx.vertex_array(program, [(buffer, *layout)])
         return vao
 
-    def forget_surface(self, glo: int) -> None:
-        """Release the VAOs over the surface buffer ``glo`` (about to be released)."""
-        for key in [k for k in self._vaos if k[1] == glo]:
-            self._vaos.pop(key).release()
-
-    def draw(self, program: moderngl.Program, surface: moderngl.Buffer) -> None:
-        """Every material's faces with its uniforms and texture (the caller set the rest)."""
-        vao = self.vao(program, surface)
+    def bind(self, program: moderngl.Program, material: Material) -> None:
+        """``material``'s uniforms and texture on ``program``."""
         uniform(program, "u_base_texture").value = _TEXTURE_UNIT
+        uniform(program, "u_base_color").value = material.base_color
+        cutoff = material.alpha_cutoff if material.alpha_mode is AlphaMode.MASK else -1.0
+        uniform(program, "u_alpha_cutoff").value = cutoff
+        if "u_unlit" in program:  # flat is unlit anyway: the compiler drops it
+            uniform(program, "u_unlit").value = material.unlit
+        uniform(program, "u_textured").value = material.texture is not None
+        if material.texture is not None:
+            self._texture(material.texture).use(location=_TEXTURE_UNIT)
+            write_matrix(program, "u_uv_transform", material.texture.uv_transform)
+
+    def draw(self, program: moderngl.Program, level: int, corner_normals: Callable[[], np.ndarray]) -> None:
+        """Every material's faces with its uniforms and texture (the caller set the rest)."""
+        vao = self.vao(program, level, corner_normals)
         for r in self.ranges:
-            m = r.material
-            uniform(program, "u_base_color").value = m.base_color
-            uniform(program, "u_alpha_cutoff").value = m.alpha_cutoff if m.alpha_mode is AlphaMode.MASK else -1.0
-            if "u_unlit" in program:  # flat is unlit anyway: the compiler drops it
-                uniform(program, "u_unlit").value = m.unlit
-            uniform(program, "u_textured").value = m.texture is not None
-            if m.texture is not None:
-                self._texture(m.texture).use(location=_TEXTURE_UNIT)
-                write_matrix(program, "u_uv_transform", m.texture.uv_transform)
+            self.bind(program, r.material)
             vao.render(moderngl.TRIANGLES, vertices=r.count, first=r.first)
 
     def _texture(self, texture: Texture) -> moderngl.Texture:
@@ -107,9 +126,13 @@ class GpuAppearance:
         return gl
 
     def release(self) -> None:
-        for vao in self._vaos.values():
-            vao.release()
+        self._soups.clear()
         for texture in self._textures.values():
             texture.release()
-        self.look.release()
-        self.index.release()
+
+
+def _release_soup(soup: tuple[moderngl.Buffer, dict[int, moderngl.VertexArray]]) -> None:
+    buffer, vaos = soup
+    for vao in vaos.values():
+        vao.release()
+    buffer.release()

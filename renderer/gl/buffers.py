@@ -135,8 +135,6 @@ class GpuMesh:
     def _release_soup(self, buffer: moderngl.Buffer) -> None:
         for key in [k for k in self._surface_vaos if k[1] == buffer.glo]:
             self._surface_vaos.pop(key).release()
-        if self._appearance is not None:
-            self._appearance.forget_surface(buffer.glo)
         buffer.release()
 
     def release(self) -> None:

@@ -45,11 +45,10 @@ def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
                     polygon_offset=(surface.offset.factor, surface.offset.units))
     with t.state(state):
-        soup = surface_buffer(t, prepared, surface)
         if surface.asset:
-            t.gpu.appearance().draw(program, soup)
+            t.gpu.appearance().draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing))
         else:
-            t.gpu.surface_vao(program, soup).render(moderngl.TRIANGLES)
+            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface)).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
 

@@ -14,6 +14,7 @@ import moderngl
 import numpy as np
 
 from api_schemas.fill import NoFill
+from renderer.assets.materials import Material
 from renderer.gl import raw
 from renderer.gl.state import GLState
 from renderer.plan import Ink, SurfacePlan
@@ -36,18 +37,31 @@ def draw_stencil_wireframe(t: PassTarget, prepared: PreparedMesh, surface: Surfa
     ctx, fbo, gpu = t.ctx, t.fbo, t.gpu
     fill = surface.fill
     offset = (surface.offset.factor, surface.offset.units)
-    program = fill_program(t.programs, fill)
-    release = set_fill_uniforms(ctx, program, t.view, fill, light)
-    surface_vao = gpu.surface_vao(program, surface_buffer(t, prepared, surface))
+    program = fill_program(t.programs, fill, asset=surface.asset)
+    release = set_fill_uniforms(ctx, program, t.view, fill, light, asset=surface.asset)
+    # with asset colors the faces go material by material (the look's sorted soup), each
+    # material's uniforms bound where its range starts
+    order = np.arange(gpu.face_count)
+    starts: dict[int, Material] = {}
+    if surface.asset:
+        look = gpu.appearance()
+        order = look.order
+        surface_vao = look.vao(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing))
+        starts = {r.first // 3: r.material for r in look.ranges}
+    else:
+        surface_vao = gpu.surface_vao(program, surface_buffer(t, prepared, surface))
     # Outlines mark whole pixels: no half-covered fringe.
     lines = set_line_uniforms(t, LineStroke(wire.width, wire.rgba, hard=True))
     # Non-indexed (f * 6 endpoints): draw i is then exactly vertices 6i..6i+5.
-    outline = ctx.buffer(np.ascontiguousarray(gpu.vertices[gpu.faces[:, [0, 1, 1, 2, 2, 0]]], dtype=np.float32).tobytes())
+    outline = ctx.buffer(np.ascontiguousarray(gpu.vertices[gpu.faces[order][:, [0, 1, 1, 2, 2, 0]]],
+                                              dtype=np.float32).tobytes())
     outline_vao = ctx.vertex_array(lines, [(outline, "3f", "in_position")])
     color_fill = not isinstance(fill, NoFill)
     with t.state(GLState(blend=True, stencil_test=True)):
         raw.clear_stencil(0)
         for i in range(gpu.face_count):
+            if i in starts:
+                look.bind(program, starts[i])
             ref = i % _REFS + 1
             if ref == 1 and i:
                 raw.clear_stencil(0)

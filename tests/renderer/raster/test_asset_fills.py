@@ -213,3 +213,23 @@ def test_material_boundaries_are_the_edges_between_materials() -> None:
     assert len(edges) == 8
     y = prepared.mesh.vertices[:, 1]
     assert np.all(y[edges[:, 0]] == y[edges[:, 1]])  # each rim edge lies in the plane y = +-1
+
+
+@pytest.mark.parametrize("method", ["polygon_offset", "texture", "stencil"])
+def test_every_wireframe_method_draws_the_asset_colors(renderer: Renderer, method: str) -> None:
+    prepared = renderer.load(vertex_colored_ply(), "cube.ply")
+    flat, meta = render(renderer, prepared, {"fill": {"mode": "flat"}})
+    wired, _ = render(renderer, prepared, {"fill": {"mode": "flat"},
+                                           "lines": {"wireframe": {"enabled": True, "method": method}}})
+    hit = cast(prepared.mesh, meta)[0]
+    # away from every edge (the wire) the surface is the plain asset-colored fill, pixel for pixel
+    keep = interior(hit)
+    edges = np.pad(hit.reshape(SIZE, SIZE), 3, constant_values=-2)
+    far = np.ones((SIZE, SIZE), bool)
+    for dy in range(-3, 4):
+        for dx in range(-3, 4):
+            far &= edges[3 + dy : 3 + dy + SIZE, 3 + dx : 3 + dx + SIZE] == edges[3:-3, 3:-3]
+    far = far.ravel() & keep
+    assert far.sum() > 300
+    assert np.abs(wired.reshape(-1, 4)[far].astype(int) - flat.reshape(-1, 4)[far].astype(int)).max() <= 1
+    assert len(np.unique(wired.reshape(-1, 4)[far, :3], axis=0)) > 50  # interpolated vertex colors
