@@ -1,6 +1,6 @@
 """Turning what a client sent into a RenderRequest this server will run.
 
-The ``params`` form part is JSON; its preset is merged by RenderRequest's own validator.
+The ``params`` form part is JSON, bounded before it is parsed (:mod:`.json_guard`); its preset is merged by RenderRequest's own validator.
 Then the ``Accept`` header picks the format when the request does not, and the server's
 output-size limits apply. Every failure is an :class:`InvalidParams` (422) with
 pydantic-style field paths.
@@ -8,13 +8,13 @@ pydantic-style field paths.
 
 from __future__ import annotations
 
-import json
 from typing import Any
 
 from pydantic import ValidationError
 
 from api_schemas.request import RenderRequest
 from service.errors import InvalidParams, NotAcceptable
+from service.http.json_guard import loads
 from service.http.problems import field_errors, summarize
 from service.settings import Settings
 
@@ -25,12 +25,7 @@ def parse_params(text: str | None) -> RenderRequest:
     """The ``params`` part (JSON object, or absent for all defaults) as a RenderRequest."""
     if text is None or not text.strip():
         return RenderRequest.model_validate({})
-    try:
-        data: Any = json.loads(text)
-    except json.JSONDecodeError as exc:
-        errors = [{"loc": ["params"], "msg": f"invalid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}",
-                   "type": "json_invalid"}]
-        raise InvalidParams(summarize(errors), errors) from exc
+    data: Any = loads(text, ("params",))
     if not isinstance(data, dict):
         errors = [{"loc": ["params"], "msg": f"must be a JSON object (a RenderRequest), not {type(data).__name__}",
                    "type": "model_type"}]

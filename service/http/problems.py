@@ -8,6 +8,7 @@ traceback goes to the log only.
 
 from __future__ import annotations
 
+import json
 import logging
 import re
 from dataclasses import dataclass
@@ -76,11 +77,21 @@ def kind_of(exc: BaseException) -> Kind:
     return INTERNAL
 
 
+class ProblemResponse(JSONResponse):
+    """JSON escaped to ASCII: a field path may echo a client's key holding a lone surrogate
+    (``"\\ud800"`` is valid JSON), which UTF-8 cannot encode."""
+
+    media_type = PROBLEM_JSON
+
+    def render(self, content: Any) -> bytes:
+        return json.dumps(content, ensure_ascii=True, allow_nan=False, separators=(",", ":")).encode("ascii")
+
+
 def problem(status: int, slug: str, title: str, detail: str, instance: str, *,
             headers: dict[str, str] | None = None, **extra: Any) -> JSONResponse:
     body = {"type": f"urn:inkmesh:problem:{slug}", "title": title, "status": status,
             "detail": detail, "instance": instance, **extra}
-    return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
+    return ProblemResponse(body, status_code=status, headers=headers)
 
 
 def problem_for(exc: Exception, instance: str) -> JSONResponse:

@@ -12,13 +12,14 @@ from api_schemas.request import RenderRequest
 from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, MetricsDep, PoolDep, SettingsDep, StoreDep
 from service.errors import NotFound
 from service.http import openapi
+from service.http.json_route import JsonGuardedRoute
 from service.http.params import finalize
 from service.http.responses import render_image
 from service.http.upload import FORMAT_PART, MESH_PART, read_upload
 from service.pool.protocol import Job, Stats
 from service.store import MeshStore
 
-router = APIRouter(prefix="/v1/meshes", tags=["meshes"])
+router = APIRouter(prefix="/v1/meshes", tags=["meshes"], route_class=JsonGuardedRoute)
 MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST /v1/meshes returned.")]
 
 
