@@ -21,6 +21,8 @@ class Problem(ResponseBody):
     status: int = Field(description="The HTTP status code.")
     detail: str = Field(description="What went wrong with this request and what to change.")
     instance: str = Field(description="The request path.")
+    request_id: str | None = Field(None, description="The request's id, as in the X-Request-ID response header "
+                                   "(the one the client sent, when valid); server logs carry it too.")
 
 
 class FieldError(ResponseBody):

@@ -11,6 +11,7 @@ from fastapi.middleware.cors import CORSMiddleware
 
 from service.http import openapi, problems, webui
 from service.http.middleware.body_limit import BodyLimit
+from service.http.middleware.request_id import RequestId
 from service.http.middleware.request_metrics import RequestMetrics
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
@@ -56,6 +57,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
-                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After"])
+                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After", "X-Request-ID"])
     app.add_middleware(RequestMetrics, metrics=metrics)
+    app.add_middleware(RequestId)  # outermost: every answer, even a bug's 500, has the id
     return app

@@ -14,6 +14,8 @@ from typing import Annotated, Literal
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from service.logs import LogFormat
+
 LogLevel = Literal["critical", "error", "warning", "info", "debug"]
 Positive = Annotated[float, Field(gt=0)]
 
@@ -86,6 +88,9 @@ class Settings(BaseSettings):
     samples_dir: Path | None = Field(default=None, description="Directory of sample meshes the web "
                                      "front end offers (GET /samples); unset: none.")
     log_level: LogLevel = Field(default="info", description="Log level of the service and uvicorn.")
+    log_format: LogFormat = Field(default="text", description="`text`, or `json`: one JSON object per "
+                                  "line (time, level, logger, message, request_id, route, status, "
+                                  "duration_ms, worker, mesh_id, key name).")
     fault_injection: bool = Field(default=False, description="Test only: honour the "
                                   "`X-Inkmesh-Fault` request header (crash, hang, sleep:S). "
                                   "Never enable in production.")

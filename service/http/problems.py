@@ -2,7 +2,7 @@
 
 Every class of the error tree (drawn in ``service/errors.py``) gets a stable ``type`` URN,
 a title and a status from :data:`KINDS`; the exception's message is the ``detail`` (it says
-what to fix). Anything unexpected is a bare 500 whose detail points at the server log; the
+what to fix), ``request_id`` the id of the request (``X-Request-ID``). Anything unexpected is a bare 500 whose detail points at the server log; the
 traceback goes to the log only.
 """
 
@@ -38,6 +38,7 @@ from service.errors import (
     Unavailable,
     WorkerCrashed,
 )
+from service.logs import request_id
 
 log = logging.getLogger("inkmesh.service")
 PROBLEM_JSON = "application/problem+json"
@@ -90,7 +91,7 @@ class ProblemResponse(JSONResponse):
 def problem(status: int, slug: str, title: str, detail: str, instance: str, *,
             headers: dict[str, str] | None = None, **extra: Any) -> JSONResponse:
     body = {"type": f"urn:inkmesh:problem:{slug}", "title": title, "status": status,
-            "detail": detail, "instance": instance, **extra}
+            "detail": detail, "instance": instance, "request_id": request_id(), **extra}
     return ProblemResponse(body, status_code=status, headers=headers)
 
 
@@ -161,11 +162,16 @@ def _allowed_methods(request: Request, fallback: str) -> str:
     return ", ".join(sorted(methods)) or fallback
 
 
-async def _unexpected(request: Request, exc: Exception) -> JSONResponse:
-    log.error("%s %s: unexpected %s", request.method, request.url.path, type(exc).__name__, exc_info=exc)
+def unexpected(method: str, path: str, exc: Exception) -> JSONResponse:
+    """The bare 500 for a bug: the traceback to the log (with the request id), none to the client."""
+    log.error("%s %s: unexpected %s", method, path, type(exc).__name__, exc_info=exc)
     return problem(500, "internal", "Internal error",
-                   "the server hit an unexpected error; it is logged on the server side",
-                   request.url.path)
+                   "the server hit an unexpected error; it is logged on the server side "
+                   f"(request id {request_id()})", path)
+
+
+async def _unexpected(request: Request, exc: Exception) -> JSONResponse:
+    return unexpected(request.method, request.url.path, exc)
 
 
 def install(app: FastAPI) -> None:

@@ -22,6 +22,7 @@ from api_schemas.health import Readiness, WorkerState
 from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError, RenderTimeout
 from service.errors import ServiceError, Unavailable, WorkerCrashed
+from service.logs import bind, job_fields, request_id
 from service.metrics import Metrics
 from service.pool.dispatch import IdleWorker, assign
 from service.pool.process import WorkerProcess
@@ -116,6 +117,9 @@ class RenderPool:
         """
         loop = asyncio.get_running_loop()
         retry = self.settings.retry_after_s
+        bind(mesh_id=job.mesh_id)
+        if job.request_id is None:
+            job = replace(job, request_id=request_id())
         if self._closing:
             self.metrics.rejected.labels("shutting_down").inc()
             raise Unavailable("the service is shutting down", retry_after_s=retry)
@@ -215,6 +219,7 @@ class RenderPool:
         how = _describe_exit(exitcode)
         was_starting = slot.state in ("starting", "restarting", "failed")
         reason = slot.kill_reason or ("start_failed" if was_starting else "crash")
+        crashed = slot.current
         if slot.current is not None:
             self._fail(slot.current, WorkerCrashed(
                 f"the render crashed: the worker process died ({how}) while rendering this "
@@ -225,7 +230,7 @@ class RenderPool:
         self.metrics.worker_restarts.labels(reason).inc()
         log.warning("worker %d (pid %s) %s: %s; restarting", slot.index, proc.pid,
                     {"timeout": "overran its deadline and was killed", "crash": "died",
-                     "start_failed": "failed to start"}[reason], how)
+                     "start_failed": "failed to start"}[reason], how, extra=_fields(crashed, slot))
         slot.kill_reason = None
         if reason == "start_failed":
             slot.state, slot.failures = "failed", slot.failures + 1
@@ -275,7 +280,7 @@ class RenderPool:
         return WorkerConfig(index=index, cache_size=s.worker_cache_size, max_faces=s.max_faces,
                             stencil_max_faces=s.stencil_max_faces, max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
                             egl_device=s.egl_device, llvmpipe_threads=s.llvmpipe_threads, png_level=s.png_level,
-                            fault_injection=s.fault_injection)
+                            fault_injection=s.fault_injection, log_level=s.log_level, log_format=s.log_format)
 
     def _slot_of(self, proc: WorkerProcess) -> _Slot | None:
         for slot in self._slots:
@@ -323,6 +328,13 @@ def _error(reply: Failed) -> Exception:
     if isinstance(cls, type) and issubclass(cls, InkmeshError) and not issubclass(cls, ServiceError):
         return cls(reply.message)
     return RenderError(reply.message)
+
+
+def _fields(pending: _Pending | None, slot: _Slot) -> dict[str, object]:
+    """Log ``extra`` naming the job's request (these lines are written outside its task)."""
+    if pending is None:
+        return job_fields(None, None, slot.index)
+    return job_fields(pending.job.request_id, pending.job.mesh_id, slot.index)
 
 
 def _describe_exit(exitcode: int | None) -> str:

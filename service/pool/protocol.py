@@ -33,6 +33,8 @@ class WorkerConfig:
     llvmpipe_threads: int | None
     png_level: int
     fault_injection: bool
+    log_level: str = "info"
+    log_format: str = "text"  # service.logs.LogFormat
 
 
 @dataclass(frozen=True)
@@ -43,6 +45,7 @@ class Job:
     data: bytes | None  # the mesh file; None when the worker already holds ``mesh_id``
     request: RenderRequest | None  # for kind "render"
     fault: str | None = None  # test-only fault, honoured when the worker's config allows
+    request_id: str | None = None  # of the HTTP request, for the worker's log lines
 
 
 @dataclass(frozen=True)

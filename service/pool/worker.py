@@ -22,6 +22,7 @@ from renderer.engine import Renderer
 from renderer.errors import InkmeshError, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
+from service import logs
 from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
 from service.pool.warmup import warm_up
 
@@ -32,6 +33,7 @@ DEFAULT_CREASE_DEG = Crease().angle  # the angle MeshStats.crease_edges counts a
 def main(conn: Connection, config: WorkerConfig) -> None:
     """Process entry point: start, announce, then answer jobs until ``None`` or EOF."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the API process decides when we stop
+    logs.configure(config.log_level, "json" if config.log_format == "json" else "text", worker=config.index)
     try:
         worker = Worker(config)
     except Exception as exc:  # report why, so /readyz and the log can say it
@@ -63,6 +65,19 @@ class Worker:
         warm_up(self.renderer)
 
     def handle(self, job: Job) -> Reply:
+        """The reply to ``job``, its log lines bound to the job's request id and mesh."""
+        token = logs.current.set(logs.RequestContext(job.request_id or "-", mesh_id=job.mesh_id))
+        started = time.perf_counter()
+        try:
+            reply = self._handle(job)
+        finally:
+            logs.current.reset(token)
+        outcome = f"failed: {reply.error}" if isinstance(reply, Failed) else "done"
+        log.info("%s job %s in %.1f ms", job.kind, outcome, (time.perf_counter() - started) * 1000,
+                 extra={"request_id": job.request_id, "mesh_id": job.mesh_id})
+        return reply
+
+    def _handle(self, job: Job) -> Reply:
         try:
             if job.fault and self.config.fault_injection:
                 inject(job.fault)

@@ -16,6 +16,7 @@ from service.http.json_route import JsonGuardedRoute
 from service.http.params import finalize
 from service.http.responses import render_image
 from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.logs import bind
 from service.pool.protocol import Job, Stats
 from service.store import MeshStore
 
@@ -24,6 +25,7 @@ MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST 
 
 
 async def _info(store: MeshStore, mesh_id: str) -> MeshInfo:
+    bind(mesh_id=mesh_id)
     # In a thread: a shared (Redis) store is a network round trip, seconds during an outage.
     info = await run_in_threadpool(store.get, mesh_id)
     if info is None:
@@ -75,6 +77,7 @@ async def get_mesh(mesh_id: MeshId, store: StoreDep) -> MeshInfo:
 @router.delete("/{mesh_id}", status_code=204, response_class=Response, summary="Delete a stored mesh",
                responses=openapi.errors(404, 422))
 async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep) -> Response:
+    bind(mesh_id=mesh_id)
     if not await run_in_threadpool(store.delete, mesh_id):
         raise NotFound(f"no mesh with id {mesh_id!r} in the store")
     metrics.store_bytes.set(store.total_bytes)

@@ -1,10 +1,12 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, Self, TypeVar
+from typing import Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="Problem")
 
@@ -19,6 +21,8 @@ class Problem:
         status (int): The HTTP status code.
         detail (str): What went wrong with this request and what to change.
         instance (str): The request path.
+        request_id (None | str | Unset): The request's id, as in the X-Request-ID response header (the one the client
+            sent, when valid); server logs carry it too.
     """
 
     type_: str
@@ -26,6 +30,7 @@ class Problem:
     status: int
     detail: str
     instance: str
+    request_id: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -39,6 +44,12 @@ class Problem:
 
         instance = self.instance
 
+        request_id: None | str | Unset
+        if isinstance(self.request_id, Unset):
+            request_id = UNSET
+        else:
+            request_id = self.request_id
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -50,6 +61,8 @@ class Problem:
                 "instance": instance,
             }
         )
+        if request_id is not UNSET:
+            field_dict["request_id"] = request_id
 
         return field_dict
 
@@ -66,12 +79,22 @@ class Problem:
 
         instance = d.pop("instance")
 
+        def _parse_request_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        request_id = _parse_request_id(d.pop("request_id", UNSET))
+
         problem = cls(
             type_=type_,
             title=title,
             status=status,
             detail=detail,
             instance=instance,
+            request_id=request_id,
         )
 
         problem.additional_properties = d

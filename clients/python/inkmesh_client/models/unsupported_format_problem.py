@@ -6,6 +6,8 @@ from typing import Any, Self, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 T = TypeVar("T", bound="UnsupportedFormatProblem")
 
 
@@ -20,6 +22,8 @@ class UnsupportedFormatProblem:
         detail (str): What went wrong with this request and what to change.
         instance (str): The request path.
         supported_formats (list[str]): Mesh formats accepted, e.g. ["obj", "stl"].
+        request_id (None | str | Unset): The request's id, as in the X-Request-ID response header (the one the client
+            sent, when valid); server logs carry it too.
     """
 
     type_: str
@@ -28,6 +32,7 @@ class UnsupportedFormatProblem:
     detail: str
     instance: str
     supported_formats: list[str]
+    request_id: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -43,6 +48,12 @@ class UnsupportedFormatProblem:
 
         supported_formats = self.supported_formats
 
+        request_id: None | str | Unset
+        if isinstance(self.request_id, Unset):
+            request_id = UNSET
+        else:
+            request_id = self.request_id
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -55,6 +66,8 @@ class UnsupportedFormatProblem:
                 "supported_formats": supported_formats,
             }
         )
+        if request_id is not UNSET:
+            field_dict["request_id"] = request_id
 
         return field_dict
 
@@ -73,6 +86,15 @@ class UnsupportedFormatProblem:
 
         supported_formats = cast(list[str], d.pop("supported_formats"))
 
+        def _parse_request_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        request_id = _parse_request_id(d.pop("request_id", UNSET))
+
         unsupported_format_problem = cls(
             type_=type_,
             title=title,
@@ -80,6 +102,7 @@ class UnsupportedFormatProblem:
             detail=detail,
             instance=instance,
             supported_formats=supported_formats,
+            request_id=request_id,
         )
 
         unsupported_format_problem.additional_properties = d

@@ -1,10 +1,12 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, Self, TypeVar
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.field_error import FieldError
@@ -24,6 +26,8 @@ class ValidationProblem:
         detail (str): What went wrong with this request and what to change.
         instance (str): The request path.
         errors (list[FieldError]):
+        request_id (None | str | Unset): The request's id, as in the X-Request-ID response header (the one the client
+            sent, when valid); server logs carry it too.
     """
 
     type_: str
@@ -32,6 +36,7 @@ class ValidationProblem:
     detail: str
     instance: str
     errors: list[FieldError]
+    request_id: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -50,6 +55,12 @@ class ValidationProblem:
             errors_item = errors_item_data.to_dict()
             errors.append(errors_item)
 
+        request_id: None | str | Unset
+        if isinstance(self.request_id, Unset):
+            request_id = UNSET
+        else:
+            request_id = self.request_id
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -62,6 +73,8 @@ class ValidationProblem:
                 "errors": errors,
             }
         )
+        if request_id is not UNSET:
+            field_dict["request_id"] = request_id
 
         return field_dict
 
@@ -87,6 +100,15 @@ class ValidationProblem:
 
             errors.append(errors_item)
 
+        def _parse_request_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        request_id = _parse_request_id(d.pop("request_id", UNSET))
+
         validation_problem = cls(
             type_=type_,
             title=title,
@@ -94,6 +116,7 @@ class ValidationProblem:
             detail=detail,
             instance=instance,
             errors=errors,
+            request_id=request_id,
         )
 
         validation_problem.additional_properties = d

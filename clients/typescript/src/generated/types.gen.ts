@@ -1049,6 +1049,12 @@ export type Problem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     [key: string]: unknown;
 };
 
@@ -1109,6 +1115,12 @@ export type ValidationProblem = {
      */
     instance: string;
     /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
+    /**
      * Errors
      */
     errors: Array<FieldError>;
@@ -1151,6 +1163,12 @@ export type UnsupportedFormatProblem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     /**
      * Supported Formats
      *
@@ -1196,6 +1214,12 @@ export type UnavailableProblem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     /**
      * Retry After S
      *
