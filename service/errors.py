@@ -19,7 +19,7 @@ to that table)::
         InvalidParams      422   params failed a check of this server (or malformed JSON)
         Unavailable        503   queue full, no worker free in time, shutting down
           StoreUnavailable 503   the shared (Redis) mesh store is unreachable or full
-        WorkerCrashed      500   the worker rendering this request died
+        WorkerCrashed      500   the request crashed two workers, or is quarantined
 
 Messages say what to change; a 503 carries ``retry_after_s`` (also the Retry-After header).
 """
@@ -64,4 +64,5 @@ class StoreUnavailable(Unavailable):
 
 
 class WorkerCrashed(ServiceError):
-    """The worker process died while handling this request; it has been replaced."""
+    """This request's job crashed two worker processes (both replaced; the first crash was
+    retried), or it is quarantined after doing so (INKMESH_POISON_TTL_S)."""

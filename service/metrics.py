@@ -25,8 +25,13 @@ class Metrics:
         self.workers_ready = Gauge("inkmesh_workers_ready", "Workers started and warm.", registry=r)
         self.worker_restarts = Counter("inkmesh_worker_restarts", "Worker processes replaced, by reason (crash, timeout, start_failed).",
                                        ["reason"], registry=r)
-        self.rejected = Counter("inkmesh_rejected", "Jobs refused for lack of capacity, by reason (queue_full, queue_timeout, shutting_down).",
+        self.rejected = Counter("inkmesh_rejected", "Jobs refused, by reason (queue_full, queue_timeout, shutting_down; "
+                                "quarantined: a job that crashed two workers, asked again within INKMESH_POISON_TTL_S).",
                                 ["reason"], registry=r)
+        self.job_retries = Counter("inkmesh_job_retries", "Jobs requeued once after their worker died from outside their deadline.",
+                                   registry=r)
+        self.quarantined = Counter("inkmesh_jobs_quarantined", "Jobs that crashed a second worker, their fingerprint quarantined.",
+                                   registry=r)
         self.mesh_parses = Counter("inkmesh_mesh_parses", "Meshes parsed and prepared by a worker (a cache miss).", registry=r)
         self.mesh_cache_hits = Counter("inkmesh_mesh_cache_hits", "Jobs whose worker already held the prepared mesh.", registry=r)
         self.store_bytes = Gauge("inkmesh_mesh_store_bytes", "Bytes held by the mesh store.", registry=r)
@@ -37,7 +42,7 @@ class Metrics:
             self.render_seconds.labels(kind)
         for reason in ("crash", "timeout", "start_failed"):
             self.worker_restarts.labels(reason)
-        for reason in ("queue_full", "queue_timeout", "shutting_down"):
+        for reason in ("queue_full", "queue_timeout", "shutting_down", "quarantined"):
             self.rejected.labels(reason)
         for outcome in ("new", "existing"):
             self.store_meshes_uploaded.labels(outcome)

@@ -63,6 +63,9 @@ class Settings(BaseSettings):
                             description="Directory of the uploaded-mesh store.")
     store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
                                  "least recently used meshes are evicted past it.")
+    poison_ttl_s: int = Field(default=600, ge=0, description="A job (mesh id and params) that crashed two "
+                              "workers in a row is refused with 500 at once for this long, seconds, "
+                              "instead of run again; 0: never quarantined (each crash is retried once).")
     worker_cache_size: int = Field(default=16, ge=1, description="Prepared meshes (features and GPU "
                                    "buffers) each worker keeps, least recently used dropped.")
     worker_memory_mb: int = Field(default=4096, ge=0, description="Data-segment limit per worker "

@@ -4,8 +4,13 @@ Lives on the event loop of the API process. A job waits in one FIFO queue (at mo
 ``queue_depth``; beyond that :class:`Unavailable` at once, a 503 with Retry-After) until an
 idle worker takes it, mesh affinity first (:mod:`service.pool.dispatch`). A worker runs one job
 at a time under ``render_timeout_s``: past it the worker is killed and replaced and that
-job alone fails with :class:`RenderTimeout`. A worker that dies mid-job fails that job with
-:class:`WorkerCrashed` and is replaced. Restarts are counted and logged.
+job alone fails with :class:`RenderTimeout`. A worker that dies mid-job any other way (a
+signal from outside such as the OOM killer's SIGKILL, a driver crash) is replaced, and its
+job goes back to the head of the queue once, for the next free worker: a render is
+idempotent. A job that crashes a second worker fails with :class:`WorkerCrashed` and its
+fingerprint is quarantined for ``poison_ttl_s`` (:mod:`service.pool.quarantine`): the same
+job asked again fails at once instead of killing worker after worker. Restarts, retries
+and quarantines are counted and logged.
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from service.metrics import Metrics
 from service.pool.dispatch import IdleWorker, assign
 from service.pool.process import WorkerProcess
 from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.quarantine import Quarantine, fingerprint
 from service.settings import Settings
 
 log = logging.getLogger("inkmesh.pool")
@@ -41,6 +47,7 @@ class _Pending:
     load: Callable[[], bytes] | None
     enqueued: float
     timer: asyncio.TimerHandle | None = None
+    crashes: int = 0  # workers this job has crashed so far
 
 
 @dataclass(eq=False)
@@ -68,6 +75,10 @@ class RenderPool:
     _head_skips: int = 0
     _closing: bool = False
     _loop: asyncio.AbstractEventLoop | None = None
+    _poison: Quarantine = field(init=False)
+
+    def __post_init__(self) -> None:
+        self._poison = Quarantine(self.settings.poison_ttl_s)
 
     # -- lifecycle -------------------------------------------------------------------------
 
@@ -123,6 +134,13 @@ class RenderPool:
         if self._closing:
             self.metrics.rejected.labels("shutting_down").inc()
             raise Unavailable("the service is shutting down", retry_after_s=retry)
+        quarantined = self._poison.remaining(fingerprint(job), loop.time())
+        if quarantined:
+            self.metrics.rejected.labels("quarantined").inc()
+            raise WorkerCrashed(
+                f"this mesh with these params crashed two workers in a row, so it is quarantined "
+                f"for {quarantined:.0f} s more (INKMESH_POISON_TTL_S) and was not run again; change "
+                "the params (a smaller output, other line types) or the mesh, and report it")
         if not self._idle() and len(self._queue) >= self.settings.queue_depth:
             self.metrics.rejected.labels("queue_full").inc()
             raise Unavailable(
@@ -219,13 +237,9 @@ class RenderPool:
         how = _describe_exit(exitcode)
         was_starting = slot.state in ("starting", "restarting", "failed")
         reason = slot.kill_reason or ("start_failed" if was_starting else "crash")
-        crashed = slot.current
-        if slot.current is not None:
-            self._fail(slot.current, WorkerCrashed(
-                f"the render crashed: the worker process died ({how}) while rendering this "
-                "request; it has been replaced. Retry; if this mesh and these params crash it "
-                "again, report them"))
-            slot.current = None
+        crashed, slot.current = slot.current, None
+        if crashed is not None:
+            self._crashed(crashed, how)
         slot.restarts += 1
         self.metrics.worker_restarts.labels(reason).inc()
         log.warning("worker %d (pid %s) %s: %s; restarting", slot.index, proc.pid,
@@ -240,6 +254,32 @@ class RenderPool:
         else:
             self._spawn(slot)
         self._gauges()
+
+    def _crashed(self, pending: _Pending, how: str) -> None:
+        """The worker running ``pending`` died (not of its deadline): retry it once, at the
+        head of the queue; a second crash fails it and quarantines its fingerprint."""
+        assert self._loop is not None
+        if pending.future.done():  # its client gave up: nothing to retry
+            return
+        pending.crashes += 1
+        fields = job_fields(pending.job.request_id, pending.job.mesh_id, None)
+        if pending.crashes == 1:
+            self.metrics.job_retries.inc()
+            log.warning("job %s requeued at the head after its worker died (%s)", pending.job.kind, how,
+                        extra=fields)
+            pending.enqueued = self._loop.time()
+            pending.timer = self._loop.call_later(self.settings.render_timeout_s, self._expire, pending)
+            self._queue.appendleft(pending)
+            self._head_skips = 0
+            return
+        self._poison.add(fingerprint(pending.job), self._loop.time())
+        self.metrics.quarantined.inc()
+        log.error("job %s crashed a second worker (%s): quarantined for %s s", pending.job.kind, how,
+                  self.settings.poison_ttl_s, extra=fields)
+        self._fail(pending, WorkerCrashed(
+            f"the render crashed two workers in a row (the last one {how}); both were replaced. "
+            f"This mesh with these params is quarantined for {self.settings.poison_ttl_s} s "
+            "(INKMESH_POISON_TTL_S): change the params or the mesh, and report them"))
 
     def _overrun(self, slot: _Slot) -> None:
         pending = slot.current
@@ -310,6 +350,10 @@ class RenderPool:
         self.metrics.workers_ready.set(sum(s.state in ("ready", "busy") for s in self._slots))
 
     # -- status ----------------------------------------------------------------------------
+
+    def worker_pids(self) -> dict[int, tuple[str, int | None]]:
+        """Worker index -> (state, pid): for operators' tools and tests that kill one."""
+        return {s.index: (s.state, s.proc.pid if s.proc is not None else None) for s in self._slots}
 
     @property
     def ready(self) -> bool:

@@ -44,6 +44,11 @@ class LiveServer:
                 total += float(match.group(3))
         return total
 
+    def worker_pids(self) -> dict[int, tuple[str, int | None]]:
+        """Worker index -> (state, pid), from the pool of the app this server runs."""
+        app = self.server.config.app
+        return app.state.pool.worker_pids()  # type: ignore[no-any-return,union-attr]
+
     def wait_ready(self, timeout: float = READY_TIMEOUT_S) -> None:
         end = time.monotonic() + timeout
         while time.monotonic() < end:

@@ -7,6 +7,9 @@ because these servers run with ``fault_injection=True``.
 from __future__ import annotations
 
 import json
+import os
+import signal
+import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -60,14 +63,15 @@ def test_a_full_queue_answers_503_with_retry_after_at_once(tight_server: LiveSer
 
 
 def test_a_crashing_worker_fails_only_its_own_request_and_is_replaced(server: LiveServer) -> None:
+    """The crash fault crashes every worker that runs the job: retried once, then a 500."""
     restarts = server.metric("inkmesh_worker_restarts_total", reason="crash")
     with ThreadPoolExecutor(5) as executor:
-        crash = executor.submit(render, server, fault="crash")
+        crash = executor.submit(render, server, fault="crash", params={"output": {"width": 61, "height": 47}})
         others = [executor.submit(render, server, params={"output": {"width": 64 + n, "height": 48}})
                   for n in range(4)]
-        assert_problem(crash.result(), 500, "crashed", "SIGSEGV", "replaced")
+        assert_problem(crash.result(), 500, "crashed two workers", "SIGSEGV", "replaced")
         assert [f.result().status_code for f in others] == [200] * 4
-    server.wait_for("inkmesh_worker_restarts_total", restarts + 1, reason="crash")
+    server.wait_for("inkmesh_worker_restarts_total", restarts + 2, reason="crash")
     server.wait_ready()
     with server.client() as client:
         assert_still_serves(client)
@@ -88,7 +92,48 @@ def test_a_render_past_the_deadline_is_504_and_the_worker_is_replaced(tight_serv
 def test_a_request_waiting_for_a_restarting_worker_is_served_once_it_is_warm(server: LiveServer) -> None:
     """The other worker and the respawned one keep serving: a crash loses no queued job."""
     with ThreadPoolExecutor(2) as executor:
-        crash = executor.submit(render, server, fault="crash")
+        crash = executor.submit(render, server, fault="crash", params={"output": {"width": 62, "height": 47}})
         assert crash.result().status_code == 500
         follow = [executor.submit(render, server) for _ in range(4)]
         assert [f.result().status_code for f in follow] == [200] * 4
+
+
+def test_a_worker_killed_from_outside_mid_render_costs_no_request(server: LiveServer) -> None:
+    """SIGKILL (the OOM killer, a node drain) of the busy worker: the job is retried on the
+    next free worker and the client gets its image."""
+    server.wait_ready()
+    retries = server.metric("inkmesh_job_retries_total")
+    with ThreadPoolExecutor(1) as executor:
+        slow = executor.submit(render, server, fault="sleep:1.5", params={"output": {"width": 63, "height": 47}})
+        server.wait_for("inkmesh_workers_busy", 1)
+        busy = [pid for state, pid in server.worker_pids().values() if state == "busy"]
+        assert len(busy) == 1 and busy[0] is not None
+        os.kill(busy[0], signal.SIGKILL)
+        r = slow.result()
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"] == "image/png"
+    assert server.metric("inkmesh_job_retries_total") == retries + 1
+    server.wait_ready()
+
+
+def test_a_job_that_crashes_two_workers_is_quarantined(server: LiveServer) -> None:
+    """Crash, retry, crash: a 500; asked again (with or without the fault) it is refused at
+    once, and no further worker dies."""
+    server.wait_ready()
+    params = {"output": {"width": 59, "height": 41}}
+    restarts = server.metric("inkmesh_worker_restarts_total", reason="crash")
+    quarantined = server.metric("inkmesh_jobs_quarantined_total")
+    assert_problem(render(server, fault="crash", params=params), 500, "crashed two workers", "INKMESH_POISON_TTL_S")
+    assert server.metric("inkmesh_jobs_quarantined_total") == quarantined + 1
+    for fault in ("crash", None):
+        started = time.monotonic()
+        again = render(server, fault=fault, params=params)
+        assert time.monotonic() - started < 1.0
+        assert_problem(again, 500, "quarantined", "INKMESH_POISON_TTL_S")
+    server.wait_for("inkmesh_worker_restarts_total", restarts + 2, reason="crash")
+    assert server.metric("inkmesh_rejected_total", reason="quarantined") >= 2
+    server.wait_ready()
+    time.sleep(0.5)
+    assert server.metric("inkmesh_worker_restarts_total", reason="crash") == restarts + 2
+    with server.client() as client:
+        assert_still_serves(client)
