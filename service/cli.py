@@ -74,6 +74,7 @@ def _presets(args: argparse.Namespace) -> int:
 def _serve(args: argparse.Namespace) -> int:
     from pydantic import ValidationError as SettingsError
 
+    from service.keys import KeysFileError
     from service.server import serve
     from service.settings import Settings
 
@@ -83,7 +84,11 @@ def _serve(args: argparse.Namespace) -> int:
     except SettingsError as exc:
         print(f"inkmesh: invalid settings:\n{exc}", file=sys.stderr)
         return 2
-    serve(settings)
+    try:
+        serve(settings)
+    except KeysFileError as exc:
+        print(f"inkmesh: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -11,6 +11,7 @@ from typing import Annotated, cast
 
 from fastapi import Depends, Header, Request
 
+from service.keys import ApiKey
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
 from service.settings import Settings
@@ -35,6 +36,18 @@ def get_metrics(request: Request) -> Metrics:
     return cast(Metrics, request.app.state.metrics)
 
 
+def get_space(request: Request) -> str | None:
+    """The caller's mesh space: its API key's name, or None (keys off: one shared space)."""
+    key = getattr(request.state, "api_key", None)
+    return key.name if isinstance(key, ApiKey) else None
+
+
+def get_key(request: Request) -> ApiKey | None:
+    """The caller's API key (set by the ApiKeys middleware), None with keys off."""
+    key = getattr(request.state, "api_key", None)
+    return key if isinstance(key, ApiKey) else None
+
+
 def get_fault(request: Request) -> str | None:
     """The test-only fault header, honoured only with ``INKMESH_FAULT_INJECTION=true``."""
     if not get_settings(request).fault_injection:
@@ -47,5 +60,7 @@ PoolDep = Annotated[RenderPool, Depends(get_pool)]
 StoreDep = Annotated[MeshStore, Depends(get_store)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 FaultDep = Annotated[str | None, Depends(get_fault)]
+SpaceDep = Annotated[str | None, Depends(get_space)]
+KeyDep = Annotated[ApiKey | None, Depends(get_key)]
 AcceptHeader = Annotated[str | None, Header(include_in_schema=False)]
 IfNoneMatchHeader = Annotated[str | None, Header(include_in_schema=False)]

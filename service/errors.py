@@ -14,6 +14,7 @@ to that table)::
       RenderError          500   the GL side failed (context, driver)
         ShaderError        500   a shader failed to load, include or compile
       ServiceError         500   service.errors (this module)
+        Unauthorized       401   no API key, or not a valid one (INKMESH_API_KEYS_FILE)
         NotFound           404   unknown mesh id, preset or sample
         NotAcceptable      406   Accept names no format inkmesh writes
         InvalidParams      422   params failed a check of this server (or malformed JSON)
@@ -33,6 +34,14 @@ from renderer.errors import InkmeshError
 
 class ServiceError(InkmeshError):
     """Base of the errors raised by the HTTP layer and the worker pool."""
+
+
+class Unauthorized(ServiceError):
+    """No API key where one is needed, or a key not in the keys file (401, WWW-Authenticate)."""
+
+    def __init__(self, message: str, *, invalid: bool) -> None:
+        super().__init__(message)
+        self.invalid = invalid
 
 
 class NotFound(ServiceError):

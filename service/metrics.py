@@ -32,6 +32,8 @@ class Metrics:
                                    registry=r)
         self.quarantined = Counter("inkmesh_jobs_quarantined", "Jobs that crashed a second worker, their fingerprint quarantined.",
                                    registry=r)
+        self.auth_failures = Counter("inkmesh_auth_failures", "Requests refused 401, by reason (missing, invalid).",
+                                     ["reason"], registry=r)
         self.mesh_parses = Counter("inkmesh_mesh_parses", "Meshes parsed and prepared by a worker (a cache miss).", registry=r)
         self.mesh_cache_hits = Counter("inkmesh_mesh_cache_hits", "Jobs whose worker already held the prepared mesh.", registry=r)
         self.store_bytes = Gauge("inkmesh_mesh_store_bytes", "Bytes held by the mesh store.", registry=r)
@@ -44,6 +46,8 @@ class Metrics:
             self.worker_restarts.labels(reason)
         for reason in ("queue_full", "queue_timeout", "shutting_down", "quarantined"):
             self.rejected.labels(reason)
+        for reason in ("missing", "invalid"):
+            self.auth_failures.labels(reason)
         for outcome in ("new", "existing"):
             self.store_meshes_uploaded.labels(outcome)
 

@@ -66,6 +66,15 @@ class Settings(BaseSettings):
     poison_ttl_s: int = Field(default=600, ge=0, description="A job (mesh id and params) that crashed two "
                               "workers in a row is refused with 500 at once for this long, seconds, "
                               "instead of run again; 0: never quarantined (each crash is retried once).")
+    store_key_max_bytes: int | None = Field(default=None, ge=1, description="With API keys: most bytes "
+                                            "one key's meshes may hold (disk or Redis), its least "
+                                            "recently used evicted past it; unset: only the global cap.")
+    api_keys_file: Path | None = Field(default=None, description="JSON file of API keys "
+                                       '(`{"name": {"sha256": "<hex>", "rate_per_s": 5, "burst": 20, '
+                                       '"max_concurrent": 4}}`, hashes only); set: every /v1 route '
+                                       "needs `Authorization: Bearer <key>` or `X-API-Key`, each key "
+                                       "its own mesh space. Re-read on SIGHUP. Unset: no auth.")
+    metrics_auth: bool = Field(default=False, description="With API keys: /metrics needs a key too.")
     worker_cache_size: int = Field(default=16, ge=1, description="Prepared meshes (features and GPU "
                                    "buffers) each worker keeps, least recently used dropped.")
     worker_memory_mb: int = Field(default=4096, ge=0, description="Data-segment limit per worker "

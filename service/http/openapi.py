@@ -16,6 +16,8 @@ from api_schemas.request import preset_request
 _REF = "#/components/schemas/{model}"
 
 ERRORS: dict[int, tuple[str, str]] = {
+    401: ("Problem", "With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send "
+                     "`Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`."),
     400: ("Problem", "The mesh could not be parsed or failed a check (the detail names it)."),
     404: ("Problem", "No mesh with this id, or no preset with this name."),
     406: ("Problem", "The Accept header allows neither image/png nor image/svg+xml."),
@@ -48,6 +50,9 @@ def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
         content: dict[str, Any] = {"schema": {"$ref": _REF.format(model=model)}}
         entry: dict[str, Any] = {"description": description,
                                  "content": {"application/problem+json": content}}
+        if code == 401:
+            entry["headers"] = {"WWW-Authenticate": {"schema": {"type": "string"}, "required": True,
+                                                     "description": "`Bearer realm=\"inkmesh\"`."}}
         if code == 503:
             entry["headers"] = {"Retry-After": {"schema": {"type": "integer"}, "required": True,
                                                 "description": "Seconds to wait before retrying."}}
@@ -101,6 +106,7 @@ def install(app: FastAPI) -> None:
         _validation_problems(schema)
         _preset_responses(schema)
         _upload_links(schema)
+        _access(schema)
         app.openapi_schema = schema
         return schema
 
@@ -191,6 +197,14 @@ def _validation_problems(schema: dict[str, Any]) -> None:
     components = schema["components"]["schemas"]
     components.pop("HTTPValidationError", None)
     components.pop("ValidationError", None)
+
+
+def _access(schema: dict[str, Any]) -> None:
+    """Every ``/v1`` operation may answer 401 (API keys on): documented once, here."""
+    for path, item in schema.get("paths", {}).items():
+        if path.startswith("/v1/"):
+            for op in item.values():
+                op.setdefault("responses", {}).update({str(k): v for k, v in errors(401).items()})
 
 
 def _upload_links(schema: dict[str, Any]) -> None:

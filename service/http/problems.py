@@ -35,6 +35,7 @@ from service.errors import (
     NotAcceptable,
     NotFound,
     ServiceError,
+    Unauthorized,
     Unavailable,
     WorkerCrashed,
 )
@@ -60,6 +61,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (RenderTimeout, Kind(504, "render-timeout", "Render deadline exceeded")),
     (ShaderError, Kind(500, "shader-error", "Shader failure")),
     (RenderError, Kind(500, "render-failed", "Render failed")),
+    (Unauthorized, Kind(401, "unauthorized", "API key needed")),
     (NotFound, Kind(404, "not-found", "Not found")),
     (NotAcceptable, Kind(406, "not-acceptable", "No acceptable output format")),
     (InvalidParams, Kind(422, "invalid-params", "Invalid parameters")),
@@ -106,6 +108,8 @@ def problem_for(exc: Exception, instance: str) -> JSONResponse:
         extra["errors"] = exc.errors
     if isinstance(exc, CameraError):  # found by the worker, with the mesh: no form/body prefix known
         extra["errors"] = [{"loc": ["camera"], "msg": str(exc), "type": "value_error"}]
+    if isinstance(exc, Unauthorized):
+        headers["WWW-Authenticate"] = 'Bearer realm="inkmesh"' + (', error="invalid_token"' if exc.invalid else "")
     if isinstance(exc, Unavailable):
         headers["Retry-After"] = str(exc.retry_after_s)
         extra["retry_after_s"] = exc.retry_after_s

@@ -9,7 +9,16 @@ from fastapi.concurrency import run_in_threadpool
 
 from api_schemas.meshes import MeshInfo
 from api_schemas.request import RenderRequest
-from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, MetricsDep, PoolDep, SettingsDep, StoreDep
+from service.deps import (
+    AcceptHeader,
+    FaultDep,
+    IfNoneMatchHeader,
+    MetricsDep,
+    PoolDep,
+    SettingsDep,
+    SpaceDep,
+    StoreDep,
+)
 from service.errors import NotFound
 from service.http import openapi
 from service.http.json_route import JsonGuardedRoute
@@ -24,10 +33,11 @@ router = APIRouter(prefix="/v1/meshes", tags=["meshes"], route_class=JsonGuarded
 MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST /v1/meshes returned.")]
 
 
-async def _info(store: MeshStore, mesh_id: str) -> MeshInfo:
+async def _info(store: MeshStore, mesh_id: str, space: str | None) -> MeshInfo:
     bind(mesh_id=mesh_id)
     # In a thread: a shared (Redis) store is a network round trip, seconds during an outage.
-    info = await run_in_threadpool(store.get, mesh_id)
+    # Another API key's mesh is not in this space: the same 404, nothing says it exists.
+    info = await run_in_threadpool(lambda: store.get(mesh_id, space=space))
     if info is None:
         raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, or "
                        "evicted when the store was full); upload it with POST /v1/meshes")
@@ -49,13 +59,14 @@ async def upload_mesh(
     settings: SettingsDep,
     metrics: MetricsDep,
     fault: FaultDep,
+    space: SpaceDep,
     format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
 ) -> MeshInfo:
     """Parse and store a mesh; its id is the sha256 of its format and bytes, so the same
     file always gets the same id, and a second upload is not parsed again."""
     upload = await read_upload(mesh, format, settings)
     response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
-    known = await run_in_threadpool(store.get, upload.mesh_id)
+    known = await run_in_threadpool(lambda: store.get(upload.mesh_id, space=space))
     if known is not None:
         metrics.store_meshes_uploaded.labels("existing").inc()
         response.status_code = 200
@@ -63,22 +74,22 @@ async def upload_mesh(
     reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, upload.data, None, fault))
     assert isinstance(reply, Stats)
     info = MeshInfo(id=upload.mesh_id, format=upload.fmt, bytes=len(upload.data), **reply.stats.model_dump())
-    await run_in_threadpool(store.put, info, upload.data)
+    await run_in_threadpool(lambda: store.put(info, upload.data, space=space))
     metrics.store_meshes_uploaded.labels("new").inc()
     metrics.store_bytes.set(store.total_bytes)
     return info
 
 
 @router.get("/{mesh_id}", summary="A stored mesh's stats", responses=openapi.errors(404, 422))
-async def get_mesh(mesh_id: MeshId, store: StoreDep) -> MeshInfo:
-    return await _info(store, mesh_id)
+async def get_mesh(mesh_id: MeshId, store: StoreDep, space: SpaceDep) -> MeshInfo:
+    return await _info(store, mesh_id, space)
 
 
 @router.delete("/{mesh_id}", status_code=204, response_class=Response, summary="Delete a stored mesh",
                responses=openapi.errors(404, 422))
-async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep) -> Response:
+async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep, space: SpaceDep) -> Response:
     bind(mesh_id=mesh_id)
-    if not await run_in_threadpool(store.delete, mesh_id):
+    if not await run_in_threadpool(lambda: store.delete(mesh_id, space=space)):
         raise NotFound(f"no mesh with id {mesh_id!r} in the store")
     metrics.store_bytes.set(store.total_bytes)
     return Response(status_code=204)
@@ -92,14 +103,15 @@ async def render_mesh(
     store: StoreDep,
     settings: SettingsDep,
     fault: FaultDep,
+    space: SpaceDep,
     params: Annotated[RenderRequest | None, Body(openapi_examples=openapi.preset_examples())] = None,
     accept: AcceptHeader = None,
     if_none_match: IfNoneMatchHeader = None,
 ) -> Response:
     """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
     absent for all defaults. The worker that already holds the mesh is preferred."""
-    info = await _info(store, mesh_id)
+    info = await _info(store, mesh_id, space)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
     return await render_image(pool, Job("render", mesh_id, info.format, None, request, fault),
                               if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
-                              load=lambda: store.read(mesh_id))
+                              load=lambda: store.read(mesh_id, space=space))

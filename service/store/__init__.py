@@ -17,19 +17,22 @@ from service.store.disk import DiskMeshStore
 
 
 class MeshStore(Protocol):
-    def get(self, mesh_id: str) -> MeshInfo | None:
+    """Every method takes the mesh space: None (no API keys: one shared space) or the name
+    of the API key whose private space it is (:mod:`service.store.spaces`)."""
+
+    def get(self, mesh_id: str, *, space: str | None = None) -> MeshInfo | None:
         """The entry's info (marking it recently used), or None."""
         ...
 
-    def read(self, mesh_id: str) -> bytes:
+    def read(self, mesh_id: str, *, space: str | None = None) -> bytes:
         """The mesh file's bytes; raises :class:`~service.errors.NotFound`."""
         ...
 
-    def put(self, info: MeshInfo, data: bytes) -> None:
-        """Store ``data`` under ``info.id``, evicting old entries past the cap."""
+    def put(self, info: MeshInfo, data: bytes, *, space: str | None = None) -> None:
+        """Store ``data`` under ``info.id``, evicting old entries past the caps."""
         ...
 
-    def delete(self, mesh_id: str) -> bool:
+    def delete(self, mesh_id: str, *, space: str | None = None) -> bool:
         """Remove the entry; False if there was none."""
         ...
 
@@ -46,8 +49,9 @@ class MeshStore(Protocol):
 def open_store(settings: Settings) -> MeshStore:
     """The store ``INKMESH_MESH_STORE`` names: the disk directory, or a shared Redis."""
     if settings.mesh_store == "disk":
-        return DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes)
+        return DiskMeshStore(settings.store_dir, max_bytes=settings.store_max_bytes,
+                             max_space_bytes=settings.store_key_max_bytes)
     from service.store.redis import RedisMeshStore  # only deployments that use Redis import it
 
     return RedisMeshStore(settings.mesh_store, ttl_s=settings.mesh_store_ttl_s,
-                          retry_after_s=settings.retry_after_s)
+                          retry_after_s=settings.retry_after_s, max_space_bytes=settings.store_key_max_bytes)

@@ -4,6 +4,12 @@ Layout of a :class:`DiskMeshStore` directory::
 
     <id>.mesh   the uploaded bytes
     <id>.json   its MeshInfo; written last, so its presence means the entry is complete
+    k-<hash>/   the same, for the meshes of one API key (its private space, see
+                :func:`service.store.space_dir`); another key never sees them
+
+An entry is ``(space, id)``: the same bytes uploaded by two keys are two entries. Eviction
+is least recently used over the whole store past ``max_bytes``, and within one space past
+``max_space_bytes``.
 
 Both are written to a temporary file in the same directory and renamed into place, so two
 concurrent uploads of the same mesh (same id, same bytes) cannot leave a torn file.
@@ -21,18 +27,23 @@ from pathlib import Path
 from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.errors import NotFound
+from service.store.spaces import space_dir
 
 log = logging.getLogger("inkmesh.store")
+Entry = tuple[str, str]  # (space directory name, "" for the shared space; mesh id)
 
 
 class DiskMeshStore:
-    """A directory of meshes holding at most ``max_bytes`` (files and stats together)."""
+    """A directory of meshes holding at most ``max_bytes`` (files and stats together), each
+    key's space at most ``max_space_bytes`` (None: only the global cap)."""
 
-    def __init__(self, directory: Path, *, max_bytes: int) -> None:
+    def __init__(self, directory: Path, *, max_bytes: int, max_space_bytes: int | None = None) -> None:
         self.directory = directory
         self.max_bytes = max_bytes
+        self.max_space_bytes = max_space_bytes
         self._lock = threading.Lock()
-        self._entries: OrderedDict[str, tuple[MeshInfo, int]] = OrderedDict()  # oldest first
+        self._entries: OrderedDict[Entry, tuple[MeshInfo, int]] = OrderedDict()  # oldest first
+        self._space_bytes: dict[str, int] = {}
         self._bytes = 0
         directory.mkdir(parents=True, exist_ok=True)
         self._scan()
@@ -41,87 +52,112 @@ class DiskMeshStore:
     def total_bytes(self) -> int:
         return self._bytes
 
-    def get(self, mesh_id: str) -> MeshInfo | None:
+    def get(self, mesh_id: str, *, space: str | None = None) -> MeshInfo | None:
+        key = (space_dir(space), mesh_id)
         with self._lock:
-            entry = self._entries.get(mesh_id)
+            entry = self._entries.get(key)
             if entry is None:
                 return None
-            self._entries.move_to_end(mesh_id)
+            self._entries.move_to_end(key)
             return entry[0]
 
-    def read(self, mesh_id: str) -> bytes:
-        if self.get(mesh_id) is None:
+    def read(self, mesh_id: str, *, space: str | None = None) -> bytes:
+        if self.get(mesh_id, space=space) is None:
             raise NotFound(f"no mesh with id {mesh_id!r}; upload it with POST /v1/meshes")
         try:
-            return self._mesh_path(mesh_id).read_bytes()
+            return self._mesh_path((space_dir(space), mesh_id)).read_bytes()
         except FileNotFoundError as exc:  # evicted or deleted between get and read
             raise NotFound(f"mesh {mesh_id!r} was just evicted from the store; upload it again") from exc
 
-    def put(self, info: MeshInfo, data: bytes) -> None:
+    def put(self, info: MeshInfo, data: bytes, *, space: str | None = None) -> None:
         meta = info.model_dump_json().encode()
         size = len(data) + len(meta)
-        if size > self.max_bytes:
-            raise LimitExceeded(
-                f"mesh is {len(data):,} bytes; the mesh store holds at most {self.max_bytes:,} bytes"
-            )
-        self._write(self._mesh_path(info.id), data)
-        self._write(self._meta_path(info.id), meta)
+        for cap, what in ((self.max_bytes, "the mesh store holds"), (self.max_space_bytes, "one API key's meshes may hold")):
+            if cap is not None and size > cap:
+                setting = "INKMESH_STORE_MAX_BYTES" if cap == self.max_bytes else "INKMESH_STORE_KEY_MAX_BYTES"
+                raise LimitExceeded(f"mesh is {len(data):,} bytes; {what} at most {cap:,} bytes ({setting})")
+        key = (space_dir(space), info.id)
+        (self.directory / key[0]).mkdir(exist_ok=True)
+        self._write(self._mesh_path(key), data)
+        self._write(self._meta_path(key), meta)
         with self._lock:
-            old = self._entries.pop(info.id, None)
-            if old is not None:
-                self._bytes -= old[1]
-            self._entries[info.id] = (info, size)
-            self._bytes += size
-            evicted = self._evict_locked()
-        for mesh_id in evicted:
-            self._unlink(mesh_id)
-            log.info("mesh store full: evicted %s", mesh_id)
+            self._drop_locked(key)
+            self._add_locked(key, info, size)
+            evicted = self._evict_locked(key[0])
+        for entry in evicted:
+            self._unlink(entry)
+            log.info("mesh store full: evicted %s", entry[1])
 
-    def delete(self, mesh_id: str) -> bool:
+    def delete(self, mesh_id: str, *, space: str | None = None) -> bool:
+        key = (space_dir(space), mesh_id)
         with self._lock:
-            entry = self._entries.pop(mesh_id, None)
-            if entry is not None:
-                self._bytes -= entry[1]
-        if entry is None:
+            found = self._drop_locked(key)
+        if not found:
             return False
-        self._unlink(mesh_id)
+        self._unlink(key)
         return True
 
     def close(self) -> None:
         """Nothing to release: every call opens and closes its own files."""
 
-    def _evict_locked(self) -> list[str]:
-        evicted: list[str] = []
+    def _add_locked(self, key: Entry, info: MeshInfo, size: int) -> None:
+        self._entries[key] = (info, size)
+        self._bytes += size
+        self._space_bytes[key[0]] = self._space_bytes.get(key[0], 0) + size
+
+    def _drop_locked(self, key: Entry) -> bool:
+        entry = self._entries.pop(key, None)
+        if entry is None:
+            return False
+        self._bytes -= entry[1]
+        self._space_bytes[key[0]] -= entry[1]
+        return True
+
+    def _evict_locked(self, space: str | None) -> list[Entry]:
+        """Least recently used first: past the space's cap within ``space``, then past the
+        global cap anywhere; the entry just written (the newest) always stays."""
+        evicted: list[Entry] = []
+        if space is not None and self.max_space_bytes is not None:
+            for key in [k for k in self._entries if k[0] == space][:-1]:
+                if self._space_bytes[space] <= self.max_space_bytes:
+                    break
+                self._drop_locked(key)
+                evicted.append(key)
         while self._bytes > self.max_bytes and len(self._entries) > 1:
-            mesh_id, (_, size) = self._entries.popitem(last=False)
-            self._bytes -= size
-            evicted.append(mesh_id)
+            key = next(iter(self._entries))
+            self._drop_locked(key)
+            evicted.append(key)
         return evicted
 
     def _scan(self) -> None:
         """Index what a previous run left, oldest first by modification time; drop debris."""
-        found: list[tuple[float, MeshInfo, int]] = []
-        for path in self.directory.iterdir():
-            if path.name.endswith(".tmp"):
-                path.unlink(missing_ok=True)
-                continue
-            if path.suffix != ".json":
-                continue
-            try:
-                info = MeshInfo.model_validate_json(path.read_bytes())
-                size = self._mesh_path(info.id).stat().st_size + path.stat().st_size
-            except (OSError, ValueError):
-                log.warning("mesh store: ignoring unreadable entry %s", path.name)
-                continue
-            found.append((path.stat().st_mtime, info, size))
-        for _, info, size in sorted(found, key=lambda t: t[0]):
-            self._entries[info.id] = (info, size)
-            self._bytes += size
-        for mesh_id in self._evict_locked():  # the cap may have shrunk since
-            self._unlink(mesh_id)
+        found: list[tuple[float, Entry, MeshInfo, int]] = []
+        folders = [self.directory, *(p for p in self.directory.iterdir() if p.is_dir() and p.name.startswith("k-"))]
+        for folder in folders:
+            space = "" if folder == self.directory else folder.name
+            for path in folder.iterdir():
+                if path.name.endswith(".tmp"):
+                    path.unlink(missing_ok=True)
+                    continue
+                if path.suffix != ".json":
+                    continue
+                try:
+                    info = MeshInfo.model_validate_json(path.read_bytes())
+                    size = self._mesh_path((space, info.id)).stat().st_size + path.stat().st_size
+                except (OSError, ValueError):
+                    log.warning("mesh store: ignoring unreadable entry %s", path.name)
+                    continue
+                found.append((path.stat().st_mtime, (space, info.id), info, size))
+        for _, key, info, size in sorted(found, key=lambda t: t[0]):
+            self._add_locked(key, info, size)
+        evicted = self._evict_locked(None)  # the caps may have shrunk since
+        for space in list(self._space_bytes):
+            evicted += self._evict_locked(space)
+        for key in evicted:
+            self._unlink(key)
 
     def _write(self, path: Path, data: bytes) -> None:
-        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix="." + path.name + ".", suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
         try:
             with os.fdopen(fd, "wb") as f:
                 f.write(data)
@@ -130,12 +166,12 @@ class DiskMeshStore:
             Path(tmp).unlink(missing_ok=True)
             raise
 
-    def _unlink(self, mesh_id: str) -> None:
-        self._meta_path(mesh_id).unlink(missing_ok=True)
-        self._mesh_path(mesh_id).unlink(missing_ok=True)
+    def _unlink(self, key: Entry) -> None:
+        self._meta_path(key).unlink(missing_ok=True)
+        self._mesh_path(key).unlink(missing_ok=True)
 
-    def _mesh_path(self, mesh_id: str) -> Path:
-        return self.directory / f"{mesh_id}.mesh"
+    def _mesh_path(self, key: Entry) -> Path:
+        return self.directory / key[0] / f"{key[1]}.mesh"
 
-    def _meta_path(self, mesh_id: str) -> Path:
-        return self.directory / f"{mesh_id}.json"
+    def _meta_path(self, key: Entry) -> Path:
+        return self.directory / key[0] / f"{key[1]}.json"

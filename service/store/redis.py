@@ -3,10 +3,14 @@
 Selected by ``INKMESH_MESH_STORE=redis://[user:password@]host:port/db`` (``rediss://`` for
 TLS, ``unix:///path/to/socket?db=0`` for a socket). One Redis hash per mesh::
 
-    inkmesh:mesh:<id>   info -> the MeshInfo JSON    data -> the uploaded bytes
+    inkmesh:mesh:<id>            info -> the MeshInfo JSON    data -> the uploaded bytes
+    inkmesh:mesh:k-<hash>:<id>   the same in one API key's private space (service.store.spaces)
 
-One key per entry, so Redis evicts a mesh whole. Bounded two ways, both documented in
-README.md ("Deploying"):
+One key per entry, so Redis evicts a mesh whole; the same bytes uploaded by two keys are two
+entries. With a per-key cap (``max_space_bytes``, INKMESH_STORE_KEY_MAX_BYTES) each space
+also keeps ``inkmesh:space:k-<hash>:lru`` (a sorted set: id -> last use) and
+``inkmesh:space:k-<hash>:bytes`` (a hash: id -> size); past the cap its least recently used
+meshes are deleted. Bounded globally two ways, both documented in README.md ("Deploying"):
 
 - a sliding TTL (``INKMESH_MESH_STORE_TTL_S``): every upload and every use pushes the
   entry's expiry back, so meshes nobody renders expire;
@@ -35,7 +39,9 @@ from redis.backoff import NoBackoff
 from redis.retry import Retry
 
 from api_schemas.meshes import MeshInfo
+from renderer.errors import LimitExceeded
 from service.errors import NotFound, StoreUnavailable
+from service.store.spaces import space_dir
 
 log = logging.getLogger("inkmesh.store")
 
@@ -60,9 +66,10 @@ class RedisMeshStore:
     ``ttl_s`` : int, seconds; 0 keeps entries until Redis evicts them (``maxmemory``).
     """
 
-    def __init__(self, url: str, *, ttl_s: int, retry_after_s: int) -> None:
+    def __init__(self, url: str, *, ttl_s: int, retry_after_s: int, max_space_bytes: int | None = None) -> None:
         self.url = redacted(url)
         self.ttl_s = ttl_s
+        self.max_space_bytes = max_space_bytes
         self.retry_after_s = retry_after_s
         # One retry, no backoff: a pooled connection that died with a restarted Redis is
         # replaced at once; a Redis that is down fails fast instead of stalling requests.
@@ -89,8 +96,8 @@ class RedisMeshStore:
                     pass
             return self._used_bytes
 
-    def get(self, mesh_id: str) -> MeshInfo | None:
-        raw = self._fetch(mesh_id, "info")
+    def get(self, mesh_id: str, *, space: str | None = None) -> MeshInfo | None:
+        raw = self._fetch(mesh_id, "info", space)
         if raw is None:
             return None
         try:
@@ -99,42 +106,90 @@ class RedisMeshStore:
             log.warning("mesh store: ignoring unreadable entry %s in %s", mesh_id, self.url)
             return None
 
-    def read(self, mesh_id: str) -> bytes:
-        data = self._fetch(mesh_id, "data")
+    def read(self, mesh_id: str, *, space: str | None = None) -> bytes:
+        data = self._fetch(mesh_id, "data", space)
         if data is None:
             raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, "
                            "expired or evicted); upload it with POST /v1/meshes")
         return data
 
-    def put(self, info: MeshInfo, data: bytes) -> None:
-        key = KEY_PREFIX + info.id
+    def put(self, info: MeshInfo, data: bytes, *, space: str | None = None) -> None:
+        meta = info.model_dump_json()
+        capped = self._capped(space)
+        if capped is not None and len(data) + len(meta) > capped:
+            raise LimitExceeded(f"mesh is {len(data):,} bytes; one API key's meshes may hold at most "
+                                f"{capped:,} bytes (INKMESH_STORE_KEY_MAX_BYTES)")
+        key = entry_key(space, info.id)
         with self._errors("store the mesh"):
             pipe = self._redis.pipeline(transaction=True)
-            pipe.hset(key, mapping={"info": info.model_dump_json(), "data": data})
+            pipe.hset(key, mapping={"info": meta, "data": data})
             if self.ttl_s:
                 pipe.expire(key, self.ttl_s)
+            if capped is not None:
+                lru, sizes = space_keys(space)
+                pipe.zadd(lru, {info.id: time.time()})
+                pipe.hset(sizes, info.id, len(data) + len(meta))
+                if self.ttl_s:
+                    pipe.expire(lru, self.ttl_s)
+                    pipe.expire(sizes, self.ttl_s)
             pipe.execute()
+            if capped is not None:
+                self._trim(space, capped)
         self._stats_at = float("-inf")
 
-    def delete(self, mesh_id: str) -> bool:
+    def delete(self, mesh_id: str, *, space: str | None = None) -> bool:
         with self._errors("delete the mesh"):
-            removed = int(self._redis.delete(KEY_PREFIX + mesh_id))
+            pipe = self._redis.pipeline(transaction=True)
+            pipe.delete(entry_key(space, mesh_id))
+            if self._capped(space) is not None:
+                lru, sizes = space_keys(space)
+                pipe.zrem(lru, mesh_id)
+                pipe.hdel(sizes, mesh_id)
+            removed = int(pipe.execute()[0])
         self._stats_at = float("-inf")
         return removed > 0
 
     def close(self) -> None:
         self._redis.close()
 
-    def _fetch(self, mesh_id: str, field: str) -> bytes | None:
-        """One field of the entry, its expiry pushed back (a use)."""
-        key = KEY_PREFIX + mesh_id
+    def _capped(self, space: str | None) -> int | None:
+        return self.max_space_bytes if space is not None else None
+
+    def _fetch(self, mesh_id: str, field: str, space: str | None) -> bytes | None:
+        """One field of the entry, its expiry pushed back and its last use noted (a use)."""
+        key = entry_key(space, mesh_id)
         with self._errors("read the mesh"):
             pipe = self._redis.pipeline(transaction=False)
             pipe.hget(key, field)
             if self.ttl_s:
                 pipe.expire(key, self.ttl_s)
+            if self._capped(space) is not None:
+                pipe.zadd(space_keys(space)[0], {mesh_id: time.time()}, xx=True)
             value = pipe.execute()[0]
         return None if value is None else bytes(value)
+
+    def _trim(self, space: str | None, cap: int) -> None:
+        """Delete the space's least recently used meshes past ``cap``; forget ids whose entry
+        expired or was evicted by Redis. The newest entry always stays."""
+        lru, sizes = space_keys(space)
+        ids = [_text(m) for m in self._redis.zrange(lru, 0, -1)]  # oldest first
+        sized = {_text(k): int(v) for k, v in self._redis.hgetall(sizes).items()}
+        pipe = self._redis.pipeline(transaction=False)
+        for mesh_id in ids:
+            pipe.exists(entry_key(space, mesh_id))
+        alive = [mesh_id for mesh_id, exists in zip(ids, pipe.execute(), strict=True) if exists]
+        gone = [mesh_id for mesh_id in set(ids) | set(sized) if mesh_id not in alive]
+        total = sum(sized.get(mesh_id, 0) for mesh_id in alive)
+        for mesh_id in alive[:-1]:
+            if total <= cap:
+                break
+            total -= sized.get(mesh_id, 0)
+            gone.append(mesh_id)
+            self._redis.delete(entry_key(space, mesh_id))
+            log.info("mesh store: key space full, evicted %s", mesh_id)
+        if gone:
+            self._redis.zrem(lru, *gone)
+            self._redis.hdel(sizes, *gone)
 
     @contextmanager
     def _errors(self, what: str) -> Iterator[None]:
@@ -169,6 +224,18 @@ class RedisMeshStore:
             log.warning("mesh store: Redis at %s evicts nothing when full (maxmemory %d, policy %s): "
                         "set maxmemory and maxmemory-policy allkeys-lru", self.url, maxmemory,
                         policy)
+
+
+def entry_key(space: str | None, mesh_id: str) -> str:
+    """The Redis key of one entry: shared space, or a key's private one."""
+    folder = space_dir(space)
+    return KEY_PREFIX + (f"{folder}:{mesh_id}" if folder else mesh_id)
+
+
+def space_keys(space: str | None) -> tuple[str, str]:
+    """The per-space bookkeeping keys: (sorted set id -> last use, hash id -> bytes)."""
+    folder = space_dir(space)
+    return f"inkmesh:space:{folder}:lru", f"inkmesh:space:{folder}:bytes"
 
 
 def _text(value: object) -> str:

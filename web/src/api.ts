@@ -15,6 +15,24 @@ export type Result<T> =
   | { data: undefined; error: Problem; response: Response };
 
 type Call = { signal?: AbortSignal };
+
+// The API key, when the service has them (INKMESH_API_KEYS_FILE): typed into the page and
+// held only here, in memory: never in a URL, a cookie or storage. Sent as a header.
+let apiKey = "";
+
+/** Use `key` (trimmed; empty: none) for every API call from now on. */
+export function setApiKey(key: string): void {
+  apiKey = key.trim();
+}
+
+/** Whether a key is set (the curl commands then name a variable in its place). */
+export function hasApiKey(): boolean {
+  return apiKey !== "";
+}
+
+function auth(): { headers?: Record<string, string> } {
+  return apiKey ? { headers: { Authorization: `Bearer ${apiKey}` } } : {};
+}
 type Generated = { data?: unknown; error?: unknown; response?: Response };
 
 function problemOf(error: unknown, response: Response): Problem {
@@ -36,17 +54,17 @@ async function settle<T>(call: Promise<Generated>): Promise<Result<T>> {
 
 /** POST /v1/meshes: parse and store a mesh; its id is the hash of its format and bytes. */
 export function uploadMesh(options: { body: { mesh: File | Blob; format?: string } } & Call): Promise<Result<MeshInfo>> {
-  return settle(uploadMeshSdk({ body: options.body, signal: options.signal }));
+  return settle(uploadMeshSdk({ body: options.body, signal: options.signal, ...auth() }));
 }
 
 /** POST /v1/meshes/{mesh_id}/render: the image (PNG or SVG by output.format) as a Blob. */
 export function renderMesh(options: { path: { mesh_id: string }; body?: RenderRequest } & Call): Promise<Result<Blob>> {
   // a partial request (the preset fills in the rest) is not a SchemaRequest to tsc; see types.ts
   const body = options.body as SchemaRequest | undefined;
-  return settle(renderMeshSdk({ path: options.path, body, signal: options.signal, parseAs: "blob" }));
+  return settle(renderMeshSdk({ path: options.path, body, signal: options.signal, parseAs: "blob", ...auth() }));
 }
 
 /** GET /v1/presets: every preset, resolved into a full RenderRequest. */
 export function listPresets(options: Call = {}): Promise<Result<Record<string, RenderRequest>>> {
-  return settle(listPresetsSdk({ signal: options.signal }));
+  return settle(listPresetsSdk({ signal: options.signal, ...auth() }));
 }

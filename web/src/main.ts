@@ -2,7 +2,7 @@
 // control that caused them, downloads and copies of the current request.
 
 import "./style.css";
-import { listPresets, renderMesh, uploadMesh } from "./api";
+import { hasApiKey, listPresets, renderMesh, setApiKey, uploadMesh } from "./api";
 import { fetchSample, listSamples } from "./samples";
 import { Form } from "./controls";
 import { SILHOUETTE_METHODS, WIREFRAME_METHODS } from "./fields";
@@ -21,6 +21,7 @@ function $<T extends HTMLElement = HTMLElement>(id: string): T {
 
 const presetSelect = $<HTMLSelectElement>("preset");
 const fileInput = $<HTMLInputElement>("mesh-file");
+const keyInput = $<HTMLInputElement>("api-key");
 const sampleSelect = $<HTMLSelectElement>("sample");
 const meshError = $("mesh-error");
 const meshInfo = $("mesh-info");
@@ -254,21 +255,33 @@ $("copy-json").addEventListener("click", () => {
 });
 $("copy-curl").addEventListener("click", () => {
   const request = currentRequest();
-  if (request && mesh) void copyText("the curl commands", asCurl(request, { id: mesh.info.id, name: mesh.file.name }, location.origin));
+  if (request && mesh) void copyText("the curl commands", asCurl(request, { id: mesh.info.id, name: mesh.file.name }, location.origin, hasApiKey()));
 });
 
 // ---- start -----------------------------------------------------------------------------
 
-async function start(): Promise<void> {
-  const [p, s] = await Promise.all([listPresets().catch(() => null), listSamples().catch(() => null)]);
+async function loadPresets(): Promise<void> {
+  const p = await listPresets().catch(() => null);
   if (p?.data) {
     presets = p.data;
     presetSelect.replaceChildren(...Object.keys(presets).map((name) => new Option(name.replace("_", " "), name)));
     presetSelect.value = "toon" in presets ? "toon" : Object.keys(presets)[0] ?? "toon";
     applyPreset(form, presets[preset()]!);
+    showError($("preset-error"), "");
   } else {
     showError($("preset-error"), `Presets could not be loaded (${(p?.error as Problem | undefined)?.detail ?? "service unreachable"}); the controls still work.`);
   }
+}
+
+// the key stays in this page's memory (api.ts); a new one retries what needed it
+keyInput.addEventListener("change", () => {
+  setApiKey(keyInput.value);
+  if (!Object.keys(presets).length) void loadPresets();
+  if (mesh) rerender(0);
+});
+
+async function start(): Promise<void> {
+  const [, s] = await Promise.all([loadPresets(), listSamples().catch(() => null)]);
   if (s?.data?.length) {
     samples = s.data;
     for (const sample of samples) sampleSelect.append(new Option(sample.name, sample.name));

@@ -11,13 +11,17 @@ export function asJson(request: RenderRequest): string {
 }
 
 /** Upload once, then render by id: the two commands this page runs, for a terminal. */
-export function asCurl(request: RenderRequest, mesh: { id: string; name: string }, origin: string): string {
+export function asCurl(request: RenderRequest, mesh: { id: string; name: string }, origin: string,
+                       keyed = false): string {
   const format = (request.output?.format as string | undefined) ?? "png";
   const stem = mesh.name.replace(/\.[^.]+$/, "") || "mesh";
+  // the key itself never leaves the page: the commands read it from a variable
+  const auth = keyed ? `-H "Authorization: Bearer $INKMESH_API_KEY" ` : "";
   return [
     `# upload once (the id is the sha256 of the format and the bytes), then render by id`,
-    `curl -s -F mesh=@${shellQuote(mesh.name)} ${origin}/v1/meshes`,
-    `curl -s -H 'Content-Type: application/json' -d ${shellQuote(JSON.stringify(request))} \\`,
+    ...(keyed ? ["# export INKMESH_API_KEY=<your key> first"] : []),
+    `curl -s ${auth}-F mesh=@${shellQuote(mesh.name)} ${origin}/v1/meshes`,
+    `curl -s ${auth}-H 'Content-Type: application/json' -d ${shellQuote(JSON.stringify(request))} \\`,
     `     ${origin}/v1/meshes/${mesh.id}/render -o ${shellQuote(`${stem}.${format}`)}`,
   ].join("\n");
 }

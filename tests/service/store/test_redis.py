@@ -12,10 +12,12 @@ from pathlib import Path
 import httpx
 import pytest
 import redis
+from keyed import keyed, keys_file
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, base_settings, free_port, start_server, stop_server
 from mesh_entries import info
 from sysdeps import ensure_apt
 
+from renderer.errors import LimitExceeded
 from service.errors import NotFound
 from service.store.redis import KEY_PREFIX, RedisMeshStore, StoreUnavailable, redacted
 
@@ -226,3 +228,44 @@ def test_redis_down_is_a_503_problem_and_service_recovers(fresh: RedisServer, re
         assert r.status_code == 201, r.text
         img = cb.post(f"/v1/meshes/{r.json()['id']}/render", json=SMALL)
         assert img.status_code == 200, img.text
+
+
+# ---- API keys: private spaces in Redis ---------------------------------------------------
+
+
+def test_spaces_in_redis_are_apart_and_a_space_past_its_cap_loses_its_oldest(fresh: RedisServer) -> None:
+    store = RedisMeshStore(fresh.url, ttl_s=3600, retry_after_s=2, max_space_bytes=3 * (500 + 400))
+    store.put(info(1, 500), b"x" * 500, space="alice")
+    assert store.get(info(1, 500).id, space="bob") is None and store.get(info(1, 500).id) is None
+    with pytest.raises(NotFound):
+        store.read(info(1, 500).id, space="bob")
+    assert not store.delete(info(1, 500).id, space="bob")
+    store.put(info(1, 500), b"x" * 500, space="bob")  # the same bytes, another entry
+    for n in range(2, 6):
+        store.put(info(n, 500), b"x" * 500, space="alice")
+    alice = [n for n in range(1, 6) if store.get(info(n, 500).id, space="alice") is not None]
+    assert alice == [3, 4, 5]  # 1 and 2 evicted, oldest first
+    assert store.get(info(1, 500).id, space="bob") is not None
+    with pytest.raises(LimitExceeded, match="INKMESH_STORE_KEY_MAX_BYTES"):
+        store.put(info(9, 5000), b"x" * 5000, space="alice")
+
+
+@pytest.fixture(scope="module")
+def keyed_replica(redis_server: RedisServer, tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
+    directory = tmp_path_factory.mktemp("keyed-redis")
+    live = start_server(base_settings(directory, workers=1, mesh_store=redis_server.url, retry_after_s=2,
+                                      api_keys_file=keys_file(directory)))
+    yield live
+    stop_server(live)
+
+
+def test_another_keys_mesh_is_404_with_the_redis_store(fresh: RedisServer, keyed_replica: LiveServer) -> None:
+    with keyed(keyed_replica, "alice") as alice, keyed(keyed_replica, "bob") as bob:
+        mesh_id = upload(alice).json()["id"]
+        for r in (bob.get(f"/v1/meshes/{mesh_id}"), bob.post(f"/v1/meshes/{mesh_id}/render", json=SMALL),
+                  bob.delete(f"/v1/meshes/{mesh_id}")):
+            assert_problem(r, 404, "no mesh with id")
+        assert upload(bob).status_code == 201  # bob's own entry of the same bytes
+        assert alice.post(f"/v1/meshes/{mesh_id}/render", json=SMALL).status_code == 200
+        assert bob.delete(f"/v1/meshes/{mesh_id}").status_code == 204
+        assert alice.get(f"/v1/meshes/{mesh_id}").status_code == 200

@@ -2,7 +2,7 @@
 
 import { client } from './client.gen.js';
 import { type Client, formDataBodySerializer, type Options as Options2, type TDataShape } from './client/index.js';
-import type { DeleteMeshData, DeleteMeshErrors, DeleteMeshResponses, GetMeshData, GetMeshErrors, GetMeshResponses, GetPresetData, GetPresetErrors, GetPresetResponses, HealthzData, HealthzResponses, ListPresetsData, ListPresetsResponses, MetricsData, MetricsResponses, ReadyzData, ReadyzErrors, ReadyzResponses, RenderData, RenderErrors, RenderMeshData, RenderMeshErrors, RenderMeshResponses, RenderResponses, UploadMeshData, UploadMeshErrors, UploadMeshResponses } from './types.gen.js';
+import type { DeleteMeshData, DeleteMeshErrors, DeleteMeshResponses, GetMeshData, GetMeshErrors, GetMeshResponses, GetPresetData, GetPresetErrors, GetPresetResponses, HealthzData, HealthzResponses, ListPresetsData, ListPresetsErrors, ListPresetsResponses, MetricsData, MetricsResponses, ReadyzData, ReadyzErrors, ReadyzResponses, RenderData, RenderErrors, RenderMeshData, RenderMeshErrors, RenderMeshResponses, RenderResponses, UploadMeshData, UploadMeshErrors, UploadMeshResponses } from './types.gen.js';
 
 export type Options<TData extends TDataShape = TDataShape, ThrowOnError extends boolean = boolean, TResponse = unknown> = Options2<TData, ThrowOnError, TResponse> & {
     /**
@@ -81,7 +81,7 @@ export const renderMesh = <ThrowOnError extends boolean = false>(options: Option
  *
  * Name -> full RenderRequest. A request may name a preset and override any field.
  */
-export const listPresets = <ThrowOnError extends boolean = false>(options?: Options<ListPresetsData, ThrowOnError>) => (options?.client ?? client).get<ListPresetsResponses, unknown, ThrowOnError>({ url: '/v1/presets', ...options });
+export const listPresets = <ThrowOnError extends boolean = false>(options?: Options<ListPresetsData, ThrowOnError>) => (options?.client ?? client).get<ListPresetsResponses, ListPresetsErrors, ThrowOnError>({ url: '/v1/presets', ...options });
 
 /**
  * One preset

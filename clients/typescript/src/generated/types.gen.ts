@@ -1282,6 +1282,10 @@ export type RenderErrors = {
      */
     400: Problem;
     /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
      * The Accept header allows neither image/png nor image/svg+xml.
      */
     406: Problem;
@@ -1334,6 +1338,10 @@ export type UploadMeshErrors = {
      * The mesh could not be parsed or failed a check (the detail names it).
      */
     400: Problem;
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
      */
@@ -1391,6 +1399,10 @@ export type DeleteMeshData = {
 
 export type DeleteMeshErrors = {
     /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
      * No mesh with this id, or no preset with this name.
      */
     404: Problem;
@@ -1426,6 +1438,10 @@ export type GetMeshData = {
 };
 
 export type GetMeshErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */
@@ -1469,6 +1485,10 @@ export type RenderMeshErrors = {
      * The mesh could not be parsed or failed a check (the detail names it).
      */
     400: Problem;
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */
@@ -1517,6 +1537,15 @@ export type ListPresetsData = {
     url: '/v1/presets';
 };
 
+export type ListPresetsErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+};
+
+export type ListPresetsError = ListPresetsErrors[keyof ListPresetsErrors];
+
 export type ListPresetsResponses = {
     /**
      * Response List Presets
@@ -1543,6 +1572,10 @@ export type GetPresetData = {
 };
 
 export type GetPresetErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */

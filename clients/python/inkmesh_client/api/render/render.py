@@ -58,6 +58,11 @@ def _parse_response(
 
         return response_400
 
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
     if response.status_code == 406:
         response_406 = Problem.from_dict(response.json())
 
