@@ -14,6 +14,8 @@ from typing import Annotated, Literal
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from service.logs import LogFormat
+
 LogLevel = Literal["critical", "error", "warning", "info", "debug"]
 Positive = Annotated[float, Field(gt=0)]
 
@@ -61,6 +63,18 @@ class Settings(BaseSettings):
                             description="Directory of the uploaded-mesh store.")
     store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
                                  "least recently used meshes are evicted past it.")
+    poison_ttl_s: int = Field(default=600, ge=0, description="A job (mesh id and params) that crashed two "
+                              "workers in a row is refused with 500 at once for this long, seconds, "
+                              "instead of run again; 0: never quarantined (each crash is retried once).")
+    store_key_max_bytes: int | None = Field(default=None, ge=1, description="With API keys: most bytes "
+                                            "one key's meshes may hold (disk or Redis), its least "
+                                            "recently used evicted past it; unset: only the global cap.")
+    api_keys_file: Path | None = Field(default=None, description="JSON file of API keys "
+                                       '(`{"name": {"sha256": "<hex>", "rate_per_s": 5, "burst": 20, '
+                                       '"max_concurrent": 4}}`, hashes only); set: every /v1 route '
+                                       "needs `Authorization: Bearer <key>` or `X-API-Key`, each key "
+                                       "its own mesh space. Re-read on SIGHUP. Unset: no auth.")
+    metrics_auth: bool = Field(default=False, description="With API keys: /metrics needs a key too.")
     worker_cache_size: int = Field(default=16, ge=1, description="Prepared meshes (features and GPU "
                                    "buffers) each worker keeps, least recently used dropped.")
     worker_memory_mb: int = Field(default=4096, ge=0, description="Data-segment limit per worker "
@@ -86,6 +100,9 @@ class Settings(BaseSettings):
     samples_dir: Path | None = Field(default=None, description="Directory of sample meshes the web "
                                      "front end offers (GET /samples); unset: none.")
     log_level: LogLevel = Field(default="info", description="Log level of the service and uvicorn.")
+    log_format: LogFormat = Field(default="text", description="`text`, or `json`: one JSON object per "
+                                  "line (time, level, logger, message, request_id, route, status, "
+                                  "duration_ms, worker, mesh_id, key name).")
     fault_injection: bool = Field(default=False, description="Test only: honour the "
                                   "`X-Inkmesh-Fault` request header (crash, hang, sleep:S). "
                                   "Never enable in production.")

@@ -2,12 +2,13 @@
 
 Every class of the error tree (drawn in ``service/errors.py``) gets a stable ``type`` URN,
 a title and a status from :data:`KINDS`; the exception's message is the ``detail`` (it says
-what to fix). Anything unexpected is a bare 500 whose detail points at the server log; the
+what to fix), ``request_id`` the id of the request (``X-Request-ID``). Anything unexpected is a bare 500 whose detail points at the server log; the
 traceback goes to the log only.
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import re
 from dataclasses import dataclass
@@ -34,9 +35,11 @@ from service.errors import (
     NotAcceptable,
     NotFound,
     ServiceError,
+    Unauthorized,
     Unavailable,
     WorkerCrashed,
 )
+from service.logs import request_id
 
 log = logging.getLogger("inkmesh.service")
 PROBLEM_JSON = "application/problem+json"
@@ -58,6 +61,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (RenderTimeout, Kind(504, "render-timeout", "Render deadline exceeded")),
     (ShaderError, Kind(500, "shader-error", "Shader failure")),
     (RenderError, Kind(500, "render-failed", "Render failed")),
+    (Unauthorized, Kind(401, "unauthorized", "API key needed")),
     (NotFound, Kind(404, "not-found", "Not found")),
     (NotAcceptable, Kind(406, "not-acceptable", "No acceptable output format")),
     (InvalidParams, Kind(422, "invalid-params", "Invalid parameters")),
@@ -76,11 +80,21 @@ def kind_of(exc: BaseException) -> Kind:
     return INTERNAL
 
 
+class ProblemResponse(JSONResponse):
+    """JSON escaped to ASCII: a field path may echo a client's key holding a lone surrogate
+    (``"\\ud800"`` is valid JSON), which UTF-8 cannot encode."""
+
+    media_type = PROBLEM_JSON
+
+    def render(self, content: Any) -> bytes:
+        return json.dumps(content, ensure_ascii=True, allow_nan=False, separators=(",", ":")).encode("ascii")
+
+
 def problem(status: int, slug: str, title: str, detail: str, instance: str, *,
             headers: dict[str, str] | None = None, **extra: Any) -> JSONResponse:
     body = {"type": f"urn:inkmesh:problem:{slug}", "title": title, "status": status,
-            "detail": detail, "instance": instance, **extra}
-    return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
+            "detail": detail, "instance": instance, "request_id": request_id(), **extra}
+    return ProblemResponse(body, status_code=status, headers=headers)
 
 
 def problem_for(exc: Exception, instance: str) -> JSONResponse:
@@ -94,6 +108,8 @@ def problem_for(exc: Exception, instance: str) -> JSONResponse:
         extra["errors"] = exc.errors
     if isinstance(exc, CameraError):  # found by the worker, with the mesh: no form/body prefix known
         extra["errors"] = [{"loc": ["camera"], "msg": str(exc), "type": "value_error"}]
+    if isinstance(exc, Unauthorized):
+        headers["WWW-Authenticate"] = 'Bearer realm="inkmesh"' + (', error="invalid_token"' if exc.invalid else "")
     if isinstance(exc, Unavailable):
         headers["Retry-After"] = str(exc.retry_after_s)
         extra["retry_after_s"] = exc.retry_after_s
@@ -150,11 +166,16 @@ def _allowed_methods(request: Request, fallback: str) -> str:
     return ", ".join(sorted(methods)) or fallback
 
 
-async def _unexpected(request: Request, exc: Exception) -> JSONResponse:
-    log.error("%s %s: unexpected %s", request.method, request.url.path, type(exc).__name__, exc_info=exc)
+def unexpected(method: str, path: str, exc: Exception) -> JSONResponse:
+    """The bare 500 for a bug: the traceback to the log (with the request id), none to the client."""
+    log.error("%s %s: unexpected %s", method, path, type(exc).__name__, exc_info=exc)
     return problem(500, "internal", "Internal error",
-                   "the server hit an unexpected error; it is logged on the server side",
-                   request.url.path)
+                   "the server hit an unexpected error; it is logged on the server side "
+                   f"(request id {request_id()})", path)
+
+
+async def _unexpected(request: Request, exc: Exception) -> JSONResponse:
+    return unexpected(request.method, request.url.path, exc)
 
 
 def install(app: FastAPI) -> None:

@@ -35,5 +35,5 @@ async def render(
     `POST /v1/meshes`."""
     request = finalize(parse_params(params), accept=accept, settings=settings, loc=("params",))
     upload = await read_upload(mesh, format, settings, model)
-    return await render_image(pool, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault, model),
+    return await render_image(pool, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault, upload.model),
                               if_none_match=if_none_match, max_age_s=settings.cache_max_age_s)

@@ -8,25 +8,15 @@ import socket
 import threading
 import time
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
 import pytest
 import uvicorn
+from webtools import CHROMIUM, WEB, WebServer
 
 from service.app import create_app
 from service.settings import Settings
-
-REPO = Path(__file__).resolve().parents[2]
-WEB = REPO / "web"
-CHROMIUM = Path("/usr/bin/chromium")
-
-
-@dataclass
-class WebServer:
-    url: str
-    settings: Settings
 
 
 def _free_socket() -> socket.socket:

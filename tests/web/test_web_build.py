@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import WEB
+from webtools import WEB
 
 
 def tree(root: Path) -> dict[str, bytes]:

@@ -13,8 +13,8 @@ import PIL.Image
 import pytest
 import trimesh
 from assetgen import QUAD_UV, checker, quad, textured
-from conftest import WebServer
 from trimesh.visual.material import PBRMaterial
+from webtools import WebServer
 
 SCENARIO = Path(__file__).with_name("ui_scenario.mjs")
 

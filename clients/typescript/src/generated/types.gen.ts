@@ -1073,6 +1073,12 @@ export type Problem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     [key: string]: unknown;
 };
 
@@ -1133,6 +1139,12 @@ export type ValidationProblem = {
      */
     instance: string;
     /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
+    /**
      * Errors
      */
     errors: Array<FieldError>;
@@ -1175,6 +1187,12 @@ export type UnsupportedFormatProblem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     /**
      * Supported Formats
      *
@@ -1220,6 +1238,12 @@ export type UnavailableProblem = {
      * The request path.
      */
     instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
     /**
      * Retry After S
      *
@@ -1294,6 +1318,10 @@ export type RenderErrors = {
      */
     400: Problem;
     /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
      * The Accept header allows neither image/png nor image/svg+xml.
      */
     406: Problem;
@@ -1346,6 +1374,10 @@ export type UploadMeshErrors = {
      * The mesh could not be parsed or failed a check (the detail names it).
      */
     400: Problem;
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
      */
@@ -1403,6 +1435,10 @@ export type DeleteMeshData = {
 
 export type DeleteMeshErrors = {
     /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
      * No mesh with this id, or no preset with this name.
      */
     404: Problem;
@@ -1438,6 +1474,10 @@ export type GetMeshData = {
 };
 
 export type GetMeshErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */
@@ -1481,6 +1521,10 @@ export type RenderMeshErrors = {
      * The mesh could not be parsed or failed a check (the detail names it).
      */
     400: Problem;
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */
@@ -1529,6 +1573,15 @@ export type ListPresetsData = {
     url: '/v1/presets';
 };
 
+export type ListPresetsErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+};
+
+export type ListPresetsError = ListPresetsErrors[keyof ListPresetsErrors];
+
 export type ListPresetsResponses = {
     /**
      * Response List Presets
@@ -1555,6 +1608,10 @@ export type GetPresetData = {
 };
 
 export type GetPresetErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
     /**
      * No mesh with this id, or no preset with this name.
      */
