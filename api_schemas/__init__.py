@@ -15,6 +15,7 @@ from api_schemas.lines import (
     ObjectSpace,
     Offset,
     Silhouette,
+    Smooth,
     TextureSilhouette,
     Wireframe,
 )
@@ -34,7 +35,7 @@ __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
     "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
-    "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Specular",
+    "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Smooth", "Specular",
     "TextureSilhouette", "ToneCount", "ToonFill", "UnavailableProblem", "UnsupportedFormatProblem",
     "ValidationProblem", "WorkerState", "Wireframe", "preset_request",
 ]

@@ -22,6 +22,16 @@ class ObjectSpace(LineStyle):
     width: Pixels = 2.5
 
 
+class Smooth(LineStyle):
+    """The zero set of n·v interpolated across each face from the smooth vertex normals
+    (Hertzmann & Zorin 2000): one segment per face crossing it, chained; no zig-zag along
+    mesh edges on scanned surfaces. Hard-edged (CAD) meshes have averaged normals at their
+    creases: use ``object_space`` there."""
+
+    method: Literal["smooth"] = "smooth"
+    width: Pixels = 2.5
+
+
 class TextureSilhouette(LineStyle):
     """Sphere-map texture indexed by the view-space normal: dark where n·v → 0 (mipmapped)."""
 
@@ -59,7 +69,7 @@ class ImageSpace(LineStyle):
 
 
 Silhouette = Annotated[
-    ObjectSpace | TextureSilhouette | BackfaceLines | BackfaceFill | ImageSpace,
+    ObjectSpace | Smooth | TextureSilhouette | BackfaceLines | BackfaceFill | ImageSpace,
     Field(discriminator="method"),
 ]
 

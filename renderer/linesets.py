@@ -5,12 +5,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Literal
 
-from api_schemas.lines import Lines, LineStyle
+import numpy as np
+from numpy.typing import NDArray
+
+from api_schemas.lines import Lines, LineStyle, Smooth
 from renderer.camera import View
+from renderer.contours import smooth_contour
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
+from renderer.segments import Segments
 from renderer.silhouettes import silhouette_edges
-from renderer.types import Edges
+from renderer.types import Edges, Points
+
+CONTOUR_PULL = 1.0  # mean edge lengths the smooth contour is moved toward the eye (contours.py)
 
 LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "silhouette"]
 
@@ -21,6 +28,14 @@ class LineSet:
     style: LineStyle
     edges: Edges  # (k, 2) int32 vertex ids
     cache_key: tuple[object, ...] | None = None  # set when the edges do not depend on the view
+    points: Points | None = None  # (n, 3) float32 the edges index; None: the mesh's vertices
+    faces: NDArray[np.int32] | None = None  # (k, 2) own faces per edge; None: the mesh edge's
+
+    @staticmethod
+    def of(kind: LineKind, style: LineStyle, segments: Segments,
+           cache_key: tuple[object, ...] | None = None) -> LineSet:
+        """A line type drawn along ``segments`` (points of their own, not mesh vertices)."""
+        return LineSet(kind, style, segments.edges, cache_key, segments.points, segments.faces)
 
 
 def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
@@ -45,6 +60,10 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
     if lines.material_boundary.enabled:
         out.append(LineSet("material_boundary", lines.material_boundary, prepared.material_boundary,
                            ("material_boundary",)))
-    if silhouette is not None:
+    if isinstance(silhouette, Smooth):
+        contour = smooth_contour(prepared.mesh.vertices, features, prepared.sides, view,
+                                 CONTOUR_PULL * prepared.edge_length)
+        out.append(LineSet.of("silhouette", silhouette, contour))
+    elif silhouette is not None:
         out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view, prepared.manifold)))
     return out

@@ -17,15 +17,16 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
+from numpy.typing import NDArray
 
 from api_schemas.fill import Fill, NoFill
-from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette
+from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette, Smooth
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
 from renderer.linesets import LineKind, line_sets
 from renderer.prepared import PreparedMesh
 from renderer.style import RGBA, background_rgba, rgba
-from renderer.types import Edges
+from renderer.types import Edges, Points
 
 
 @dataclass(frozen=True)
@@ -57,6 +58,9 @@ class Ink:
 class LinePlan:
     """One line type: its edges and ink.
 
+    ``points``/``faces``: lines that cross faces (smooth contours) have endpoints of their
+    own, and name the faces they lie on for visibility.
+
     ``by_lines``: its visible edges are drawn by the line pass; False for the wireframe whose
     surface pass (stencil, texture) draws the visible lines itself.
     """
@@ -66,6 +70,8 @@ class LinePlan:
     ink: Ink
     cache_key: tuple[object, ...] | None  # set when the edges do not depend on the view
     by_lines: bool = True
+    points: Points | None = None  # (n, 3) float32 the edges index; None: the mesh's vertices
+    faces: NDArray[np.int32] | None = None  # (k, 2) each edge's own faces; None: the mesh edge's
 
 
 @dataclass(frozen=True)
@@ -142,11 +148,11 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
 
     ``vector``: the plan the SVG drawing traces. Its silhouettes are the object-space edges
     whatever the raster ``method`` (texture, back-face and image-space silhouettes are
-    raster techniques), in the method's width and color.
+    raster techniques), in the method's width and color; ``smooth`` contours in both.
     """
     lines = request.lines
     silhouette = lines.silhouette
-    edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace))
+    edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace | Smooth))
     h = lines.hidden
     hidden = HiddenPlan(removed=h.mode != "show", drawn=h.mode in ("dashed", "faint"),
                         ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0)
@@ -154,7 +160,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     surface_wire = wire.enabled and wire.method != "polygon_offset" and hidden.removed
     plans = tuple(
         LinePlan(s.kind, s.edges, Ink.of(s.style, scale), s.cache_key,
-                 by_lines=not (s.kind == "wireframe" and surface_wire))
+                 by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces)
         for s in line_sets(prepared, lines, view, silhouette=silhouette if edge_silhouette else None)
     )
     method: SurfaceMethod = "fill"

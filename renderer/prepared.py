@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
+from numpy.typing import NDArray
 
+from renderer.contours import face_edges
 from renderer.features import MeshFeatures, compute_features, material_boundary_edges
 from renderer.mesh import Mesh
 from renderer.types import Edges, Points
@@ -33,6 +36,19 @@ class PreparedMesh:
         manifold = (features.edges[mask], features.edge_faces[mask])
         boundary = material_boundary_edges(features, mesh.face_material, mesh.face_part)
         return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh))
+
+    @cached_property
+    def sides(self) -> NDArray[np.int32]:
+        """(f, 3) int32: each face's edges as rows of ``features.edges`` (made on first use,
+        by the smooth contours)."""
+        return face_edges(self.mesh.faces, self.features.edges, len(self.mesh.vertices))
+
+    @cached_property
+    def edge_length(self) -> float:
+        """Mean edge length, mesh units (made on first use)."""
+        e = self.features.edges
+        v = self.mesh.vertices
+        return float(np.linalg.norm(v[e[:, 1]] - v[e[:, 0]], axis=1).mean()) if len(e) else 0.0
 
 
 def has_colors(mesh: Mesh) -> bool:

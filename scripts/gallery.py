@@ -23,7 +23,7 @@ VARIANTS: dict[str, dict[str, Any]] = {
        for m in ("polygon_offset", "stencil", "texture")},
     **{f"silhouette-{m}": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
                            "lines": {"silhouette": {"method": m, "width": 3.0}}}
-       for m in ("object_space", "texture", "backface_lines", "backface_fill", "image_space")},
+       for m in ("object_space", "smooth", "texture", "backface_lines", "backface_fill", "image_space")},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

@@ -95,6 +95,25 @@ def uv_sphere_obj(n_lat: int = 24, n_lon: int = 48, radius: float = 1.0) -> byte
     return obj_bytes(vertices, polygons)
 
 
+def torus_point(u: NDArray[np.float64], v: NDArray[np.float64], major: float, minor: float) -> NDArray[np.float64]:
+    """(..., 3) points of the torus around z: ``u`` around the axis, ``v`` around the tube."""
+    ring = major + minor * np.cos(v)
+    return np.stack([ring * np.cos(u), ring * np.sin(u), minor * np.sin(v)], axis=-1)
+
+
+def torus_obj(n_u: int = 128, n_v: int = 64, major: float = 1.0, minor: float = 0.4) -> bytes:
+    """A torus around z, ``n_u`` × ``n_v`` quads, outward winding."""
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, n_u, endpoint=False),
+                       np.linspace(0, 2 * np.pi, n_v, endpoint=False), indexing="ij")
+    vertices = torus_point(u, v, major, minor).reshape(-1, 3)
+
+    def at(i: int, j: int) -> int:
+        return (i % n_u) * n_v + j % n_v
+
+    polygons = [[at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)] for i in range(n_u) for j in range(n_v)]
+    return obj_bytes(vertices, polygons)
+
+
 def export_bytes(geometry: trimesh.Trimesh | trimesh.Scene, file_type: str) -> bytes:
     """Export with trimesh to one self-contained file (glTF buffers embedded)."""
     if file_type == "gltf":

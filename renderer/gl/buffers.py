@@ -111,6 +111,17 @@ class GpuMesh:
         )
         return vao, index
 
+    def segment_vao(self, program: moderngl.Program, points: Points,
+                    edges: Edges) -> tuple[moderngl.VertexArray, moderngl.Buffer, moderngl.Buffer]:
+        """A VAO drawing ``edges`` (k, 2) as GL_LINES over ``points`` (n, 3) of their own
+        (curves that cross faces); release all three after use."""
+        vertices = self.ctx.buffer(np.ascontiguousarray(points, dtype=np.float32).tobytes())
+        index = self.ctx.buffer(np.ascontiguousarray(edges, dtype=np.int32).tobytes())
+        vao = self.ctx.vertex_array(
+            program, [(vertices, "3f", "in_position")], index_buffer=index, index_element_size=4
+        )
+        return vao, vertices, index
+
     def cached_line_vao(self, program: moderngl.Program, key: tuple[object, ...], edges: Edges) -> moderngl.VertexArray:
         """Like :meth:`line_vao` for edge sets that do not change with the view (wireframe,
         creases at one angle, boundaries): built once per (program, key), kept until release."""

@@ -51,16 +51,19 @@ def build_drawing(
     layers: list[LineLayer] = []
     hidden: list[Polylines] = []
     for line in plan.lines:
+        ends = screen if line.points is None else Screen.ends(line.points, plan.view)
         if items is None:
-            runs = all_visible(screen, line.edges)
+            runs = all_visible(ends, line.edges)
         else:
-            faces = edge_faces_of(line.edges, features.edges, features.edge_faces)
-            runs = edge_runs(screen, line.edges, faces, items, scale)
-        seen = chain_runs(runs.select(True), line.edges, screen.points, snap=SNAP)
+            faces = line.faces
+            if faces is None:
+                faces = edge_faces_of(line.edges, features.edges, features.edge_faces)
+            runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends)
+        seen = chain_runs(runs.select(True), line.edges, ends.points, snap=SNAP)
         seen = simplify(seen, SIMPLIFY_TOLERANCE)
         layers.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen))
         if plan.hidden.drawn:
-            behind = chain_runs(runs.select(False), line.edges, screen.points, snap=SNAP)
+            behind = chain_runs(runs.select(False), line.edges, ends.points, snap=SNAP)
             hidden.append(simplify(behind, SIMPLIFY_TOLERANCE))
     if plan.halo is not None:
         color = HALO_COLOR_ON_TRANSPARENT if plan.background == "transparent" else plan.background

@@ -77,6 +77,11 @@ class Screen:
         y = (0.5 - ndc[:, 1] * 0.5) * view.height
         return Screen(np.stack([x, y, ndc[:, 2]], axis=1), in_front, faces)
 
+    @staticmethod
+    def ends(points: Points, view: View) -> Screen:
+        """``points`` (n, 3) of lines of their own (curves crossing faces) projected, no faces."""
+        return Screen.project(points, np.zeros((0, 3), np.int32), view)
+
 
 @dataclass(frozen=True, eq=False)
 class Runs:
@@ -112,7 +117,7 @@ def edge_faces_of(edges: Edges, all_edges: Edges, all_edge_faces: NDArray[np.int
 
 def sample_states(
     screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
-    scale: int, *, step: float = 0.25,
+    scale: int, *, step: float = 0.25, ends: Screen | None = None,
 ) -> tuple[Ints, Ints, Ints, NDArray[np.int8]]:
     """Sample every edge and classify each sample.
 
@@ -123,6 +128,8 @@ def sample_states(
         pixels per output pixel.
     step : float
         Output pixels between samples.
+    ends : Screen, optional
+        The projected points ``edges`` index when they are not the mesh's vertices.
 
     Returns
     -------
@@ -130,10 +137,11 @@ def sample_states(
         Sample ``i`` is the centre of cell ``cell[i]`` of ``cells[edge[i]]`` on its edge;
         ``state`` is HIDDEN, VISIBLE or OFF.
     """
-    p = screen.points
+    own = screen if ends is None else ends
+    p = own.points
     a, b = p[edges[:, 0]], p[edges[:, 1]]
     length = np.hypot(*(b - a)[:, :2].T)
-    usable = screen.in_front[edges[:, 0]] & screen.in_front[edges[:, 1]] & np.isfinite(length)
+    usable = own.in_front[edges[:, 0]] & own.in_front[edges[:, 1]] & np.isfinite(length)
     cells = np.where(usable, np.maximum(1, np.ceil(np.nan_to_num(length) / step)), 0).astype(np.int64)
     edge = np.repeat(np.arange(len(edges)), cells)
     cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
@@ -147,8 +155,7 @@ def sample_states(
     state = np.full(len(edge), OFF, np.int8)
     idx = np.flatnonzero(inside)
     face = items[py[idx], px[idx]].astype(np.int64) - 1  # -1: background
-    own = (face == edge_faces[edge[idx], 0]) | (face == edge_faces[edge[idx], 1])
-    seen = (face < 0) | own
+    seen = (face < 0) | (face == edge_faces[edge[idx], 0]) | (face == edge_faces[edge[idx], 1])
     other = np.flatnonzero(~seen)
     # Exact where the buffer allows: the faces around the sample's pixel that cover its
     # sub-pixel position decide, by their depth there (the pixel's own face may just miss it).
@@ -291,13 +298,14 @@ def _run_starts(edge: Ints, state: NDArray[np.int8]) -> tuple[Ints, NDArray[np.i
 
 def edge_runs(
     screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
-    scale: int, *, step: float = 0.25,
+    scale: int, *, step: float = 0.25, ends: Screen | None = None,
 ) -> Runs:
-    """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``."""
+    """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``
+    (``ends``: the projected points the edges index, when not the mesh's vertices)."""
     if len(edges) == 0:
         empty = np.zeros(0, np.int64)
         return Runs(empty, empty.astype(np.float64), empty.astype(np.float64), empty.astype(bool))
-    return runs_from_states(*sample_states(screen, edges, edge_faces, items, scale, step=step))
+    return runs_from_states(*sample_states(screen, edges, edge_faces, items, scale, step=step, ends=ends))
 
 
 def all_visible(screen: Screen, edges: Edges) -> Runs:

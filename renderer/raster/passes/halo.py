@@ -40,11 +40,22 @@ def corner_ends(edge_sets: Sequence[Edges], n_vertices: int) -> list[np.ndarray]
     return [valence[e] != 2 for e in edge_sets]
 
 
+def line_corners(lines: Sequence[LinePlan], n_vertices: int) -> list[np.ndarray]:
+    """:func:`corner_ends` of every line, those over the mesh's vertices counted together,
+    each with points of its own (curves crossing faces) counted alone."""
+    mesh = [i for i, line in enumerate(lines) if line.points is None]
+    out: dict[int, np.ndarray] = dict(zip(mesh, corner_ends([lines[i].edges for i in mesh], n_vertices), strict=True))
+    for i, line in enumerate(lines):
+        if line.points is not None:
+            out[i] = corner_ends([line.edges], len(line.points))[0]
+    return [out[i] for i in range(len(lines))]
+
+
 def draw_halo_depth(t: PassTarget, vertices: Points, lines: Sequence[LinePlan], halo: HaloPlan,
                     offset: PolygonOffset, radius: float) -> None:
     """Every line of ``lines`` as its halo's thick line into the depth buffer only."""
     ctx = t.ctx
-    ends = corner_ends([line.edges for line in lines], len(vertices))
+    ends = line_corners(lines, len(vertices))
     state = GLState(depth_func="<", color_write=False, polygon_offset=(offset.factor, offset.units))
     with t.state(state):
         for line, corner in zip(lines, ends, strict=True):
@@ -56,7 +67,8 @@ def draw_halo_depth(t: PassTarget, vertices: Points, lines: Sequence[LinePlan], 
                                 push=HALO_DEPTH_GAP * radius)
             program = set_line_uniforms(t, stroke)
             # Non-indexed endpoints with their shorten flags: (2k, 4) = position, flag.
-            data = np.hstack([vertices[line.edges.ravel()], corner.reshape(-1, 1)]).astype(np.float32)
+            points = vertices if line.points is None else line.points
+            data = np.hstack([points[line.edges.ravel()], corner.reshape(-1, 1)]).astype(np.float32)
             buffer = ctx.buffer(np.ascontiguousarray(data).tobytes())
             vao = ctx.vertex_array(program, [(buffer, "3f 1f", "in_position", "in_shorten")])
             vao.render(moderngl.LINES)

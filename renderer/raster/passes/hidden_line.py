@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from renderer.plan import HiddenPlan, LinePlan
-from renderer.raster.passes.lines import LineStroke, draw_edges, line_state
+from renderer.raster.passes.lines import LineStroke, draw_line, line_state
 from renderer.raster.target import PassTarget
 
 
@@ -18,5 +18,5 @@ def draw_hidden(t: PassTarget, lines: Sequence[LinePlan], hidden: HiddenPlan) ->
     stroke = LineStroke.of(hidden.ink, dash=hidden.dash)
     with t.state(line_state(">")):
         for line in lines:
-            draw_edges(t, line.edges, stroke, cache_key=line.cache_key)
+            draw_line(t, line, stroke)
 

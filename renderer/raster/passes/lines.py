@@ -13,7 +13,7 @@ from renderer.gl.state import GLState
 from renderer.plan import Ink, LinePlan
 from renderer.raster.target import PassTarget
 from renderer.style import RGBA
-from renderer.types import Edges
+from renderer.types import Edges, Points
 
 # Lines are pulled toward the viewer by this much NDC depth on top of the fill's polygon
 # offset, so a wide quad spilling over the faces beside a crease is not cut by them.
@@ -58,15 +58,23 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
 
 
 def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
-               cache_key: tuple[object, ...] | None = None) -> None:
+               cache_key: tuple[object, ...] | None = None, points: Points | None = None) -> None:
     """Draw ``edges`` (k, 2) over the mesh in the GL state the caller set (:func:`line_state`).
 
     ``cache_key`` names an edge set that does not change with the view, so its GPU index
-    buffer is kept with the mesh.
+    buffer is kept with the mesh. ``points``: (n, 3) float32 positions the edges index
+    (curves crossing faces); None: the mesh's vertices.
     """
     if len(edges) == 0:
         return
     program = set_line_uniforms(t, stroke)
+    if points is not None:
+        vao, *buffers = t.gpu.segment_vao(program, points, edges)
+        vao.render(moderngl.LINES)
+        vao.release()
+        for buffer in buffers:
+            buffer.release()
+        return
     if cache_key is not None:
         t.gpu.cached_line_vao(program, cache_key, edges).render(moderngl.LINES)
         return
@@ -76,9 +84,14 @@ def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
     index.release()
 
 
+def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke) -> None:
+    """The edges of ``line`` in ``stroke``."""
+    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points)
+
+
 def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:
     """The lecture's step 2: the lines that pass the depth test ``<=``, each in its ink."""
     with t.state(line_state("<=")):
         for line in lines:
             if line.by_lines:
-                draw_edges(t, line.edges, LineStroke.of(line.ink), cache_key=line.cache_key)
+                draw_line(t, line, LineStroke.of(line.ink))

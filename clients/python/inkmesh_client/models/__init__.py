@@ -42,6 +42,7 @@ from .readiness_status import ReadinessStatus
 from .render_form import RenderForm
 from .render_request import RenderRequest
 from .render_request_preset_type_0 import RenderRequestPresetType0
+from .smooth import Smooth
 from .specular import Specular
 from .texture_silhouette import TextureSilhouette
 from .textures import Textures
@@ -100,6 +101,7 @@ __all__ = (
     "RenderForm",
     "RenderRequest",
     "RenderRequestPresetType0",
+    "Smooth",
     "Specular",
     "TextureSilhouette",
     "Textures",

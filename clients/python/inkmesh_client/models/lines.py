@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from ..models.material_boundary import MaterialBoundary
     from ..models.object_space import ObjectSpace
     from ..models.offset import Offset
+    from ..models.smooth import Smooth
     from ..models.texture_silhouette import TextureSilhouette
     from ..models.wireframe import Wireframe
 
@@ -29,8 +30,8 @@ T = TypeVar("T", bound="Lines")
 class Lines:
     """
     Attributes:
-        silhouette (BackfaceFill | BackfaceLines | ImageSpace | ObjectSpace | TextureSilhouette | Unset): Outline where
-            the surface turns away; `method` picks the technique.
+        silhouette (BackfaceFill | BackfaceLines | ImageSpace | ObjectSpace | Smooth | TextureSilhouette | Unset):
+            Outline where the surface turns away; `method` picks the technique.
         crease (Crease | Unset):
         boundary (Boundary | Unset): Edges with a single face (holes, open borders).
         material_boundary (MaterialBoundary | Unset): Edges between faces of different materials or parts (Blender's
@@ -46,6 +47,7 @@ class Lines:
         | BackfaceLines
         | ImageSpace
         | ObjectSpace
+        | Smooth
         | TextureSilhouette
         | Unset
     ) = UNSET
@@ -61,6 +63,7 @@ class Lines:
         from ..models.backface_fill import BackfaceFill
         from ..models.backface_lines import BackfaceLines
         from ..models.object_space import ObjectSpace
+        from ..models.smooth import Smooth
         from ..models.texture_silhouette import TextureSilhouette
 
         silhouette: dict[str, Any] | Unset
@@ -68,6 +71,7 @@ class Lines:
             silhouette = UNSET
         elif (
             isinstance(self.silhouette, ObjectSpace)
+            or isinstance(self.silhouette, Smooth)
             or isinstance(self.silhouette, TextureSilhouette)
             or isinstance(self.silhouette, BackfaceLines)
             or isinstance(self.silhouette, BackfaceFill)
@@ -138,6 +142,7 @@ class Lines:
         from ..models.material_boundary import MaterialBoundary
         from ..models.object_space import ObjectSpace
         from ..models.offset import Offset
+        from ..models.smooth import Smooth
         from ..models.texture_silhouette import TextureSilhouette
         from ..models.wireframe import Wireframe
 
@@ -150,6 +155,7 @@ class Lines:
             | BackfaceLines
             | ImageSpace
             | ObjectSpace
+            | Smooth
             | TextureSilhouette
             | Unset
         ):
@@ -166,7 +172,7 @@ class Lines:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                silhouette_type_1 = TextureSilhouette.from_dict(data)
+                silhouette_type_1 = Smooth.from_dict(data)
 
                 return silhouette_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -174,7 +180,7 @@ class Lines:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                silhouette_type_2 = BackfaceLines.from_dict(data)
+                silhouette_type_2 = TextureSilhouette.from_dict(data)
 
                 return silhouette_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
@@ -182,16 +188,24 @@ class Lines:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                silhouette_type_3 = BackfaceFill.from_dict(data)
+                silhouette_type_3 = BackfaceLines.from_dict(data)
 
                 return silhouette_type_3
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                silhouette_type_4 = BackfaceFill.from_dict(data)
+
+                return silhouette_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            silhouette_type_4 = ImageSpace.from_dict(data)
+            silhouette_type_5 = ImageSpace.from_dict(data)
 
-            return silhouette_type_4
+            return silhouette_type_5
 
         silhouette = _parse_silhouette(d.pop("silhouette", UNSET))
 

@@ -430,6 +430,8 @@ export type Lines = {
     silhouette?: ({
         method: 'object_space';
     } & ObjectSpace) | ({
+        method: 'smooth';
+    } & Smooth) | ({
         method: 'texture';
     } & TextureSilhouette) | ({
         method: 'backface_lines';
@@ -822,6 +824,39 @@ export type RenderRequest = {
      * Line types drawn over the surface.
      */
     lines?: Lines;
+};
+
+/**
+ * Smooth
+ *
+ * The zero set of n·v interpolated across each face from the smooth vertex normals
+ * (Hertzmann & Zorin 2000): one segment per face crossing it, chained; no zig-zag along
+ * mesh edges on scanned surfaces. Hard-edged (CAD) meshes have averaged normals at their
+ * creases: use ``object_space`` there.
+ */
+export type Smooth = {
+    /**
+     * Enabled
+     *
+     * Draw this line type.
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Width in pixels of the output image.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
+    /**
+     * Method
+     */
+    method: 'smooth';
 };
 
 /**
