@@ -2,8 +2,9 @@
 
 Step 1 is this pass: every line as a quad of the halo's thickness (:meth:`HaloPlan.thickness`)
 written to the z-buffer, pushed back (polygon offset plus a small depth gap, so the line
-itself and the other segments of its own chain still pass step 2) with color writes off. A
-line that passes behind a nearer one then fails the depth test within the halo around it.
+itself and the other segments of its own chain still pass step 2; silhouettes by a gap
+relative to the halo's width, see ``HALO_DEPTH_SLOPE``) with color writes off. A line that
+passes behind a nearer one then fails the depth test within the halo around it.
 
 Thick lines hide visible lines that meet them at corners; the lecture shortens them. Here
 a thick line is shortened (by its cap radius plus the halo) only at endpoints where lines
@@ -30,6 +31,14 @@ from renderer.types import Edges, Points
 # (the segments of one chain, lines meeting at a vertex) do not cut each other; a line
 # farther behind is cut within the halo.
 HALO_DEPTH_GAP = 0.02
+# Silhouettes' thick lines sit at least this many times the halo's thickness in pixels
+# farther (as view units at the line's depth): a line is cut only by outlines clearly in
+# front of it. At an outline the surface is edge-on, so depth is ill-conditioned there:
+# outlines of scanned meshes are many fragments zig-zagging in depth along the rim, and
+# neighbours within a halo's width differ in depth by up to a few such widths; they must
+# not cut each other. Lines crossing behind others by more (a box's back edges, the
+# fandisk's far side) are still cut; creases and the other lines keep the fixed gap.
+HALO_DEPTH_SLOPE = 4.0
 
 
 def corner_ends(edge_sets: Sequence[Edges], n_vertices: int) -> list[np.ndarray]:
@@ -64,7 +73,8 @@ def draw_halo_depth(t: PassTarget, vertices: Points, lines: Sequence[LinePlan], 
             thick = halo.thickness(line.ink.width)
             stroke = LineStroke(thick, (0.0, 0.0, 0.0, 1.0),
                                 shorten=(thick / 2 + 1 + halo.width) if halo.shorten else 0.0,
-                                push=HALO_DEPTH_GAP * radius)
+                                push=HALO_DEPTH_GAP * radius,
+                                push_px=HALO_DEPTH_SLOPE * thick if line.kind == "silhouette" else 0.0)
             program = set_line_uniforms(t, stroke)
             # Non-indexed endpoints with their shorten flags: (2k, 4) = position, flag.
             points = vertices if line.points is None else line.points

@@ -33,6 +33,7 @@ class LineStroke:
     shorten: float = 0.0  # pixels trimmed off both ends (halo depth pass)
     depth_bias: float = DEPTH_BIAS  # NDC depth toward the viewer
     push: float = 0.0  # view-space distance moved away from the eye along each eye ray
+    push_px: float = 0.0  # at least this many pixels' width at the endpoint's depth (halo pass)
     hard: bool = False  # whole pixels, no antialiased fringe (the stencil wireframe's outlines)
 
     @staticmethod
@@ -47,6 +48,8 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
     write_matrix(program, "u_proj", t.view.proj)
     uniform(program, "u_orthographic").value = t.view.orthographic
     uniform(program, "u_push").value = stroke.push
+    uniform(program, "u_push_px").value = stroke.push_px
+    uniform(program, "u_pixel").value = 2.0 / (float(t.view.proj[1, 1]) * t.size[1])  # view units per pixel
     uniform(program, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
     uniform(program, "u_width").value = stroke.width
     uniform(program, "u_color").value = stroke.color

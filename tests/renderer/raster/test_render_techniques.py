@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from meshgen import CUBE_CORNERS, CUBE_QUAD_NORMALS, cube_obj, obj_bytes, uv_sphere_obj
 from oracles import cube_edges as _cube_edges
-from oracles import dark, dilate, project, samples_along
+from oracles import dark, dilate, outline, project, samples_along
 
 from renderer.errors import LimitExceeded
 
@@ -165,6 +165,22 @@ def test_halo_cuts_the_farther_line_around_the_crossing(scene) -> None:  # type:
     assert abs(len(gap) - (2 + 2 * halo_px)) <= 3, len(gap)
     near = ink[row - 1 : row + 2, :].any(axis=0)
     assert near[30:170].all(), "the nearer line is unbroken"
+
+
+@pytest.mark.parametrize("mesh", ["spot.obj", "stanford-bunny.obj"])
+def test_halo_does_not_cut_the_outline_of_a_scanned_mesh(scene, mesh) -> None:  # type: ignore[no-untyped-def]
+    """The halo preset on organic meshes: the outer outline (the fill mask's rim, within
+    1 px) keeps at least 97 % of the ink it has without halos; its fragments zig-zag in
+    depth along the rim and must not cut each other."""
+    s = scene(mesh)
+    out = {"width": 512, "height": 512}
+    mask, _ = s.render({"output": {**out, "background": "transparent"}, "fill": {"mode": "flat"},
+                        "lines": {**NO_LINES, "silhouette": {"enabled": False}}})
+    rim = dilate(outline(mask[..., 3] > 0), 1)
+    haloed, _ = s.render({"preset": "halo", "output": out})
+    plain, _ = s.render({"preset": "halo", "output": out, "lines": {"halo": {"width": 0.0}}})
+    kept = (dark(haloed, 128) & rim).sum() / (dark(plain, 128) & rim).sum()
+    assert kept >= 0.97, kept
 
 
 def test_halo_shortening_keeps_corners(scene) -> None:  # type: ignore[no-untyped-def]
