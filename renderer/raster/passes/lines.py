@@ -13,7 +13,7 @@ from renderer.gl.state import GLState
 from renderer.plan import Ink, LinePlan
 from renderer.raster.target import PassTarget
 from renderer.style import RGBA
-from renderer.types import Edges
+from renderer.types import Edges, Points
 
 # Lines are pulled toward the viewer by this much NDC depth on top of the fill's polygon
 # offset, so a wide quad spilling over the faces beside a crease is not cut by them.
@@ -33,6 +33,7 @@ class LineStroke:
     shorten: float = 0.0  # pixels trimmed off both ends (halo depth pass)
     depth_bias: float = DEPTH_BIAS  # NDC depth toward the viewer
     push: float = 0.0  # view-space distance moved away from the eye along each eye ray
+    push_px: float = 0.0  # at least this many pixels' width at the endpoint's depth (halo pass)
     hard: bool = False  # whole pixels, no antialiased fringe (the stencil wireframe's outlines)
 
     @staticmethod
@@ -47,6 +48,8 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
     write_matrix(program, "u_proj", t.view.proj)
     uniform(program, "u_orthographic").value = t.view.orthographic
     uniform(program, "u_push").value = stroke.push
+    uniform(program, "u_push_px").value = stroke.push_px
+    uniform(program, "u_pixel").value = 2.0 / (float(t.view.proj[1, 1]) * t.size[1])  # view units per pixel
     uniform(program, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
     uniform(program, "u_width").value = stroke.width
     uniform(program, "u_color").value = stroke.color
@@ -58,15 +61,23 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
 
 
 def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
-               cache_key: tuple[object, ...] | None = None) -> None:
+               cache_key: tuple[object, ...] | None = None, points: Points | None = None) -> None:
     """Draw ``edges`` (k, 2) over the mesh in the GL state the caller set (:func:`line_state`).
 
     ``cache_key`` names an edge set that does not change with the view, so its GPU index
-    buffer is kept with the mesh.
+    buffer is kept with the mesh. ``points``: (n, 3) float32 positions the edges index
+    (curves crossing faces); None: the mesh's vertices.
     """
     if len(edges) == 0:
         return
     program = set_line_uniforms(t, stroke)
+    if points is not None:
+        vao, *buffers = t.gpu.segment_vao(program, points, edges)
+        vao.render(moderngl.LINES)
+        vao.release()
+        for buffer in buffers:
+            buffer.release()
+        return
     if cache_key is not None:
         t.gpu.cached_line_vao(program, cache_key, edges).render(moderngl.LINES)
         return
@@ -76,9 +87,14 @@ def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
     index.release()
 
 
+def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke) -> None:
+    """The edges of ``line`` in ``stroke``."""
+    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points)
+
+
 def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:
     """The lecture's step 2: the lines that pass the depth test ``<=``, each in its ink."""
     with t.state(line_state("<=")):
         for line in lines:
             if line.by_lines:
-                draw_edges(t, line.edges, LineStroke.of(line.ink), cache_key=line.cache_key)
+                draw_line(t, line, LineStroke.of(line.ink))
