@@ -1,7 +1,7 @@
 """The public contract: pydantic v2 models, requests and responses. OpenAPI is generated from them."""
 
 from api_schemas.camera import Camera, Light
-from api_schemas.fill import Fill, FlatFill, GoochFill, LambertFill, NoFill, Specular, ToneCount, ToonFill
+from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, Specular, ToneCount, ToonFill
 from api_schemas.health import Health, Readiness, WorkerState
 from api_schemas.lines import (
     BackfaceFill,
@@ -32,7 +32,7 @@ from api_schemas.request import RenderRequest, preset_request
 
 __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
-    "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
+    "FlatFill", "GoochFill", "Halo", "HatchFill", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
     "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Specular",
     "TextureSilhouette", "ToneCount", "ToonFill", "UnavailableProblem", "UnsupportedFormatProblem",

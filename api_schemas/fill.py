@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from api_schemas.base import Color, Strict, Unit
 
@@ -93,6 +93,59 @@ class GoochFill(Strict):
     beta: Unit = Field(0.45, description="How much of `color` the warm end takes.")
 
 
+HatchSpacing = Annotated[float, Field(ge=0, le=256)]
+HatchAngle = Annotated[float, Field(ge=-360, le=360)]
+
+
+class HatchFill(Strict):
+    """Tone from lines: the lit surface divided into ``bands`` by max(n·l, 0) (as the toon ramp
+    divides it), band k (0 = darkest) drawn as parallel lines ``spacing[k]`` apart at
+    ``angles[k]`` in ink ``color`` over the background; bands below ``cross_from`` add a
+    crossing direction (cross-hatching)."""
+
+    mode: Literal["hatch"] = "hatch"
+    bands: Annotated[int, Field(ge=2, le=8)] = Field(4, description="Number of tone bands.")
+    color: Color = Field("#000000", description="Ink of the hatch lines (CSS hex).")
+    width: Annotated[float, Field(ge=0.25, le=16)] = Field(1.0, description="Hatch line width in output pixels.")
+    spacing: Annotated[list[HatchSpacing], Field(min_length=2, max_length=8)] | None = Field(
+        None,
+        description="Distance between neighbouring lines of each band in output pixels, darkest "
+        "band first, one entry per band; 0 leaves a band blank. Default: the lightest band blank, "
+        "band k (0 = darkest) 4 × width × 1.5^k.",
+    )
+    angles: Annotated[list[HatchAngle], Field(min_length=2, max_length=8)] | None = Field(
+        None,
+        description="Line angle of each band in degrees, darkest band first, one entry per band: "
+        "`screen`: counter-clockwise from the image's x axis; `object`: the angle of the slicing "
+        "planes' normal in the model's xy plane, from its x axis. Default: 45 for every band.",
+    )
+    cross_from: Annotated[int, Field(ge=0, le=8)] = Field(
+        2, description="Bands 0 .. cross_from - 1 (the darkest) add lines at angle + 90 "
+        "(cross-hatching); 0: none. At most `bands`.",
+    )
+    space: Literal["screen", "object"] = Field(
+        "screen",
+        description="`screen`: straight parallel lines fixed to the image; `object`: the model cut "
+        "by parallel planes, so lines stick to the surface as it turns; their density is kept near "
+        "`spacing` on screen by nested levels (tonal art maps): lines are faded in or out in factors "
+        "of 2 as the surface is seen smaller or larger.",
+    )
+
+    @model_validator(mode="after")
+    def _per_band(self) -> HatchFill:
+        for name in ("spacing", "angles"):
+            values = getattr(self, name)
+            if values is not None and len(values) != self.bands:
+                raise ValueError(f"{name} has {len(values)} entries; it needs one per band ({self.bands})")
+        if self.cross_from > self.bands:
+            raise ValueError(f"cross_from ({self.cross_from}) is more than bands ({self.bands})")
+        for k, s in enumerate(self.spacing or ()):
+            if 0 < s <= self.width:
+                raise ValueError(f"spacing[{k}] = {s} is not more than the line width {self.width}: "
+                                 "the band would be solid ink (0 leaves it blank)")
+        return self
+
+
 Fill = Annotated[
-    NoFill | FlatFill | LambertFill | ToonFill | GoochFill, Field(discriminator="mode")
+    NoFill | FlatFill | LambertFill | ToonFill | GoochFill | HatchFill, Field(discriminator="mode")
 ]

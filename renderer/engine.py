@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from api_schemas.fill import NoFill
+from api_schemas.fill import HatchFill, NoFill
 from api_schemas.request import RenderRequest
 from renderer.camera import View, make_view, screen_box
 from renderer.errors import LimitExceeded, RenderError
@@ -20,7 +20,7 @@ from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.lru import LRU
 from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
-from renderer.plan import FramePlan, asset_colors, plan_fill_layer, plan_frame
+from renderer.plan import FramePlan, HatchPlan, asset_colors, plan_fill_layer, plan_frame
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
 from renderer.raster.frame import draw_frame
@@ -29,7 +29,16 @@ from renderer.raster.target import PassTarget
 from renderer.types import Image
 from renderer.vector.drawing import Fill, build_drawing, visibility_scale
 from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
-from renderer.vector.svg import Drawing, write_svg
+from renderer.vector.hatch import (
+    HATCH_SCALE,
+    band_fill,
+    band_index,
+    band_regions,
+    contour_segments,
+    cut_along,
+    hatch_lines,
+)
+from renderer.vector.svg import Drawing, LineLayer, Stroke, write_svg
 
 
 class RenderResult:
@@ -189,8 +198,25 @@ class Renderer:
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.mesh.bounds, size, margin=2)
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
-        return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata,
-                             self._svg_fill(prepared, request))
+        if isinstance(request.fill, HatchFill) and out.svg_fill == "vector" and plan.surface.hatch is not None:
+            fill = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale)
+        else:
+            fill = self._svg_fill(prepared, request)
+        return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, fill)
+
+    def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
+                   items: np.ndarray | None, scale: int) -> Fill:
+        """The hatch layer: the bands drawn at ``HATCH_SCALE`` × the size as exact tones,
+        cut along the visible contours, traced, and filled with clipped parallel lines."""
+        out = request.output
+        size = (out.width * HATCH_SCALE, out.height * HATCH_SCALE)
+        view = make_view(request.camera, prepared.center, prepared.radius, *size)
+        plan = plan_fill_layer(prepared, request, band_fill(fill), view, scale=1)
+        index = band_index(self._raster(prepared, plan, size, Sampling.choose(1, self.info.max_samples)))
+        full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
+        index = cut_along(index, contour_segments(prepared, full, items, scale), HATCH_SCALE)
+        lines, _ = hatch_lines(band_regions(index, fill.bands, HATCH_SCALE), hatch, out.height)
+        return Fill(hatch=LineLayer("hatch", Stroke(hatch.ink.color, hatch.ink.width), lines))
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions
@@ -198,21 +224,24 @@ class Renderer:
         mode, fill, out = request.output.svg_fill, request.fill, request.output
         if mode == "none" or isinstance(fill, NoFill):
             return Fill()
-        vector = mode == "vector"
-        factor = VECTOR_SCALE if vector else 1
-        size = (out.width * factor, out.height * factor)
-        shading = piecewise_constant(fill) if vector else fill
-        sampling = Sampling.choose(1 if vector else out.antialias, self.info.max_samples)
+        if mode == "raster":
+            sampling = Sampling.choose(out.antialias, self.info.max_samples)
+            view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
+            plan = plan_fill_layer(prepared, request, fill, view, scale=sampling.scale,
+                                   asset=asset_colors(prepared, fill))
+            return Fill(raster=encode_png(self._raster(prepared, plan, (out.width, out.height), sampling)))
+        if isinstance(fill, HatchFill):
+            raise RenderError("a hatch fill's vector layer is its lines (Renderer._svg_hatch)")
+        # The traced (vector) layer is made of the fill's own tones (tracing per material
+        # color is not done yet), rendered at VECTOR_SCALE x the size without antialiasing.
+        size = (out.width * VECTOR_SCALE, out.height * VECTOR_SCALE)
+        shading = piecewise_constant(fill)
+        sampling = Sampling.choose(1, self.info.max_samples)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
-        # The raster layer keeps the asset's colors; the traced (vector) layer is made of the
-        # fill's own tones (tracing per material color is not done yet).
-        asset = not vector and asset_colors(prepared, fill)
-        plan = plan_fill_layer(request, shading, view, scale=sampling.scale, asset=asset)
-        image = self._raster(prepared, plan, size, sampling)
-        if not vector:
-            return Fill(raster=encode_png(image))
-        colors = palette(piecewise_constant(fill))
-        return Fill(vector=tone_regions(tone_index(image, colors), colors, factor))
+        image = self._raster(prepared, plan_fill_layer(prepared, request, shading, view, scale=sampling.scale),
+                             size, sampling)
+        colors = palette(shading)
+        return Fill(vector=tone_regions(tone_index(image, colors), colors, VECTOR_SCALE))
 
     def _check_limits(self, prepared: PreparedMesh, request: RenderRequest) -> None:
         wire = request.lines.wireframe
@@ -239,6 +268,11 @@ class Renderer:
 
 def unpremultiply(image: Image) -> Image:
     """RGB / alpha where 0 < alpha < 255 (blending over a transparent clear premultiplies)."""
+    a = image[..., 3]
+    if not ((a > 0) & (a < 255)).any():  # nothing partly covered (unantialiased layers): the same, cheaper
+        out = image.copy()
+        out[a == 0] = 0
+        return out
     alpha = image[..., 3:4].astype(np.float32)
     rgb = image[..., :3].astype(np.float32)
     safe = np.where(alpha > 0, alpha, 1.0)

@@ -18,7 +18,7 @@ from typing import Literal
 
 import numpy as np
 
-from api_schemas.fill import Fill, NoFill
+from api_schemas.fill import Fill, HatchFill, NoFill
 from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
@@ -90,6 +90,48 @@ class HaloPlan:
         return line_width + 2 * self.width
 
 
+@dataclass(frozen=True, eq=False)
+class HatchPlan:
+    """A hatch fill resolved per band (band 0 the darkest), in target pixels.
+
+    ``spacing``: (bands,) float64 target pixels between lines, 0 = blank band; ``angle``:
+    (bands,) float64 radians; ``crossed``: (bands,) bool, a second direction at angle + 90°;
+    ``paper``: what shows between the lines (the clear color, premultiplied); ``object``: lines
+    are plane sections of the model (``space = object``); ``center``: (3,) the mesh's centre
+    and ``object_per_pixel`` the model units one target pixel spans there, which turn the
+    pixel spacing into the planes' spacing.
+    """
+
+    bands: int
+    spacing: np.ndarray
+    angle: np.ndarray
+    crossed: np.ndarray
+    ink: Ink
+    paper: RGBA
+    object: bool
+    center: np.ndarray
+    object_per_pixel: float
+
+
+def hatch_plan(fill: HatchFill, prepared: PreparedMesh, view: View, *, scale: int, paper: RGBA) -> HatchPlan:
+    """Per-band spacing, angles and crossing of ``fill``; its defaults: the lightest band
+    blank, band k spaced 4 × width × 1.5^k, every band at 45°."""
+    n = fill.bands
+    k = np.arange(n)
+    default = np.where(k == n - 1, 0.0, 4.0 * fill.width * 1.5 ** k)
+    spacing = np.asarray(fill.spacing, np.float64) if fill.spacing is not None else default
+    angles = np.asarray(fill.angles, np.float64) if fill.angles is not None else np.full(n, 45.0)
+    # model units per target pixel at the centre: d(pixel x)/d(model x) = P[0,0] / w · (W/2)
+    clip = view.mvp @ np.append(prepared.center, 1.0)
+    per_unit = view.proj[0, 0] / max(float(clip[3]), 1e-12) * view.width * scale / 2
+    return HatchPlan(
+        bands=n, spacing=spacing * scale, angle=np.radians(angles), crossed=k < fill.cross_from,
+        ink=Ink(fill.width * scale, fill.color, rgba(fill.color)), paper=paper,
+        object=fill.space == "object", center=np.asarray(prepared.center, np.float64),
+        object_per_pixel=1.0 / max(per_unit, 1e-30),
+    )
+
+
 SurfaceMethod = Literal["fill", "stencil_wireframe", "texture_wireframe", "none"]
 
 
@@ -106,6 +148,7 @@ class SurfacePlan:
     offset: PolygonOffset
     wire: Ink | None = None
     asset: bool = False
+    hatch: HatchPlan | None = None
 
 
 @dataclass(frozen=True)
@@ -165,7 +208,8 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     surface = SurfacePlan(method, request.fill, writes_depth=hidden.removed,
                           offset=fill_offset(lines.offset, plans),
                           wire=Ink.of(wire, scale) if surface_wire else None,
-                          asset=asset_colors(prepared, request.fill))
+                          asset=asset_colors(prepared, request.fill),
+                          hatch=_hatch(prepared, request.fill, view, scale, background_rgba(request.output.background)))
     passes = None
     if silhouette.enabled and not edge_silhouette:
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
@@ -181,12 +225,16 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
 def asset_colors(prepared: PreparedMesh, fill: Fill) -> bool:
     """Whether ``fill`` shades with the asset's colors: ``source`` asset, or auto on a mesh
     that has colors of its own."""
-    if isinstance(fill, NoFill):
+    if isinstance(fill, (NoFill, HatchFill)):
         return False
     return fill.source == "asset" or (fill.source == "auto" and prepared.has_colors)
 
 
-def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: int,
+def _hatch(prepared: PreparedMesh, fill: Fill, view: View, scale: int, paper: RGBA) -> HatchPlan | None:
+    return hatch_plan(fill, prepared, view, scale=scale, paper=paper) if isinstance(fill, HatchFill) else None
+
+
+def plan_fill_layer(prepared: PreparedMesh, request: RenderRequest, fill: Fill, view: View, *, scale: int,
                     asset: bool = False) -> FramePlan:
     """The surface of ``request`` alone, shaded by ``fill``, on a transparent background: the
     fill layer under an SVG's lines. Nothing else is drawn; depth is written as usual, pushed
@@ -196,7 +244,8 @@ def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: in
     return FramePlan(
         view=view, light=light_direction(request.light, view), scale=scale,
         clear=background_rgba("transparent"), background="transparent",
-        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset),
+        surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset,
+                            hatch=_hatch(prepared, fill, view, scale, background_rgba("transparent"))),
         silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
         hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
     )

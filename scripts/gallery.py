@@ -27,6 +27,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},
+    **{f"hatch-{space}": {"fill": {"mode": "hatch", "space": space}} for space in ("screen", "object")},
+    "hatch-svg": {"fill": {"mode": "hatch"}, "output": {"format": "svg", "svg_fill": "vector"}},
 }
 
 
@@ -51,11 +53,26 @@ def main() -> None:
             except InkmeshError as exc:
                 print(f"{mesh_path.stem:16s} {name:28s} skipped: {exc}")
                 continue
-            path = args.out / f"{mesh_path.stem}--{name}.png"
-            path.write_bytes(result.png())
+            if result.drawing is not None:  # SVG variants: the SVG, and its rasterisation as the tile
+                path = args.out / f"{mesh_path.stem}--{name}.svg"
+                path.write_bytes(result.svg())
+                tile = svg_tile(result.svg(), args.size)
+            else:
+                path = args.out / f"{mesh_path.stem}--{name}.png"
+                path.write_bytes(result.png())
+                tile = Image.fromarray(result.image)
             print(f"{mesh_path.stem:16s} {name:28s} {1000 * (time.perf_counter() - start):7.1f} ms  {path}")
-            tiles.append((name, Image.fromarray(result.image)))
+            tiles.append((name, tile))
         sheet(tiles, args.size).save(args.out / f"{mesh_path.stem}--sheet.png")
+
+
+def svg_tile(svg: bytes, size: int) -> Image.Image:
+    import io
+
+    import cairosvg  # test extra: rasterises the SVG variants for the contact sheet
+
+    png = cairosvg.svg2png(bytestring=svg, output_width=size, output_height=size)
+    return Image.open(io.BytesIO(png)).convert("RGBA")
 
 
 def sheet(tiles: list[tuple[str, Image.Image]], size: int, columns: int = 5) -> Image.Image:

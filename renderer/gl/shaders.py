@@ -34,6 +34,7 @@ _FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
           "gooch": "gooch.frag", "depth": "depth_only.frag"}
 _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
 _ASSET = (("ASSET_COLOR", "1"),)
+_HATCH = ("screen", "object")
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
@@ -46,6 +47,10 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_asset": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET) for mode in _LIT},
     **{f"fill_{mode}_asset_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _WIRE_TEXTURE)
        for mode in _LIT},
+    # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
+    **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},
+    **{f"fill_hatch_{space}_wire": ProgramSpec("hatch.vert", f"hatch_{space}.frag", defines=_WIRE_TEXTURE)
+       for space in _HATCH},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).

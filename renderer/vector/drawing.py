@@ -33,8 +33,11 @@ def visibility_scale(width: int, height: int) -> int:
 
 @dataclass(frozen=True)
 class Fill:
+    """The surface under the lines: a PNG, traced tone regions, or hatch lines (a layer)."""
+
     raster: bytes | None = None
     vector: list[Region] | None = None
+    hatch: LineLayer | None = None
 
 
 def build_drawing(
@@ -68,6 +71,8 @@ def build_drawing(
     if hidden:
         h = plan.hidden
         layers.insert(0, LineLayer("hidden", Stroke(h.ink.color, h.ink.width, h.dash), Polylines.concat(hidden)))
+    if fill.hatch is not None:
+        layers.insert(0, fill.hatch)  # the bottom pen: under hidden lines, without halos
     width, height = size
     return Drawing(
         width=width, height=height,

@@ -74,3 +74,21 @@ def test_the_request_is_not_rewritten() -> None:
     plan_frame(CUBE, request, view, scale=2)
     plan_frame(CUBE, request, view, vector=True)
     assert request.model_dump() == before
+
+
+def test_hatch_plan_resolves_bands_in_target_pixels() -> None:
+    p = plan({"fill": {"mode": "hatch", "width": 1.5, "cross_from": 1, "angles": [0, 90, 45, 30]}}, scale=2)
+    h = p.surface.hatch
+    assert h is not None and not h.object and h.ink.width == 3.0
+    assert h.spacing.tolist() == [12.0, 18.0, 27.0, 0.0]  # 4 x width x 1.5^k, lightest blank, x scale
+    assert h.crossed.tolist() == [True, False, False, False]
+    assert h.angle[1] == pytest.approx(1.5707963)
+    assert plan({"fill": {"mode": "toon"}}).surface.hatch is None
+
+
+def test_object_hatch_spacing_is_model_units_per_pixel_at_the_centre() -> None:
+    ortho = plan({"fill": {"mode": "hatch", "space": "object"}, "camera": {"projection": "orthographic"}})
+    h = ortho.surface.hatch
+    assert h is not None and h.object
+    # orthographic fit: the half height spans radius x margin (1.1) model units over 32 pixels
+    assert h.object_per_pixel == pytest.approx(CUBE.radius * 1.1 / 32)

@@ -1,15 +1,16 @@
-"""Surface fill pass: none (depth only), flat, lambert, toon, gooch."""
+"""Surface fill pass: none (depth only), flat, lambert, toon, gooch, hatch."""
 
 from __future__ import annotations
 
 import moderngl
 import numpy as np
 
-from api_schemas.fill import Fill, FlatFill, GoochFill, LambertFill, NoFill, ToonFill
+from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
 from renderer.camera import View
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
-from renderer.plan import Ink, SurfacePlan
+from renderer.plan import HatchPlan, Ink, SurfacePlan
+from renderer.raster.passes.hatch import bind_hatch, hatch_program_name
 from renderer.raster.passes.lines_texture import bind_wire_texture
 from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
@@ -20,7 +21,12 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
 
 
 def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
-                 asset: bool = False) -> moderngl.Program:
+                 asset: bool = False, hatch: HatchPlan | None = None) -> moderngl.Program:
+    """The program of ``fill``; a hatch fill's comes from its plan (screen or object space)."""
+    if isinstance(fill, HatchFill):
+        if hatch is None:
+            raise ValueError("a hatch fill is drawn from its HatchPlan")
+        return programs[hatch_program_name(hatch) + ("_wire" if wire else "")]
     return programs[_PROGRAM[type(fill)] + ("_asset" if asset else "") + ("_wire" if wire else "")]
 
 
@@ -30,8 +36,8 @@ def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
     wireframe (``surface.wire``) in the same pass."""
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
-    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset)
-    release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset)
+    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, hatch=surface.hatch)
+    release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
     depth_only = isinstance(fill, NoFill)
@@ -49,10 +55,11 @@ def draw_fill(t: PassTarget, surface: SurfacePlan, light: np.ndarray) -> None:
 
 def set_fill_uniforms(
     ctx: moderngl.Context, program: moderngl.Program, view: View, fill: Fill, light: np.ndarray,
-    *, asset: bool = False,
+    *, asset: bool = False, hatch: HatchPlan | None = None,
 ) -> list[moderngl.Texture]:
     """Uniforms of the fill program; returns textures to release after drawing. ``asset``:
-    the program takes its color from the asset (the fill's colors become tints/profiles)."""
+    the program takes its color from the asset (the fill's colors become tints/profiles);
+    ``hatch``: the bands of a hatch fill."""
     write_matrix(program, "u_mvp", view.mvp)
     if "u_view" in program:
         write_matrix(program, "u_view", view.view)
@@ -75,4 +82,6 @@ def set_fill_uniforms(
         uniform(program, "u_alpha").value = rgba(fill.color)[3]
     elif isinstance(fill, ToonFill):
         release = bind_toon(ctx, program, fill, view.orthographic, profile=asset)
+    elif isinstance(fill, HatchFill) and hatch is not None:
+        bind_hatch(program, hatch)
     return release

@@ -34,8 +34,8 @@ def draw_stencil_wireframe(t: PassTarget, surface: SurfacePlan, light: np.ndarra
     ctx, fbo, gpu = t.ctx, t.fbo, t.gpu
     fill = surface.fill
     offset = (surface.offset.factor, surface.offset.units)
-    program = fill_program(t.programs, fill)
-    release = set_fill_uniforms(ctx, program, t.view, fill, light)
+    program = fill_program(t.programs, fill, hatch=surface.hatch)
+    release = set_fill_uniforms(ctx, program, t.view, fill, light, hatch=surface.hatch)
     surface_vao = gpu.surface_vao(program)
     # Outlines mark whole pixels: no half-covered fringe.
     lines = set_line_uniforms(t, LineStroke(wire.width, wire.rgba, hard=True))

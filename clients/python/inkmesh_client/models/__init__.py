@@ -12,6 +12,8 @@ from .flat_fill_source import FlatFillSource
 from .gooch_fill import GoochFill
 from .gooch_fill_source import GoochFillSource
 from .halo import Halo
+from .hatch_fill import HatchFill
+from .hatch_fill_space import HatchFillSpace
 from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
@@ -70,6 +72,8 @@ __all__ = (
     "GoochFill",
     "GoochFillSource",
     "Halo",
+    "HatchFill",
+    "HatchFillSpace",
     "Health",
     "Hidden",
     "HiddenMode",

@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from ..models.camera import Camera
     from ..models.flat_fill import FlatFill
     from ..models.gooch_fill import GoochFill
+    from ..models.hatch_fill import HatchFill
     from ..models.lambert_fill import LambertFill
     from ..models.light import Light
     from ..models.lines import Lines
@@ -38,7 +39,8 @@ class RenderRequest:
             output (Output | Unset):
             camera (Camera | Unset): Orbit camera around the mesh's bounding sphere, or an explicit eye/target/up.
             light (Light | Unset):
-            fill (FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset): Surface shading; `mode` picks the model.
+            fill (FlatFill | GoochFill | HatchFill | LambertFill | NoFill | ToonFill | Unset): Surface shading; `mode` picks
+                the model.
             lines (Lines | Unset):
     """
 
@@ -46,11 +48,14 @@ class RenderRequest:
     output: Output | Unset = UNSET
     camera: Camera | Unset = UNSET
     light: Light | Unset = UNSET
-    fill: FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset = UNSET
+    fill: FlatFill | GoochFill | HatchFill | LambertFill | NoFill | ToonFill | Unset = (
+        UNSET
+    )
     lines: Lines | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.flat_fill import FlatFill
+        from ..models.gooch_fill import GoochFill
         from ..models.lambert_fill import LambertFill
         from ..models.no_fill import NoFill
         from ..models.toon_fill import ToonFill
@@ -83,6 +88,7 @@ class RenderRequest:
             or isinstance(self.fill, FlatFill)
             or isinstance(self.fill, LambertFill)
             or isinstance(self.fill, ToonFill)
+            or isinstance(self.fill, GoochFill)
         ):
             fill = self.fill.to_dict()
         else:
@@ -115,6 +121,7 @@ class RenderRequest:
         from ..models.camera import Camera
         from ..models.flat_fill import FlatFill
         from ..models.gooch_fill import GoochFill
+        from ..models.hatch_fill import HatchFill
         from ..models.lambert_fill import LambertFill
         from ..models.light import Light
         from ..models.lines import Lines
@@ -164,7 +171,7 @@ class RenderRequest:
 
         def _parse_fill(
             data: object,
-        ) -> FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset:
+        ) -> FlatFill | GoochFill | HatchFill | LambertFill | NoFill | ToonFill | Unset:
             if isinstance(data, Unset):
                 return data
             try:
@@ -199,11 +206,19 @@ class RenderRequest:
                 return fill_type_3
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                fill_type_4 = GoochFill.from_dict(data)
+
+                return fill_type_4
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            fill_type_4 = GoochFill.from_dict(data)
+            fill_type_5 = HatchFill.from_dict(data)
 
-            return fill_type_4
+            return fill_type_5
 
         fill = _parse_fill(d.pop("fill", UNSET))
 

@@ -285,6 +285,63 @@ export type Halo = {
 };
 
 /**
+ * HatchFill
+ *
+ * Tone from lines: the lit surface divided into ``bands`` by max(n·l, 0) (as the toon ramp
+ * divides it), band k (0 = darkest) drawn as parallel lines ``spacing[k]`` apart at
+ * ``angles[k]`` in ink ``color`` over the background; bands below ``cross_from`` add a
+ * crossing direction (cross-hatching).
+ */
+export type HatchFill = {
+    /**
+     * Mode
+     */
+    mode: 'hatch';
+    /**
+     * Bands
+     *
+     * Number of tone bands.
+     */
+    bands?: number;
+    /**
+     * Color
+     *
+     * Ink of the hatch lines (CSS hex).
+     */
+    color?: string;
+    /**
+     * Width
+     *
+     * Hatch line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Spacing
+     *
+     * Distance between neighbouring lines of each band in output pixels, darkest band first, one entry per band; 0 leaves a band blank. Default: the lightest band blank, band k (0 = darkest) 4 × width × 1.5^k.
+     */
+    spacing?: Array<number> | null;
+    /**
+     * Angles
+     *
+     * Line angle of each band in degrees, darkest band first, one entry per band: `screen`: counter-clockwise from the image's x axis; `object`: the angle of the slicing planes' normal in the model's xy plane, from its x axis. Default: 45 for every band.
+     */
+    angles?: Array<number> | null;
+    /**
+     * Cross From
+     *
+     * Bands 0 .. cross_from - 1 (the darkest) add lines at angle + 90 (cross-hatching); 0: none. At most `bands`.
+     */
+    cross_from?: number;
+    /**
+     * Space
+     *
+     * `screen`: straight parallel lines fixed to the image; `object`: the model cut by parallel planes, so lines stick to the surface as it turns; their density is kept near `spacing` on screen by nested levels (tonal art maps): lines are faded in or out in factors of 2 as the surface is seen smaller or larger.
+     */
+    space?: 'screen' | 'object';
+};
+
+/**
  * Health
  */
 export type Health = {
@@ -817,7 +874,9 @@ export type RenderRequest = {
         mode: 'toon';
     } & ToonFill) | ({
         mode: 'gooch';
-    } & GoochFill);
+    } & GoochFill) | ({
+        mode: 'hatch';
+    } & HatchFill);
     /**
      * Line types drawn over the surface.
      */
