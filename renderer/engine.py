@@ -20,7 +20,7 @@ from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.lru import LRU
 from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
-from renderer.plan import FramePlan, HatchPlan, asset_colors, plan_fill_layer, plan_frame
+from renderer.plan import FramePlan, HatchPlan, asset_colors, page_plan, plan_fill_layer, plan_frame
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance
 from renderer.raster.frame import draw_frame
@@ -38,6 +38,7 @@ from renderer.vector.hatch import (
     cut_along,
     hatch_lines,
 )
+from renderer.vector.page import on_page
 from renderer.vector.svg import Drawing, LineLayer, Stroke, write_svg
 
 
@@ -202,7 +203,8 @@ class Renderer:
             fill = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale)
         else:
             fill = self._svg_fill(prepared, request)
-        return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, fill)
+        drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, fill)
+        return on_page(drawing, page_plan(out))
 
     def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
                    items: np.ndarray | None, scale: int) -> Fill:

@@ -20,6 +20,7 @@ import numpy as np
 
 from api_schemas.fill import Fill, HatchFill, NoFill
 from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette
+from api_schemas.output import UNITS_PER_INCH, Output, page_size
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
 from renderer.linesets import LineKind, line_sets
@@ -266,3 +267,46 @@ def fill_offset(offset: Offset, lines: tuple[LinePlan, ...]) -> PolygonOffset:
 def halo_plan(halo: Halo, scale: int) -> HaloPlan | None:
     return HaloPlan(halo.width * scale, halo.shorten) if halo.width > 0 else None
 
+
+
+MERGE_TOLERANCE = 0.5  # output pixels: path ends this close are joined by pen_order optimize
+PEN_SIMPLIFY = 0.1  # output pixels: simplification of merged paths
+_DECIMALS = {"px": 2, "mm": 3, "in": 4}  # 0.01 px, 1 µm, 0.1 mil: finer than any pen
+
+
+@dataclass(frozen=True)
+class PagePlan:
+    """Where an SVG's drawing (``size`` output pixels) sits on its paper.
+
+    ``width``/``height``: the page in ``unit``; ``scale``: units per output pixel; ``offset``:
+    the drawing's top-left corner on the page (centred inside the margins); ``decimals``:
+    coordinate precision in that unit; ``optimize``: pen order (merge, simplify, order).
+    """
+
+    unit: str
+    width: float
+    height: float
+    scale: float
+    offset: tuple[float, float]
+    decimals: int
+    optimize: bool
+
+    @property
+    def identity(self) -> bool:
+        """The plain SVG: pixels, its own size, drawing order."""
+        return self.unit == "px" and self.scale == 1.0 and self.offset == (0.0, 0.0) and not self.optimize
+
+
+def page_plan(output: Output) -> PagePlan:
+    """The paper of an SVG ``output``: the drawing scaled to fit the page inside the margin
+    (uniformly: min of the two ratios) and centred; without a page, its own size in ``units``."""
+    w, h = output.width, output.height
+    if output.page is None:
+        scale = UNITS_PER_INCH[output.units] / 96.0
+        pw, ph, off = w * scale, h * scale, (0.0, 0.0)
+    else:
+        pw, ph = page_size(output.page, output.units)
+        m = output.margin
+        scale = min((pw - 2 * m) / w, (ph - 2 * m) / h)
+        off = ((pw - w * scale) / 2, (ph - h * scale) / 2)
+    return PagePlan(output.units, pw, ph, scale, off, _DECIMALS[output.units], output.pen_order == "optimize")

@@ -54,6 +54,19 @@ class LineLayer:
     halo: Halo | None = None
 
 
+@dataclass(frozen=True)
+class Page:
+    """The paper: ``width`` x ``height`` in ``unit`` ("" for px, "mm", "in"), coordinates in
+    that unit to ``decimals`` places; ``box``: (x, y, w, h) of the drawing's own frame on it
+    (where the raster fill goes)."""
+
+    width: float
+    height: float
+    unit: str
+    decimals: int
+    box: tuple[float, float, float, float]
+
+
 @dataclass(frozen=True, eq=False)
 class Drawing:
     width: int
@@ -64,34 +77,39 @@ class Drawing:
     layers: list[LineLayer]
     raster_fill: bytes | None = None  # PNG of the fill pass
     vector_fill: list[Region] | None = None  # stacked tone regions, bottom first
+    page: Page | None = None  # None: width x height pixels, coordinates in pixels
 
 
 def write_svg(d: Drawing) -> bytes:
+    page = d.page or Page(d.width, d.height, "", DECIMALS, (0.0, 0.0, d.width, d.height))
+    places = page.decimals
+    w, h = _num(page.width, places), _num(page.height, places)
     out = [
         '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n',
-        f'<svg {_NS} version="1.1" width="{d.width}" height="{d.height}" '
-        f'viewBox="0 0 {d.width} {d.height}">\n',
+        f'<svg {_NS} version="1.1" width="{w}{page.unit}" height="{h}{page.unit}" '
+        f'viewBox="0 0 {w} {h}">\n',
         f"<title>{escape(d.title)}</title>\n",
         f'<metadata id="inkmesh">{escape(d.metadata)}</metadata>\n',
     ]
     if d.background is not None:
-        out.append(f'<rect id="background" x="0" y="0" width="{d.width}" height="{d.height}" '
+        out.append(f'<rect id="background" x="0" y="0" width="{w}" height="{h}" '
                    f"{_paint('fill', d.background)}/>\n")
     if d.raster_fill is not None:
         href = "data:image/png;base64," + base64.b64encode(d.raster_fill).decode("ascii")
+        bx, by, bw, bh = (_num(v, places) for v in page.box)
         out.append(_layer_open("fill", ""))
-        out.append(f'<image x="0" y="0" width="{d.width}" height="{d.height}" '
+        out.append(f'<image x="{bx}" y="{by}" width="{bw}" height="{bh}" '
                    f'preserveAspectRatio="none" xlink:href="{href}"/>\n</g>\n')
     if d.vector_fill is not None:
         out.append(_layer_open("fill", 'stroke="none" fill-rule="evenodd"'))
         for region in d.vector_fill:
             r, g, b, a = region.color
             paint = _paint("fill", f"#{r:02x}{g:02x}{b:02x}{a:02x}")
-            out.append(f'<path {paint} d="{" ".join(path_data(region.rings))}"/>\n')
+            out.append(f'<path {paint} d="{" ".join(path_data(region.rings, places))}"/>\n')
         out.append("</g>\n")
     for layer in d.layers:
-        out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke)))
-        out.extend(_layer_paths(layer))
+        out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke, places)))
+        out.extend(_layer_paths(layer, places))
         out.append("</g>\n")
     out.append("</svg>\n")
     return "".join(out).encode("utf-8")
@@ -103,21 +121,21 @@ def _layer_open(name: str, attrs: str) -> str:
             + (f" {attrs}" if attrs else "") + ">\n")
 
 
-def _stroke_attrs(s: Stroke) -> str:
-    attrs = (f'fill="none" {_paint("stroke", s.color)} stroke-width="{_num(s.width)}" '
+def _stroke_attrs(s: Stroke, places: int = DECIMALS) -> str:
+    attrs = (f'fill="none" {_paint("stroke", s.color)} stroke-width="{_num(s.width, places)}" '
              'stroke-linecap="round" stroke-linejoin="round"')
     if s.dash > 0:
-        attrs += f' stroke-dasharray="{_num(s.dash)} {_num(s.dash)}"'
+        attrs += f' stroke-dasharray="{_num(s.dash, places)} {_num(s.dash, places)}"'
     return attrs
 
 
-def _layer_paths(layer: LineLayer) -> list[str]:
-    lines = [f'<path d="{d}"/>\n' for d in path_data(layer.lines)]
+def _layer_paths(layer: LineLayer, places: int = DECIMALS) -> list[str]:
+    lines = [f'<path d="{d}"/>\n' for d in path_data(layer.lines, places)]
     if layer.halo is None or len(layer.halo.lines) == 0:
         return lines
     s = layer.halo.stroke
-    style = f'{_paint("stroke", s.color)} stroke-width="{_num(s.width)}"'
-    halos = [f'<path {style} d="{d}"/>\n' for d in path_data(layer.halo.lines)]
+    style = f'{_paint("stroke", s.color)} stroke-width="{_num(s.width, places)}"'
+    halos = [f'<path {style} d="{d}"/>\n' for d in path_data(layer.halo.lines, places)]
     # Each line right after its own halo: order by (line, halo before line).
     key = np.concatenate([layer.halo.of_line * 2, np.arange(len(lines)) * 2 + 1])
     both = halos + lines
@@ -138,13 +156,13 @@ def _num(x: float, decimals: int = DECIMALS) -> str:
     return text.rstrip("0").rstrip(".") if "." in text else text
 
 
-def path_data(lines: Polylines) -> list[str]:
+def path_data(lines: Polylines, places: int = DECIMALS) -> list[str]:
     """One SVG path ``d`` per polyline: ``M x y L x y ...`` (``Z`` instead of a closed
-    loop's repeated last point)."""
+    loop's repeated last point), coordinates to ``places`` decimals."""
     if len(lines) == 0:
         return []
-    xy = np.round(lines.points[:, :2], DECIMALS) + 0.0  # + 0.0: no "-0"
-    text = np.char.mod(f"%.{DECIMALS}f", xy)
+    xy = np.round(lines.points[:, :2], places) + 0.0  # + 0.0: no "-0"
+    text = np.char.mod(f"%.{places}f", xy)
     text = np.char.rstrip(np.char.rstrip(text, "0"), ".")
     pairs = np.char.add(np.char.add(text[:, 0], " "), text[:, 1]).tolist()
     out = []

@@ -36,7 +36,11 @@ from .output import Output
 from .output_antialias import OutputAntialias
 from .output_background_type_1 import OutputBackgroundType1
 from .output_format import OutputFormat
+from .output_page_type_0 import OutputPageType0
+from .output_pen_order import OutputPenOrder
 from .output_svg_fill import OutputSvgFill
+from .output_units import OutputUnits
+from .page_size import PageSize
 from .part_summary import PartSummary
 from .problem import Problem
 from .readiness import Readiness
@@ -96,7 +100,11 @@ __all__ = (
     "OutputAntialias",
     "OutputBackgroundType1",
     "OutputFormat",
+    "OutputPageType0",
+    "OutputPenOrder",
     "OutputSvgFill",
+    "OutputUnits",
+    "PageSize",
     "PartSummary",
     "Problem",
     "Readiness",

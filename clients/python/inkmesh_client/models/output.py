@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, Self, TypeVar, cast
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 
@@ -11,8 +11,15 @@ from ..models.output_background_type_1 import (
     check_output_background_type_1,
 )
 from ..models.output_format import OutputFormat, check_output_format
+from ..models.output_page_type_0 import OutputPageType0, check_output_page_type_0
+from ..models.output_pen_order import OutputPenOrder, check_output_pen_order
 from ..models.output_svg_fill import OutputSvgFill, check_output_svg_fill
+from ..models.output_units import OutputUnits, check_output_units
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.page_size import PageSize
+
 
 T = TypeVar("T", bound="Output")
 
@@ -31,7 +38,19 @@ class Output:
         svg_fill (OutputSvgFill | Unset): The surface under the lines of an SVG (`format = svg` only): `none`: lines
             only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone
             regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8
-            bands). Default: 'none'.
+            bands; hatch: its lines, a layer of their own). Default: 'none'.
+        units (OutputUnits | Unset): SVG only: the unit of the document's size, viewBox, coordinates and of `page` and
+            `margin`: `px` (CSS pixels, 96 per inch), `mm` or `in`. Without a page the drawing keeps its `width` x `height`
+            pixels, written in this unit (at 96 px per inch). Default: 'px'.
+        page (None | OutputPageType0 | PageSize | Unset): SVG only: the paper. `A4` (210 x 297 mm), `A3` (297 x 420 mm),
+            `letter` (8.5 x 11 in), portrait, or `{width, height}` in `units`. The drawing (width x height pixels) is scaled
+            to fit inside the margins and centred; line widths scale with it. None: the drawing's own size.
+        margin (float | Unset): SVG only: blank border on every side of the page, in `units`; needs a `page`. Default:
+            0.0.
+        pen_order (OutputPenOrder | Unset): SVG only: `none`: paths in drawing order; `optimize` (for pen plotters):
+            within each layer (one pen), paths whose ends touch (within 0.5 px of the drawing) are merged, simplified (0.1
+            px) and ordered, each either way round, to cut pen-up travel (greedy nearest end, then 2-opt). Layers with halos
+            keep their far-to-near order, which the halos need. Default: 'none'.
     """
 
     format_: OutputFormat | Unset = "png"
@@ -40,8 +59,14 @@ class Output:
     background: OutputBackgroundType1 | str | Unset = "#ffffff"
     antialias: OutputAntialias | Unset = 4
     svg_fill: OutputSvgFill | Unset = "none"
+    units: OutputUnits | Unset = "px"
+    page: None | OutputPageType0 | PageSize | Unset = UNSET
+    margin: float | Unset = 0.0
+    pen_order: OutputPenOrder | Unset = "none"
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.page_size import PageSize
+
         format_: str | Unset = UNSET
         if not isinstance(self.format_, Unset):
             format_ = self.format_
@@ -66,6 +91,26 @@ class Output:
         if not isinstance(self.svg_fill, Unset):
             svg_fill = self.svg_fill
 
+        units: str | Unset = UNSET
+        if not isinstance(self.units, Unset):
+            units = self.units
+
+        page: dict[str, Any] | None | str | Unset
+        if isinstance(self.page, Unset):
+            page = UNSET
+        elif isinstance(self.page, str):
+            page = self.page
+        elif isinstance(self.page, PageSize):
+            page = self.page.to_dict()
+        else:
+            page = self.page
+
+        margin = self.margin
+
+        pen_order: str | Unset = UNSET
+        if not isinstance(self.pen_order, Unset):
+            pen_order = self.pen_order
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -81,11 +126,21 @@ class Output:
             field_dict["antialias"] = antialias
         if svg_fill is not UNSET:
             field_dict["svg_fill"] = svg_fill
+        if units is not UNSET:
+            field_dict["units"] = units
+        if page is not UNSET:
+            field_dict["page"] = page
+        if margin is not UNSET:
+            field_dict["margin"] = margin
+        if pen_order is not UNSET:
+            field_dict["pen_order"] = pen_order
 
         return field_dict
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.page_size import PageSize
+
         d = dict(src_dict)
         _format_ = d.pop("format", UNSET)
         format_: OutputFormat | Unset
@@ -127,6 +182,47 @@ class Output:
         else:
             svg_fill = check_output_svg_fill(_svg_fill)
 
+        _units = d.pop("units", UNSET)
+        units: OutputUnits | Unset
+        if isinstance(_units, Unset):
+            units = UNSET
+        else:
+            units = check_output_units(_units)
+
+        def _parse_page(data: object) -> None | OutputPageType0 | PageSize | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                page_type_0 = check_output_page_type_0(data)
+
+                return page_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                page_type_1 = PageSize.from_dict(data)
+
+                return page_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OutputPageType0 | PageSize | Unset, data)
+
+        page = _parse_page(d.pop("page", UNSET))
+
+        margin = d.pop("margin", UNSET)
+
+        _pen_order = d.pop("pen_order", UNSET)
+        pen_order: OutputPenOrder | Unset
+        if isinstance(_pen_order, Unset):
+            pen_order = UNSET
+        else:
+            pen_order = check_output_pen_order(_pen_order)
+
         output = cls(
             format_=format_,
             width=width,
@@ -134,6 +230,10 @@ class Output:
             background=background,
             antialias=antialias,
             svg_fill=svg_fill,
+            units=units,
+            page=page,
+            margin=margin,
+            pen_order=pen_order,
         )
 
         return output

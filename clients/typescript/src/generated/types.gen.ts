@@ -790,9 +790,53 @@ export type Output = {
     /**
      * Svg Fill
      *
-     * The surface under the lines of an SVG (`format = svg` only): `none`: lines only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8 bands).
+     * The surface under the lines of an SVG (`format = svg` only): `none`: lines only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8 bands; hatch: its lines, a layer of their own).
      */
     svg_fill?: 'none' | 'raster' | 'vector';
+    /**
+     * Units
+     *
+     * SVG only: the unit of the document's size, viewBox, coordinates and of `page` and `margin`: `px` (CSS pixels, 96 per inch), `mm` or `in`. Without a page the drawing keeps its `width` x `height` pixels, written in this unit (at 96 px per inch).
+     */
+    units?: 'px' | 'mm' | 'in';
+    /**
+     * Page
+     *
+     * SVG only: the paper. `A4` (210 x 297 mm), `A3` (297 x 420 mm), `letter` (8.5 x 11 in), portrait, or `{width, height}` in `units`. The drawing (width x height pixels) is scaled to fit inside the margins and centred; line widths scale with it. None: the drawing's own size.
+     */
+    page?: 'A4' | 'A3' | 'letter' | PageSize | null;
+    /**
+     * Margin
+     *
+     * SVG only: blank border on every side of the page, in `units`; needs a `page`.
+     */
+    margin?: number;
+    /**
+     * Pen Order
+     *
+     * SVG only: `none`: paths in drawing order; `optimize` (for pen plotters): within each layer (one pen), paths whose ends touch (within 0.5 px of the drawing) are merged, simplified (0.1 px) and ordered, each either way round, to cut pen-up travel (greedy nearest end, then 2-opt). Layers with halos keep their far-to-near order, which the halos need.
+     */
+    pen_order?: 'none' | 'optimize';
+};
+
+/**
+ * PageSize
+ *
+ * A page of any size, portrait or landscape, in ``output.units``.
+ */
+export type PageSize = {
+    /**
+     * Width
+     *
+     * In `output.units`.
+     */
+    width: number;
+    /**
+     * Height
+     *
+     * In `output.units`.
+     */
+    height: number;
 };
 
 /**

@@ -1,0 +1,248 @@
+"""Pen order for plotters: paths merged where they touch, simplified, and ordered (each
+either way round) to cut pen-up travel.
+
+Pen-up travel of a layer is the sum of the gaps between one path's last point and the
+next path's first point, in drawing order (:func:`travel`).
+
+- :func:`merge_touching`: every path end is matched to the nearest end of another path
+  within ``tolerance`` when that choice is mutual; matched ends join paths into chains
+  (followed with arrays: darts and Wyllie's pointer jumping, as in
+  :mod:`renderer.vector.polylines`), each chain one path.
+- :func:`greedy_order`: from the origin, always the path with the nearest free end next,
+  entered at that end (vpype's ``linesort`` does the same). This one step is sequential —
+  each choice depends on the last — so it is a loop over paths, with the k-d tree of free
+  ends rebuilt whenever half of it is used up (``O(p log p)`` in all).
+- :func:`two_opt`: improves the greedy tour with 2-opt moves, each reversing a run of paths
+  (and every path in it): for path i, the move joining i's end to the end of j (one of
+  the ``NEIGHBOURS`` nearest) is taken when it shortens the tour; a few sweeps.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
+from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
+from scipy.spatial import cKDTree  # type: ignore[import-untyped]
+
+from renderer.vector.polylines import Polylines, _jump_to_end, simplify
+
+Floats = NDArray[np.float64]
+Ints = NDArray[np.int64]
+
+NEIGHBOURS = 8  # candidate ends per 2-opt move
+SWEEPS = 2  # 2-opt passes over the tour (a third gains ~2 % for as much time again)
+
+
+def travel(lines: Polylines) -> float:
+    """Pen-up length: gaps between consecutive paths (pixels, or whatever the points are in)."""
+    if len(lines) < 2:
+        return 0.0
+    ends = lines.points[lines.offsets[1:-1] - 1, :2]
+    starts = lines.points[lines.offsets[1:-1], :2]
+    return float(np.hypot(*(starts - ends).T).sum())
+
+
+def optimize(lines: Polylines, *, merge: float, tolerance: float) -> Polylines:
+    """``lines`` merged within ``merge``, simplified within ``tolerance``, ordered."""
+    if len(lines) < 2:
+        return lines
+    merged = merge_touching(lines, merge)
+    if len(merged) < len(lines):  # joints to smooth out (the drawing's paths are simplified already)
+        lines = simplify(merged, tolerance)
+    order, flip = greedy_order(lines)
+    order, flip = two_opt(lines, order, flip)
+    return oriented(lines, order, flip)
+
+
+def _ends(lines: Polylines) -> tuple[Floats, Floats]:
+    return lines.points[lines.offsets[:-1], :2], lines.points[lines.offsets[1:] - 1, :2]
+
+
+def merge_touching(lines: Polylines, tolerance: float) -> Polylines:
+    """Open paths whose ends lie within ``tolerance`` of each other joined into one.
+
+    End ``2i`` is path i's first point, ``2i + 1`` its last. A dart ``2i`` walks path i
+    forward (in at end 2i, out at 2i + 1), ``2i + 1`` backward; the dart after ``d`` enters
+    at the end matched to ``d``'s exit end ``d ^ 1``: ``next[d] = partner[d ^ 1]``.
+    """
+    p = len(lines)
+    start, end = _ends(lines)
+    xy = np.empty((2 * p, 2))
+    xy[0::2], xy[1::2] = start, end
+    open_ = ~lines.closed & (np.hypot(*(end - start).T) > tolerance)
+    usable = np.repeat(open_, 2)
+    partner = np.full(2 * p, -1, np.int64)
+    ids = np.flatnonzero(usable)
+    if len(ids) >= 2:
+        k = min(3, len(ids))
+        dist, near = cKDTree(xy[ids]).query(xy[ids], k=k)
+        near = ids[near]
+        # the nearest end that is not this end nor the other end of the same path
+        other = (near // 2) != (ids // 2)[:, None]
+        first = np.argmax(other, axis=1)
+        rows = np.arange(len(ids))
+        cand = np.where(other[rows, first] & (dist[rows, first] <= tolerance), near[rows, first], -1)
+        best = np.full(2 * p, -1, np.int64)
+        best[ids] = cand
+        mutual = (best >= 0) & (best[np.maximum(best, 0)] == np.arange(2 * p))
+        partner[mutual] = best[mutual]
+    if not (partner >= 0).any():
+        return lines
+    darts = np.arange(2 * p)
+    nxt = partner[darts ^ 1]
+    # A cycle of paths has no head (a dart entering at an unmatched end): cut each before
+    # its lowest dart. Its two directions are two components; the one whose lowest dart is
+    # even (forward on its lowest path) is kept.
+    linked = nxt >= 0
+    graph = coo_matrix((np.ones(int(linked.sum())), (darts[linked], nxt[linked])), shape=(2 * p, 2 * p))
+    _, comp = connected_components(graph, directed=True, connection="weak")
+    free_in = partner < 0
+    comp_open = np.zeros(int(comp.max()) + 1, bool)
+    np.logical_or.at(comp_open, comp, free_in)
+    lowest = np.full(len(comp_open), 2 * p, np.int64)
+    np.minimum.at(lowest, comp, darts)
+    cut = ~comp_open[comp] & (darts == lowest[comp])
+    nxt[np.isin(nxt, np.flatnonzero(cut))] = -1
+    last, to_end = _jump_to_end(nxt, int(np.ceil(np.log2(2 * p))) + 1)
+    # each open chain exists in both directions: keep the one whose head is below its reverse's
+    keep = (free_in & (darts <= (last ^ 1))) | (cut & (darts % 2 == 0))
+    heads = np.flatnonzero(keep)
+    chain_by_last = np.full(2 * p, -1, np.int64)
+    chain_by_last[last[heads]] = np.arange(len(heads))
+    chain = chain_by_last[last]
+    member = np.flatnonzero(chain >= 0)
+    rank = to_end[heads][chain[member]] - to_end[member]
+    order = member[np.lexsort((rank, chain[member]))]
+    return _splice(lines, order, chain[order])
+
+
+def _splice(lines: Polylines, darts: Ints, chain: Ints) -> Polylines:
+    """Paths ``darts // 2`` in order, reversed for odd darts, concatenated per ``chain``."""
+    path = darts // 2
+    back = darts % 2 == 1
+    sizes = lines.sizes[path]
+    start = np.repeat(lines.offsets[:-1][path], sizes)
+    local = np.arange(int(sizes.sum())) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+    flip = np.repeat(back, sizes)
+    idx = start + np.where(flip, np.repeat(sizes, sizes) - 1 - local, local)
+    points = lines.points[idx]
+    per_chain = np.bincount(chain, weights=sizes, minlength=int(chain.max()) + 1 if len(chain) else 0)
+    offsets = np.concatenate([[0], np.cumsum(per_chain)]).astype(np.int64)
+    single = np.bincount(chain) == 1
+    closed = single & lines.closed[path[np.searchsorted(chain, np.arange(len(single)))]]
+    return Polylines(points, offsets, closed)
+
+
+def greedy_order(lines: Polylines) -> tuple[Ints, NDArray[np.bool_]]:
+    """Order and reversal: from (0, 0), the path with the nearest free end next.
+
+    Sequential by nature (each step starts where the last ended): a loop over paths on
+    Python scalars, the k-d tree of free ends queried for the 8 nearest and rebuilt from
+    the free ends whenever half of it is used.
+    """
+    p = len(lines)
+    start, end = _ends(lines)
+    xy = np.vstack([start, end])  # end e: path e % p, its last point when e >= p
+    used = bytearray(p)
+    order = np.empty(p, np.int64)
+    flip = np.zeros(p, bool)
+    ids = np.arange(2 * p)
+    ids_list = ids.tolist()
+    tree = cKDTree(xy)
+    sx, sy, ex, ey = start[:, 0].tolist(), start[:, 1].tolist(), end[:, 0].tolist(), end[:, 1].tolist()
+    at = (0.0, 0.0)
+    dead = 0
+    for step in range(p):
+        k = min(8, len(ids_list))
+        e = -1
+        while e < 0:
+            near = np.atleast_1d(tree.query(at, k=k)[1]).tolist()
+            for n in near:
+                c = ids_list[n]
+                if not used[c % p]:
+                    e = c
+                    break
+            k = min(2 * k, len(ids_list))
+        path = e % p
+        used[path] = 1
+        order[step] = path
+        if e >= p:
+            flip[step] = True
+            at = (sx[path], sy[path])
+        else:
+            at = (ex[path], ey[path])
+        dead += 2
+        if dead * 2 > len(ids_list) and step + 1 < p:  # half the tree is used ends: rebuild it
+            free = np.frombuffer(bytes(used), np.uint8) == 0
+            ids = np.flatnonzero(np.concatenate([free, free]))
+            ids_list = ids.tolist()
+            tree = cKDTree(xy[ids])
+            dead = 0
+    return order, flip
+
+
+def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> tuple[Ints, NDArray[np.bool_]]:
+    """2-opt on the open tour of oriented paths: reversing positions i+1..j replaces the gaps
+    (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1}).
+
+    Candidates j: the ``NEIGHBOURS`` positions whose exit is nearest i's exit (k-d tree,
+    once per sweep); moves are applied as found (a loop over positions, on Python lists).
+    """
+    p = len(order)
+    if p < 4:
+        return order, flip
+    start, end = _ends(lines)
+    order_l, flip_l = order.tolist(), flip.tolist()
+    for _ in range(SWEEPS):
+        o, f = np.asarray(order_l), np.asarray(flip_l)
+        first = np.where(f[:, None], end[o], start[o])  # entry point per position
+        last = np.where(f[:, None], start[o], end[o])
+        near = cKDTree(last).query(last, k=min(NEIGHBOURS + 1, p))[1].tolist()
+        fx, fy = first[:, 0].tolist(), first[:, 1].tolist()
+        lx, ly = last[:, 0].tolist(), last[:, 1].tolist()
+        # positions move as runs reverse: track where the path first placed at q now is
+        slot = list(range(p))  # slot[q]: current position of the element placed at q this sweep
+        at = list(range(p))  # at[i]: which original q sits at position i
+        rev = [False] * p  # walked the other way round than at the sweep's start
+        improved = False
+        for i in range(p - 1):
+            qi, qn = at[i], at[i + 1]
+            ox, oy = lx[qi], ly[qi]
+            gap_i = math.hypot(fx[qn] - ox, fy[qn] - oy)
+            best, best_j = 1e-9, -1
+            for q in near[qi]:
+                j = slot[q]
+                if j <= i + 1:
+                    continue
+                gain = gap_i - math.hypot(lx[q] - ox, ly[q] - oy)
+                if j + 1 < p:
+                    r = at[j + 1]
+                    gain += math.hypot(fx[r] - lx[q], fy[r] - ly[q]) - math.hypot(fx[r] - fx[qn], fy[r] - fy[qn])
+                if gain > best:
+                    best, best_j = gain, j
+            if best_j < 0:
+                continue
+            j = best_j
+            run = at[i + 1:j + 1][::-1]
+            at[i + 1:j + 1] = run
+            for pos, q in enumerate(run, start=i + 1):
+                slot[q] = pos
+                # the run is walked the other way: its entries and exits swap
+                fx[q], lx[q] = lx[q], fx[q]
+                fy[q], ly[q] = ly[q], fy[q]
+                rev[q] = not rev[q]
+            improved = True
+        order_l = [order_l[q] for q in at]
+        flip_l = [flip_l[q] != rev[q] for q in at]
+        if not improved:
+            break
+    return np.asarray(order_l, np.int64), np.asarray(flip_l, bool)
+
+
+def oriented(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> Polylines:
+    """The paths ``order``, each reversed where ``flip``."""
+    darts = order * 2 + flip.astype(np.int64)
+    return _splice(lines, darts, np.arange(len(order)))
