@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat"]
+PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat", "engraving",
+                     "plotter"]
 
 # Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
 # the caller's subtree replaces the base's instead of merging into it (a backface_fill
@@ -62,6 +63,21 @@ PRESETS: dict[str, dict[str, Any]] = {
             "material_boundary": {"enabled": True, "width": 1.5},
             "hidden": {"mode": "dashed", "color": "#5a5a5a"},
         },
+    },
+    # hatching that follows the form (plane sections, five bands, the two darkest crossed)
+    # under the contour and the creases
+    "engraving": {
+        "fill": {"mode": "hatch", "space": "object", "bands": 5, "width": 0.8,
+                 "spacing": [3.0, 3.5, 4.5, 6.0, 0.0], "angles": [30.0, 30.0, 30.0, 30.0, 30.0],
+                 "cross_from": 2},
+        "lines": {"silhouette": {"width": 2.0}, "crease": {"angle": 45.0, "width": 1.0}},
+    },
+    # a pen plotter's SVG: lines and screen hatching, on A4 in mm, pen order optimized
+    "plotter": {
+        "output": {"format": "svg", "svg_fill": "vector", "units": "mm", "page": "A4", "margin": 15.0,
+                   "pen_order": "optimize"},
+        "fill": {"mode": "hatch", "space": "screen", "width": 1.0},
+        "lines": {"silhouette": {"width": 1.5}, "crease": {"width": 1.0}, "boundary": {"width": 1.0}},
     },
 }
 

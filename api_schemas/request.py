@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Self
 
 from pydantic import Field, model_validator
 
 from api_schemas.base import Strict
 from api_schemas.camera import Camera, Light
-from api_schemas.fill import Fill, ToonFill
+from api_schemas.fill import Fill, HatchFill, ToonFill
 from api_schemas.lines import Lines
 from api_schemas.output import Output
 from api_schemas.presets import BASE, PRESETS, PresetName, deep_merge
@@ -38,6 +38,16 @@ class RenderRequest(Strict):
         if isinstance(preset, str) and preset in PRESETS:
             base = deep_merge(BASE, PRESETS[preset])
         return deep_merge(base, data)
+
+    @model_validator(mode="after")
+    def _vector_hatch_is_screen_space(self) -> Self:
+        out = self.output
+        if isinstance(self.fill, HatchFill) and self.fill.space == "object" and out.format == "svg" \
+                and out.svg_fill == "vector":
+            raise ValueError("the SVG's vector hatch lines are screen-space: object-space hatching is drawn "
+                             "in PNG and as svg_fill 'raster'; set fill.space to 'screen' or output.svg_fill "
+                             "to 'raster'")
+        return self
 
 
 def preset_request(name: str) -> RenderRequest:

@@ -19,6 +19,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from pydantic import ValidationError
+
 from api_schemas.request import RenderRequest
 from renderer import InkmeshError, Renderer
 
@@ -53,8 +55,12 @@ def digests(size: int, meshes: Path = MESHES, *, svg: bool = True) -> dict[str, 
                     }
                     if fmt == "svg":
                         out_params.setdefault("svg_fill", "vector")
-                    request = RenderRequest.model_validate({**params, "output": out_params})
                     key = f"{mesh_path.stem}/{name}/{fmt}"
+                    try:  # a variant may fix its format (the plotter preset is SVG only)
+                        request = RenderRequest.model_validate({**params, "output": out_params})
+                    except ValidationError:
+                        out[key] = "invalid request"
+                        continue
                     try:
                         result = renderer.render(prepared, request)
                         data = result.svg() if fmt == "svg" else result.image.tobytes()

@@ -32,3 +32,12 @@ def test_bad_hatch_fields_are_named(fill: dict[str, Any], words: str) -> None:
 def test_hatch_defaults() -> None:
     fill = RenderRequest.model_validate({"fill": {"mode": "hatch"}}).fill
     assert fill.mode == "hatch" and fill.bands == 4 and fill.space == "screen" and fill.color == "#000000"
+
+
+def test_object_space_vector_hatch_is_refused_with_the_way_out() -> None:
+    with pytest.raises(ValidationError, match="set fill.space to 'screen' or output.svg_fill to 'raster'"):
+        RenderRequest.model_validate({"fill": {"mode": "hatch", "space": "object"},
+                                      "output": {"format": "svg", "svg_fill": "vector"}})
+    ok = RenderRequest.model_validate({"fill": {"mode": "hatch", "space": "object"},
+                                       "output": {"format": "svg", "svg_fill": "raster"}})
+    assert ok.output.svg_fill == "raster"

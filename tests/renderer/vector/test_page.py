@@ -97,3 +97,14 @@ def test_every_plotter_field_changes_the_svg(renderer, change: dict[str, Any]) -
 def test_default_svg_is_unchanged_by_the_page_step(renderer) -> None:  # type: ignore[no-untyped-def]
     root = parse(_svg(renderer, cube_obj(2.0)))
     assert (root.get("width"), root.get("height"), root.get("viewBox")) == ("400", "300", "0 0 400 300")
+
+
+def test_the_plotter_preset_draws_hatch_and_lines_on_a4(renderer) -> None:  # type: ignore[no-untyped-def]
+    prepared = renderer.load(uv_sphere_obj(24, 48), "obj")
+    svg = renderer.render(prepared, RenderRequest.model_validate({"preset": "plotter"})).svg()
+    root = parse(svg)
+    assert (root.get("width"), root.get("height")) == ("210mm", "297mm")
+    g = layers(root)
+    assert "hatch" in g and "silhouette" in g and len(layer_lines(g["hatch"])) > 20
+    x, y = _all_points(svg).T
+    assert x.min() >= 15 - 1e-3 and x.max() <= 195 + 1e-3 and y.min() >= 15 - 1e-3 and y.max() <= 282 + 1e-3

@@ -1,14 +1,24 @@
 from typing import Literal
 
 RenderRequestPresetType0 = Literal[
-    "flat", "halo", "hidden_line", "lambert", "technical", "toon", "wireframe"
-]
-
-RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
+    "engraving",
     "flat",
     "halo",
     "hidden_line",
     "lambert",
+    "plotter",
+    "technical",
+    "toon",
+    "wireframe",
+]
+
+RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
+    "engraving",
+    "flat",
+    "halo",
+    "hidden_line",
+    "lambert",
+    "plotter",
     "technical",
     "toon",
     "wireframe",
