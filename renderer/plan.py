@@ -19,8 +19,9 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from api_schemas.fill import Fill, GoochFill, LambertFill, NoFill, ToonFill
+from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
 from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette, Smooth
+from api_schemas.output import UNITS_PER_INCH, Output, page_size
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
 from renderer.linesets import LineKind, line_sets
@@ -96,6 +97,48 @@ class HaloPlan:
         return line_width + 2 * self.width
 
 
+@dataclass(frozen=True, eq=False)
+class HatchPlan:
+    """A hatch fill resolved per band (band 0 the darkest), in target pixels.
+
+    ``spacing``: (bands,) float64 target pixels between lines, 0 = blank band; ``angle``:
+    (bands,) float64 radians; ``crossed``: (bands,) bool, a second direction at angle + 90°;
+    ``paper``: what shows between the lines (the clear color, premultiplied); ``object``: lines
+    are plane sections of the model (``space = object``); ``center``: (3,) the mesh's centre
+    and ``object_per_pixel`` the model units one target pixel spans there, which turn the
+    pixel spacing into the planes' spacing.
+    """
+
+    bands: int
+    spacing: np.ndarray
+    angle: np.ndarray
+    crossed: np.ndarray
+    ink: Ink
+    paper: RGBA
+    object: bool
+    center: np.ndarray
+    object_per_pixel: float
+
+
+def hatch_plan(fill: HatchFill, prepared: PreparedMesh, view: View, *, scale: int, paper: RGBA) -> HatchPlan:
+    """Per-band spacing, angles and crossing of ``fill``; its defaults: the lightest band
+    blank, band k spaced 4 × width × 1.5^k, every band at 45°."""
+    n = fill.bands
+    k = np.arange(n)
+    default = np.where(k == n - 1, 0.0, 4.0 * fill.width * 1.5 ** k)
+    spacing = np.asarray(fill.spacing, np.float64) if fill.spacing is not None else default
+    angles = np.asarray(fill.angles, np.float64) if fill.angles is not None else np.full(n, 45.0)
+    # model units per target pixel at the centre: d(pixel x)/d(model x) = P[0,0] / w · (W/2)
+    clip = view.mvp @ np.append(prepared.center, 1.0)
+    per_unit = view.proj[0, 0] / max(float(clip[3]), 1e-12) * view.width * scale / 2
+    return HatchPlan(
+        bands=n, spacing=spacing * scale, angle=np.radians(angles), crossed=k < fill.cross_from,
+        ink=Ink(fill.width * scale, fill.color, rgba(fill.color)), paper=paper,
+        object=fill.space == "object", center=np.asarray(prepared.center, np.float64),
+        object_per_pixel=1.0 / max(per_unit, 1e-30),
+    )
+
+
 SurfaceMethod = Literal["fill", "stencil_wireframe", "texture_wireframe", "none"]
 
 
@@ -113,6 +156,7 @@ class SurfacePlan:
     wire: Ink | None = None
     asset: bool = False
     smoothing: int = 0  # shading-normal diffusion steps (lit fills)
+    hatch: HatchPlan | None = None
 
 
 @dataclass(frozen=True)
@@ -172,7 +216,8 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     surface = SurfacePlan(method, request.fill, writes_depth=hidden.removed,
                           offset=fill_offset(lines.offset, plans),
                           wire=Ink.of(wire, scale) if surface_wire else None,
-                          asset=asset_colors(prepared, request.fill), smoothing=smoothing_of(request.fill))
+                          asset=asset_colors(prepared, request.fill), smoothing=smoothing_of(request.fill),
+                          hatch=_hatch(prepared, request.fill, view, scale, background_rgba(request.output.background)))
     passes = None
     if silhouette.enabled and not edge_silhouette:
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
@@ -192,13 +237,17 @@ def smoothing_of(fill: Fill) -> int:
 
 def asset_colors(prepared: PreparedMesh, fill: Fill) -> bool:
     """Whether ``fill`` shades with the asset's colors: ``source`` asset, or auto on a mesh
-    that has colors of its own."""
-    if isinstance(fill, NoFill):
+    that has colors of its own (the fills with a ``source``: flat, lambert, toon, gooch)."""
+    if not isinstance(fill, (FlatFill, LambertFill, ToonFill, GoochFill)):
         return False
     return fill.source == "asset" or (fill.source == "auto" and prepared.has_colors)
 
 
-def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: int,
+def _hatch(prepared: PreparedMesh, fill: Fill, view: View, scale: int, paper: RGBA) -> HatchPlan | None:
+    return hatch_plan(fill, prepared, view, scale=scale, paper=paper) if isinstance(fill, HatchFill) else None
+
+
+def plan_fill_layer(prepared: PreparedMesh, request: RenderRequest, fill: Fill, view: View, *, scale: int,
                     asset: bool = False) -> FramePlan:
     """The surface of ``request`` alone, shaded by ``fill``, on a transparent background: the
     fill layer under an SVG's lines. Nothing else is drawn; depth is written as usual, pushed
@@ -209,7 +258,8 @@ def plan_fill_layer(request: RenderRequest, fill: Fill, view: View, *, scale: in
         view=view, light=light_direction(request.light, view), scale=scale,
         clear=background_rgba("transparent"), background="transparent",
         surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset,
-                            smoothing=smoothing_of(fill)),
+                            smoothing=smoothing_of(fill),
+                            hatch=_hatch(prepared, fill, view, scale, background_rgba("transparent"))),
         silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
         hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
     )
@@ -230,3 +280,46 @@ def fill_offset(offset: Offset, lines: tuple[LinePlan, ...]) -> PolygonOffset:
 def halo_plan(halo: Halo, scale: int) -> HaloPlan | None:
     return HaloPlan(halo.width * scale, halo.shorten) if halo.width > 0 else None
 
+
+
+MERGE_TOLERANCE = 0.5  # output pixels: path ends this close are joined by pen_order optimize
+PEN_SIMPLIFY = 0.1  # output pixels: simplification of merged paths
+_DECIMALS = {"px": 2, "mm": 3, "in": 4}  # 0.01 px, 1 µm, 0.1 mil: finer than any pen
+
+
+@dataclass(frozen=True)
+class PagePlan:
+    """Where an SVG's drawing (``size`` output pixels) sits on its paper.
+
+    ``width``/``height``: the page in ``unit``; ``scale``: units per output pixel; ``offset``:
+    the drawing's top-left corner on the page (centred inside the margins); ``decimals``:
+    coordinate precision in that unit; ``optimize``: pen order (merge, simplify, order).
+    """
+
+    unit: str
+    width: float
+    height: float
+    scale: float
+    offset: tuple[float, float]
+    decimals: int
+    optimize: bool
+
+    @property
+    def identity(self) -> bool:
+        """The plain SVG: pixels, its own size, drawing order."""
+        return self.unit == "px" and self.scale == 1.0 and self.offset == (0.0, 0.0) and not self.optimize
+
+
+def page_plan(output: Output) -> PagePlan:
+    """The paper of an SVG ``output``: the drawing scaled to fit the page inside the margin
+    (uniformly: min of the two ratios) and centred; without a page, its own size in ``units``."""
+    w, h = output.width, output.height
+    if output.page is None:
+        scale = UNITS_PER_INCH[output.units] / 96.0
+        pw, ph, off = w * scale, h * scale, (0.0, 0.0)
+    else:
+        pw, ph = page_size(output.page, output.units)
+        m = output.margin
+        scale = min((pw - 2 * m) / w, (ph - 2 * m) / h)
+        off = ((pw - w * scale) / 2, (ph - h * scale) / 2)
+    return PagePlan(output.units, pw, ph, scale, off, _DECIMALS[output.units], output.pen_order == "optimize")

@@ -12,6 +12,8 @@ from .flat_fill_source import FlatFillSource
 from .gooch_fill import GoochFill
 from .gooch_fill_source import GoochFillSource
 from .halo import Halo
+from .hatch_fill import HatchFill
+from .hatch_fill_space import HatchFillSpace
 from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
@@ -34,7 +36,11 @@ from .output import Output
 from .output_antialias import OutputAntialias
 from .output_background_type_1 import OutputBackgroundType1
 from .output_format import OutputFormat
+from .output_page_type_0 import OutputPageType0
+from .output_pen_order import OutputPenOrder
 from .output_svg_fill import OutputSvgFill
+from .output_units import OutputUnits
+from .page_size import PageSize
 from .part_summary import PartSummary
 from .problem import Problem
 from .readiness import Readiness
@@ -71,6 +77,8 @@ __all__ = (
     "GoochFill",
     "GoochFillSource",
     "Halo",
+    "HatchFill",
+    "HatchFillSpace",
     "Health",
     "Hidden",
     "HiddenMode",
@@ -93,7 +101,11 @@ __all__ = (
     "OutputAntialias",
     "OutputBackgroundType1",
     "OutputFormat",
+    "OutputPageType0",
+    "OutputPenOrder",
     "OutputSvgFill",
+    "OutputUnits",
+    "PageSize",
     "PartSummary",
     "Problem",
     "Readiness",

@@ -291,6 +291,63 @@ export type Halo = {
 };
 
 /**
+ * HatchFill
+ *
+ * Tone from lines: the lit surface divided into ``bands`` by max(n·l, 0) (as the toon ramp
+ * divides it), band k (0 = darkest) drawn as parallel lines ``spacing[k]`` apart at
+ * ``angles[k]`` in ink ``color`` over the background; bands below ``cross_from`` add a
+ * crossing direction (cross-hatching).
+ */
+export type HatchFill = {
+    /**
+     * Mode
+     */
+    mode: 'hatch';
+    /**
+     * Bands
+     *
+     * Number of tone bands.
+     */
+    bands?: number;
+    /**
+     * Color
+     *
+     * Ink of the hatch lines (CSS hex).
+     */
+    color?: string;
+    /**
+     * Width
+     *
+     * Hatch line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Spacing
+     *
+     * Distance between neighbouring lines of each band in output pixels, darkest band first, one entry per band; 0 leaves a band blank. Default: the lightest band blank, band k (0 = darkest) 4 × width × 1.5^k.
+     */
+    spacing?: Array<number> | null;
+    /**
+     * Angles
+     *
+     * Line angle of each band in degrees, darkest band first, one entry per band: `screen`: counter-clockwise from the image's x axis; `object`: the angle of the slicing planes' normal in the model's xy plane, from its x axis. Default: 45 for every band.
+     */
+    angles?: Array<number> | null;
+    /**
+     * Cross From
+     *
+     * Bands 0 .. cross_from - 1 (the darkest) add lines at angle + 90 (cross-hatching); 0: none. At most `bands`.
+     */
+    cross_from?: number;
+    /**
+     * Space
+     *
+     * `screen`: straight parallel lines fixed to the image; `object`: the model cut by parallel planes, so lines stick to the surface as it turns; their density is kept near `spacing` on screen by nested levels (tonal art maps): lines are faded in or out in factors of 2 as the surface is seen smaller or larger.
+     */
+    space?: 'screen' | 'object';
+};
+
+/**
  * Health
  */
 export type Health = {
@@ -753,9 +810,53 @@ export type Output = {
     /**
      * Svg Fill
      *
-     * The surface under the lines of an SVG (`format = svg` only): `none`: lines only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8 bands).
+     * The surface under the lines of an SVG (`format = svg` only): `none`: lines only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8 bands; hatch: its lines, a layer of their own).
      */
     svg_fill?: 'none' | 'raster' | 'vector';
+    /**
+     * Units
+     *
+     * SVG only: the unit of the document's size, viewBox, coordinates and of `page` and `margin`: `px` (CSS pixels, 96 per inch), `mm` or `in`. Without a page the drawing keeps its `width` x `height` pixels, written in this unit (at 96 px per inch).
+     */
+    units?: 'px' | 'mm' | 'in';
+    /**
+     * Page
+     *
+     * SVG only: the paper. `A4` (210 x 297 mm), `A3` (297 x 420 mm), `letter` (8.5 x 11 in), portrait, or `{width, height}` in `units`. The drawing (width x height pixels) is scaled to fit inside the margins and centred; line widths scale with it. None: the drawing's own size.
+     */
+    page?: 'A4' | 'A3' | 'letter' | PageSize | null;
+    /**
+     * Margin
+     *
+     * SVG only: blank border on every side of the page, in `units`; needs a `page`.
+     */
+    margin?: number;
+    /**
+     * Pen Order
+     *
+     * SVG only: `none`: paths in drawing order; `optimize` (for pen plotters): within each layer (one pen), paths whose ends touch (within 0.5 px of the drawing) are merged, simplified (0.1 px) and ordered, each either way round, to cut pen-up travel (greedy nearest end, then 2-opt). Layers with halos keep their far-to-near order, which the halos need.
+     */
+    pen_order?: 'none' | 'optimize';
+};
+
+/**
+ * PageSize
+ *
+ * A page of any size, portrait or landscape, in ``output.units``.
+ */
+export type PageSize = {
+    /**
+     * Width
+     *
+     * In `output.units`.
+     */
+    width: number;
+    /**
+     * Height
+     *
+     * In `output.units`.
+     */
+    height: number;
 };
 
 /**
@@ -809,7 +910,7 @@ export type RenderRequest = {
      *
      * Named preset applied under the other fields (see GET /v1/presets).
      */
-    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | null;
+    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'engraving' | 'plotter' | null;
     /**
      * Format, size, background, antialiasing.
      */
@@ -837,7 +938,9 @@ export type RenderRequest = {
         mode: 'toon';
     } & ToonFill) | ({
         mode: 'gooch';
-    } & GoochFill);
+    } & GoochFill) | ({
+        mode: 'hatch';
+    } & HatchFill);
     /**
      * Line types drawn over the surface.
      */
