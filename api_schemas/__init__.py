@@ -29,12 +29,13 @@ from api_schemas.problems import (
     ValidationProblem,
 )
 from api_schemas.request import RenderRequest, preset_request
+from api_schemas.views import Turntable, ViewCamera
 
 __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
     "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
     "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Specular",
-    "TextureSilhouette", "ToneCount", "ToonFill", "UnavailableProblem", "UnsupportedFormatProblem",
-    "ValidationProblem", "WorkerState", "Wireframe", "preset_request",
+    "TextureSilhouette", "ToneCount", "ToonFill", "Turntable", "UnavailableProblem", "UnsupportedFormatProblem",
+    "ValidationProblem", "ViewCamera", "WorkerState", "Wireframe", "preset_request",
 ]

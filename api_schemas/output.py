@@ -1,4 +1,4 @@
-"""Output image: format, size, background, antialiasing."""
+"""Output image: format, size, background, antialiasing; for many views, their layout."""
 
 from __future__ import annotations
 
@@ -9,14 +9,24 @@ from pydantic import Field
 from api_schemas.base import Background, Strict
 
 Side = Annotated[int, Field(ge=1, le=4096, description="Pixels; the service may set a lower limit.")]
+Layout = Literal["single", "sheet", "animation", "sprite"]
+ProjectionMethod = Literal["first_angle", "third_angle"]
+
+# Layout options and the layouts they apply to: set to anything but their default under
+# another layout, they would be ignored, so RenderRequest refuses them.
+LAYOUT_OPTIONS: dict[str, tuple[Layout, ...]] = {
+    "columns": ("sheet", "sprite"), "gap": ("sheet", "sprite"), "labels": ("sheet",),
+    "fps": ("animation",), "loop": ("animation",), "projection_method": ("sheet",), "iso": ("sheet",),
+}
 
 
 class Output(Strict):
-    format: Literal["png", "svg"] = Field(
-        "png", description="`png`: 8-bit RGBA raster. `svg`: vector line drawing."
+    format: Literal["png", "svg", "webp", "apng"] = Field(
+        "png", description="`png`: 8-bit RGBA raster. `svg`: vector line drawing. `webp`, `apng`: "
+        "animated (lossless WebP, animated PNG), `layout = animation` only.",
     )
-    width: Side = 800
-    height: Side = 800
+    width: Side = Field(800, description="Pixels, of each view when there are several.")
+    height: Side = Field(800, description="Pixels, of each view when there are several.")
     background: Background = Field(
         "#ffffff", description="CSS hex color, or `transparent` for an alpha background."
     )
@@ -32,3 +42,31 @@ class Output(Strict):
         "`vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as "
         "one region; lambert and gooch posterized into 8 bands).",
     )
+    layout: Layout | None = Field(
+        None,
+        description="Default: `single` for one camera, `animation` for `format` `webp` or `apng`, "
+        "else `sheet` for several views. `single`: one view (`camera`). With `views`, `turntable` or "
+        "`projection_method`: `sheet`: the views in a grid, one PNG or SVG (one "
+        "`<g id=\"view-<name>\">` per view); `animation`: one animated image, a frame per view "
+        "(`format` `webp` or `apng`); `sprite`: the views side by side in one PNG, their "
+        "rectangles in the `X-Inkmesh-Sprite` response header (JSON).",
+    )
+    columns: Annotated[int, Field(ge=1, le=64)] | None = Field(
+        None, description="Views per row (`sheet`: default the ceiling of √n; `sprite`: default all in one row)."
+    )
+    gap: Annotated[int, Field(ge=0, le=256)] = Field(
+        0, description="Pixels of background between the tiles of a `sheet` or `sprite`."
+    )
+    labels: bool = Field(False, description="`sheet`: each view's name in a 20 px band under its tile.")
+    fps: Annotated[int, Field(ge=1, le=60)] = Field(12, description="`animation`: frames per second.")
+    loop: Annotated[int, Field(ge=0, le=65535)] = Field(
+        0, description="`animation`: times the animation plays; 0 = forever."
+    )
+    projection_method: ProjectionMethod | None = Field(
+        None,
+        description="Drawing sheet (`layout = sheet`, no `views`): orthographic front (from +Z), "
+        "top (from +Y) and right (from +X) views at one shared scale, arranged by first-angle "
+        "(top below the front, right view left of it) or third-angle projection (top above, "
+        "right view to the right). The `three_view` preset sets it.",
+    )
+    iso: bool = Field(False, description="Drawing sheet: add an isometric view (`view-iso`) in the free corner.")

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat"]
+PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat",
+                     "three_view"]
 
 # Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
 # the caller's subtree replaces the base's instead of merging into it (a backface_fill
@@ -62,6 +63,16 @@ PRESETS: dict[str, dict[str, Any]] = {
             "material_boundary": {"enabled": True, "width": 1.5},
             "hidden": {"mode": "dashed", "color": "#5a5a5a"},
         },
+    },
+    # a drawing sheet: orthographic front, top and right views, one scale, hidden lines dashed
+    "three_view": {
+        "fill": {"mode": "none"},
+        "lines": {
+            "silhouette": {"width": 1.5},
+            "crease": {"angle": 30.0, "width": 1.0},
+            "hidden": {"mode": "dashed", "width": 0.75},
+        },
+        "output": {"projection_method": "third_angle"},
     },
 }
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any, Self
 
 from pydantic import Field, model_validator
 
@@ -10,8 +10,9 @@ from api_schemas.base import Strict
 from api_schemas.camera import Camera, Light
 from api_schemas.fill import Fill, ToonFill
 from api_schemas.lines import Lines
-from api_schemas.output import Output
+from api_schemas.output import LAYOUT_OPTIONS, Layout, Output
 from api_schemas.presets import BASE, PRESETS, PresetName, deep_merge
+from api_schemas.views import MAX_VIEWS, Turntable, ViewCamera
 
 
 class RenderRequest(Strict):
@@ -27,6 +28,13 @@ class RenderRequest(Strict):
     light: Light = Field(default_factory=Light, description="One directional light.")
     fill: Fill = Field(default_factory=ToonFill, description="Surface shading; `mode` picks the model.")
     lines: Lines = Field(default_factory=Lines, description="Line types drawn over the surface.")
+    views: Annotated[list[ViewCamera], Field(min_length=1, max_length=MAX_VIEWS)] | None = Field(
+        None, description="Several cameras instead of `camera`, each rendered with everything else "
+        "of the request (the mesh is prepared once); `output.layout` says how they come back.",
+    )
+    turntable: Turntable | None = Field(
+        None, description="Evenly spaced orbit views all around the mesh instead of `camera`.",
+    )
 
     @model_validator(mode="before")
     @classmethod
@@ -38,6 +46,64 @@ class RenderRequest(Strict):
         if isinstance(preset, str) and preset in PRESETS:
             base = deep_merge(BASE, PRESETS[preset])
         return deep_merge(base, data)
+
+    @model_validator(mode="after")
+    def _views_are_consistent(self) -> Self:
+        sources = self._view_sources()
+        if len(sources) > 1:
+            raise ValueError(f"{' and '.join(sources)} each give the views: use one")
+        if sources and self.camera != Camera():
+            raise ValueError(f"camera would be ignored: {sources[0]} gives the cameras (put the "
+                             "camera's fields into each view)")
+        layout, o = self.layout, self.output
+        if sources and layout == "single":
+            raise ValueError(f"{sources[0]} gives several views: set output.layout to 'sheet', "
+                             "'animation' or 'sprite' (or leave it out)")
+        if not sources and layout != "single":
+            raise ValueError(f"output.layout {layout!r} lays out several views: give "
+                             "views, turntable or output.projection_method")
+        if (o.format in ("webp", "apng")) != (layout == "animation"):
+            raise ValueError(f"output.format {o.format!r} and output.layout {layout!r} do not go "
+                             "together: layout 'animation' is encoded as 'webp' or 'apng', the other "
+                             "layouts as 'png' or 'svg'")
+        if o.format == "svg" and layout == "sprite":
+            raise ValueError("output.layout 'sprite' is a PNG strip: use output.format 'png'")
+        fields = type(o).model_fields
+        stray = sorted(name for name, layouts in LAYOUT_OPTIONS.items()
+                       if getattr(o, name) != fields[name].default and layout not in layouts)
+        if stray:
+            raise ValueError(f"output.{', output.'.join(stray)} would be ignored under output.layout "
+                             f"{layout!r}: " + "; ".join(
+                                 f"{n} applies to layout {' or '.join(LAYOUT_OPTIONS[n])}" for n in stray))
+        if o.iso and o.projection_method is None:
+            raise ValueError("output.iso adds a view to a drawing sheet: set output.projection_method")
+        if self.views is not None:
+            names = [v.name for v in self.views if v.name is not None]
+            twice = sorted({n for n in names if names.count(n) > 1})
+            if twice:
+                raise ValueError(f"views: the name {twice[0]!r} is used twice; view names must differ")
+        return self
+
+    def _view_sources(self) -> list[str]:
+        return [name for name, given in (("views", self.views is not None),
+                                         ("turntable", self.turntable is not None),
+                                         ("output.projection_method", self.output.projection_method is not None))
+                if given]
+
+    @property
+    def layout(self) -> Layout:
+        """``output.layout``, or when absent: ``animation`` for an animated format, ``sheet``
+        for several views, ``single`` for one camera."""
+        if self.output.layout is not None:
+            return self.output.layout
+        if self.output.format in ("webp", "apng"):
+            return "animation"
+        return "sheet" if self._view_sources() else "single"
+
+    @property
+    def multi_view(self) -> bool:
+        """Several views (``views``, ``turntable`` or a drawing sheet), not one ``camera``."""
+        return self.layout != "single"
 
 
 def preset_request(name: str) -> RenderRequest:

@@ -79,6 +79,11 @@ def make_view(
         distance = radius * camera.margin / math.sin(half) if not ortho else 3 * radius
         eye = center + direction * distance
         target, up = center, np.array([0.0, 1.0, 0.0])
+        if abs(camera.elevation) == 90:
+            # straight above (below): +Y is the view direction, so take the orbit's limit as
+            # the elevation reaches ±90, screen-up away from (toward) the azimuth's side:
+            # the top view of a drawing sheet (azimuth 0) has +X right and -Z up
+            up = -math.copysign(1.0, camera.elevation) * np.array([math.sin(az), 0.0, math.cos(az)])
     else:
         eye = np.asarray(camera.eye, dtype=np.float64)
         target = np.asarray(camera.target, dtype=np.float64) if camera.target else center

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from typing import Any
 
@@ -22,7 +21,7 @@ from renderer.lru import LRU
 from renderer.mesh import Mesh, content_hash, detect_format, load_mesh
 from renderer.plan import FramePlan, asset_colors, plan_fill_layer, plan_frame
 from renderer.prepared import PreparedMesh
-from renderer.provenance import provenance
+from renderer.provenance import provenance, provenance_json
 from renderer.raster.frame import draw_frame
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
@@ -37,6 +36,7 @@ from renderer.vector.fill import (
     tone_regions,
 )
 from renderer.vector.svg import Drawing, write_svg
+from renderer.views import Progress, ViewsResult, view_request, view_specs
 
 
 class RenderResult:
@@ -67,15 +67,16 @@ class RenderResult:
             raise RenderError("this render has no vector drawing; request output.format 'svg'")
         return write_svg(self.drawing)
 
+    @property
+    def headers(self) -> dict[str, str]:
+        """Response headers that belong to the bytes: none for one view."""
+        return {}
+
     def encode(self, *, level: int = 1) -> tuple[bytes, str]:
         """The bytes the request's ``output.format`` asks for, and their media type."""
         if self.provenance["request"]["output"]["format"] == "svg":
             return self.svg(), "image/svg+xml"
         return self.png(level=level), "image/png"
-
-
-def provenance_json(p: dict[str, Any]) -> str:
-    return json.dumps(p, sort_keys=True, separators=(",", ":"))
 
 
 class _Cached:
@@ -158,7 +159,34 @@ class Renderer:
     @in_context
     def render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
         """Render ``request``: the raster image, or for ``output.format = svg`` the vector
-        drawing (its raster image made only when asked for)."""
+        drawing (its raster image made only when asked for). One camera: a multi-view
+        request goes to :meth:`render_views`."""
+        if request.multi_view:
+            raise RenderError(f"this request has output.layout {request.layout!r}, several "
+                              "views: render it with render_views (or run)")
+        return self._render(prepared, request)
+
+    @in_context
+    def render_views(self, prepared: PreparedMesh, request: RenderRequest, *,
+                     progress: Progress | None = None) -> ViewsResult:
+        """Render every view of a multi-view request in this context, the mesh prepared
+        once; ``progress(done, total)`` after each view (it may raise to stop the work)."""
+        specs = view_specs(request)
+        renders = []
+        for spec in specs:
+            renders.append(self._render(prepared, view_request(request, spec.camera)))
+            if progress is not None:
+                progress(len(renders), len(specs))
+        return ViewsResult(request, specs, renders, {"renderer": self.info.renderer, "gl_version": self.info.version})
+
+    def run(self, prepared: PreparedMesh, request: RenderRequest, *,
+            progress: Progress | None = None) -> RenderResult | ViewsResult:
+        """:meth:`render` or :meth:`render_views`, as the request has one view or several."""
+        if request.multi_view:
+            return self.render_views(prepared, request, progress=progress)
+        return self.render(prepared, request)
+
+    def _render(self, prepared: PreparedMesh, request: RenderRequest) -> RenderResult:
         self._check_limits(prepared, request)
         out = request.output
         view = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from importlib import metadata
 from typing import Any
 
@@ -32,3 +33,8 @@ def provenance(request: RenderRequest, view: View, info: GLInfo) -> dict[str, An
         "gl_version": info.version,
         "version": package_version(),
     }
+
+
+def provenance_json(p: dict[str, Any]) -> str:
+    """Provenance as compact JSON with sorted keys (deterministic: same render, same text)."""
+    return json.dumps(p, sort_keys=True, separators=(",", ":"))

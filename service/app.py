@@ -56,6 +56,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
-                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After"])
+                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After",
+                                                                      "X-Inkmesh-Sprite", "Location"])
     app.add_middleware(RequestMetrics, metrics=metrics)
     return app

@@ -10,6 +10,8 @@ from typing import Any
 
 from pydantic import ValidationError
 
+OUTPUT_FORMATS = ("png", "svg", "webp", "apng")  # -o's extension picks output.format
+
 
 def _params(text: str | None) -> dict[str, Any]:
     """``--params``: inline JSON, or the path of a JSON file."""
@@ -35,11 +37,13 @@ def _render(args: argparse.Namespace) -> int:
         params["preset"] = args.preset
     out = Path(args.output)
     fmt = out.suffix.lower().lstrip(".")
-    if fmt not in ("png", "svg"):
-        raise SystemExit(f"inkmesh: output must end in .png or .svg, not {out.name!r}")
+    if fmt not in OUTPUT_FORMATS:
+        raise SystemExit(f"inkmesh: output must end in {', '.join('.' + f for f in OUTPUT_FORMATS)}, not {out.name!r}")
     params.setdefault("output", {})
     if isinstance(params["output"], dict):
         params["output"]["format"] = fmt
+        if fmt in ("webp", "apng"):  # an animated format is the animation layout
+            params["output"].setdefault("layout", "animation")
     try:
         request = RenderRequest.model_validate(params)
     except ValidationError as exc:
@@ -53,12 +57,13 @@ def _render(args: argparse.Namespace) -> int:
     try:
         renderer = Renderer()
         prepared = renderer.load(data, mesh_path.name, model=args.model)
-        result = renderer.render(prepared, request)
-        out.write_bytes(result.svg() if fmt == "svg" else result.png())
+        result = renderer.run(prepared, request)
+        out.write_bytes(result.encode()[0])
     except InkmeshError as exc:
         print(f"inkmesh: {exc}", file=sys.stderr)
         return 1
-    print(f"wrote {out} ({request.output.width}x{request.output.height}, {result.provenance['renderer']})")
+    views = f"{len(result.provenance['views'])} views of " if "views" in result.provenance else ""
+    print(f"wrote {out} ({views}{request.output.width}x{request.output.height}, {result.provenance['renderer']})")
     return 0
 
 
@@ -90,11 +95,12 @@ def _serve(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="inkmesh", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
-    render = sub.add_parser("render", help="render a mesh file to PNG or SVG")
+    render = sub.add_parser("render", help="render a mesh file to PNG, SVG, or animated WebP / APNG")
     render.add_argument("mesh", help="mesh file: OBJ, STL, PLY, OFF, GLB/glTF, 3MF, or a .zip of a model "
                         "and the files it references (OBJ + MTL + images, glTF + .bin + images)")
     render.add_argument("--model", help="in a .zip holding several models: the one to render (its path in the zip)")
-    render.add_argument("-o", "--output", required=True, help="output file; .png or .svg decides the format")
+    render.add_argument("-o", "--output", required=True, help="output file; its extension picks output.format: .png, .svg, or .webp / .apng "
+                        "(an animation: give turntable or views in --params)")
     render.add_argument("--preset", help="named preset (see `inkmesh presets`)")
     render.add_argument("--params", help="RenderRequest fields as JSON, or a JSON file")
     render.set_defaults(func=_render)

@@ -129,7 +129,8 @@ def material_color_index(image: Image, items: NDArray[np.uint32], face_material:
             strip = PIL.Image.fromarray(np.ascontiguousarray(rgb[None, :, :]), "RGB")
             quantized = strip.quantize(colors=max_colors, method=PIL.Image.Quantize.MEDIANCUT)
             inverse = np.asarray(quantized, dtype=np.int64)[0]
-            used = np.asarray(quantized.getpalette()[: 3 * max_colors], np.uint8).reshape(-1, 3)
+            palette_rgb = quantized.getpalette() or []  # a quantized image always has one
+            used = np.asarray(palette_rgb[: 3 * max_colors], np.uint8).reshape(-1, 3)
             table = used[: int(inverse.max()) + 1]
         else:
             table = np.stack([(unique >> 16) & 255, (unique >> 8) & 255, unique & 255], axis=1).astype(np.uint8)

@@ -67,47 +67,63 @@ class Drawing:
 
 
 def write_svg(d: Drawing) -> bytes:
-    out = [
-        '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n',
-        f'<svg {_NS} version="1.1" width="{d.width}" height="{d.height}" '
-        f'viewBox="0 0 {d.width} {d.height}">\n',
-        f"<title>{escape(d.title)}</title>\n",
-        f'<metadata id="inkmesh">{escape(d.metadata)}</metadata>\n',
-    ]
+    out = svg_head(d.width, d.height, d.title, d.metadata)
     if d.background is not None:
-        out.append(f'<rect id="background" x="0" y="0" width="{d.width}" height="{d.height}" '
-                   f"{_paint('fill', d.background)}/>\n")
-    if d.raster_fill is not None:
-        href = "data:image/png;base64," + base64.b64encode(d.raster_fill).decode("ascii")
-        out.append(_layer_open("fill", ""))
-        out.append(f'<image x="0" y="0" width="{d.width}" height="{d.height}" '
-                   f'preserveAspectRatio="none" xlink:href="{href}"/>\n</g>\n')
-    if d.vector_fill is not None:
-        out.append(_layer_open("fill", 'stroke="none" fill-rule="evenodd"'))
-        for region in d.vector_fill:
-            r, g, b, a = region.color
-            paint = _paint("fill", f"#{r:02x}{g:02x}{b:02x}{a:02x}")
-            out.append(f'<path {paint} d="{" ".join(path_data(region.rings))}"/>\n')
-        out.append("</g>\n")
-    for layer in d.layers:
-        out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke)))
-        out.extend(_layer_paths(layer))
-        out.append("</g>\n")
+        out.append(background_rect(d.width, d.height, d.background))
+    out.extend(drawing_layers(d))
     out.append("</svg>\n")
     return "".join(out).encode("utf-8")
 
 
-def _layer_open(name: str, attrs: str) -> str:
+def svg_head(width: int, height: int, title: str, metadata: str) -> list[str]:
+    """The XML declaration, the ``<svg>`` start tag, ``<title>`` and ``<metadata>``."""
+    return [
+        '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n',
+        f'<svg {_NS} version="1.1" width="{width}" height="{height}" '
+        f'viewBox="0 0 {width} {height}">\n',
+        f"<title>{escape(title)}</title>\n",
+        f'<metadata id="inkmesh">{escape(metadata)}</metadata>\n',
+    ]
+
+
+def background_rect(width: int, height: int, color: str) -> str:
+    return f'<rect id="background" x="0" y="0" width="{width}" height="{height}" {paint("fill", color)}/>\n'
+
+
+def drawing_layers(d: Drawing, prefix: str = "") -> list[str]:
+    """The fill and line layers of ``d``, bottom first; each ``<g>`` id is ``prefix`` + the
+    layer name (ids stay unique when several drawings share one SVG), its label the name."""
+    out: list[str] = []
+    if d.raster_fill is not None:
+        href = "data:image/png;base64," + base64.b64encode(d.raster_fill).decode("ascii")
+        out.append(_layer_open("fill", "", prefix))
+        out.append(f'<image x="0" y="0" width="{d.width}" height="{d.height}" '
+                   f'preserveAspectRatio="none" xlink:href="{href}"/>\n</g>\n')
+    if d.vector_fill is not None:
+        out.append(_layer_open("fill", 'stroke="none" fill-rule="evenodd"', prefix))
+        for region in d.vector_fill:
+            r, g, b, a = region.color
+            color = paint("fill", f"#{r:02x}{g:02x}{b:02x}{a:02x}")
+            out.append(f'<path {color} d="{" ".join(path_data(region.rings))}"/>\n')
+        out.append("</g>\n")
+    for layer in d.layers:
+        out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke), prefix))
+        out.extend(_layer_paths(layer))
+        out.append("</g>\n")
+    return out
+
+
+def _layer_open(name: str, attrs: str, prefix: str = "") -> str:
     label = quoteattr(name)
-    return (f"<g id={label} inkscape:groupmode=\"layer\" inkscape:label={label}"
+    return (f"<g id={quoteattr(prefix + name)} inkscape:groupmode=\"layer\" inkscape:label={label}"
             + (f" {attrs}" if attrs else "") + ">\n")
 
 
 def _stroke_attrs(s: Stroke) -> str:
-    attrs = (f'fill="none" {_paint("stroke", s.color)} stroke-width="{_num(s.width)}" '
+    attrs = (f'fill="none" {paint("stroke", s.color)} stroke-width="{num(s.width)}" '
              'stroke-linecap="round" stroke-linejoin="round"')
     if s.dash > 0:
-        attrs += f' stroke-dasharray="{_num(s.dash)} {_num(s.dash)}"'
+        attrs += f' stroke-dasharray="{num(s.dash)} {num(s.dash)}"'
     return attrs
 
 
@@ -116,7 +132,7 @@ def _layer_paths(layer: LineLayer) -> list[str]:
     if layer.halo is None or len(layer.halo.lines) == 0:
         return lines
     s = layer.halo.stroke
-    style = f'{_paint("stroke", s.color)} stroke-width="{_num(s.width)}"'
+    style = f'{paint("stroke", s.color)} stroke-width="{num(s.width)}"'
     halos = [f'<path {style} d="{d}"/>\n' for d in path_data(layer.halo.lines)]
     # Each line right after its own halo: order by (line, halo before line).
     key = np.concatenate([layer.halo.of_line * 2, np.arange(len(lines)) * 2 + 1])
@@ -124,16 +140,16 @@ def _layer_paths(layer: LineLayer) -> list[str]:
     return [both[i] for i in np.argsort(key, kind="stable")]
 
 
-def _paint(prop: str, color: str) -> str:
+def paint(prop: str, color: str) -> str:
     """``fill``/``stroke`` colour and opacity: SVG 1.1 has no #rrggbbaa."""
     hexes = hex8(color)
     attrs = f'{prop}="#{hexes[:6]}"'
     if hexes[6:] != "ff":
-        attrs += f' {prop}-opacity="{_num(int(hexes[6:], 16) / 255, 3)}"'
+        attrs += f' {prop}-opacity="{num(int(hexes[6:], 16) / 255, 3)}"'
     return attrs
 
 
-def _num(x: float, decimals: int = DECIMALS) -> str:
+def num(x: float, decimals: int = DECIMALS) -> str:
     text = f"{round(float(x), decimals) + 0.0:.{decimals}f}"
     return text.rstrip("0").rstrip(".") if "." in text else text
 

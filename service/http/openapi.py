@@ -60,12 +60,18 @@ def image(*codes: int) -> dict[int | str, dict[str, Any]]:
     headers, a 304, then the problem+json entries for ``codes``."""
     binary = {"schema": {"type": "string", "format": "binary"}}
     return {
-        200: {"description": "The rendered image.",
-              "content": {"image/png": binary, "image/svg+xml": binary},
+        200: {"description": "The rendered image (several views: a sheet, animation or sprite strip, "
+                             "as `output.layout` says).",
+              "content": {"image/png": binary, "image/svg+xml": binary, "image/webp": binary,
+                          "image/apng": binary},
               "headers": {
                   "ETag": {"schema": {"type": "string"}, "description": "Weak tag of mesh + resolved params."},
                   "Cache-Control": {"schema": {"type": "string"}},
                   "X-Inkmesh-Renderer": {"schema": {"type": "string"}, "description": "GL renderer string of the worker."},
+                  "X-Inkmesh-Sprite": {"schema": {"type": "string"}, "description": "`output.layout = sprite` "
+                                       "only: JSON `{width, height, frames: [{name, x, y, width, height, "
+                                       "camera}]}`, each frame's rectangle in the strip (pixels, top-left "
+                                       "origin) and its camera."},
               }},
         304: {"description": "If-None-Match matched: the image is unchanged."},
         **errors(*codes),

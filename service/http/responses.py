@@ -49,6 +49,7 @@ def not_modified(etag: str, max_age_s: int) -> Response:
 def image_response(reply: Rendered, etag: str, max_age_s: int) -> Response:
     headers = cache_headers(etag, max_age_s)
     headers[RENDERER_HEADER] = reply.renderer.encode("ascii", "replace").decode()
+    headers.update(reply.headers)
     return Response(reply.body, media_type=reply.media_type, headers=headers)
 
 

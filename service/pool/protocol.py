@@ -10,7 +10,7 @@ dispatcher's view of each worker is exact (a worker handles one job at a time).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 from api_schemas.meshes import MeshStats
@@ -63,6 +63,7 @@ class Rendered:
     renderer: str
     parsed: bool
     held: tuple[str, ...]
+    headers: dict[str, str] = field(default_factory=dict)  # that belong to the bytes (a sprite's frames)
 
 
 @dataclass(frozen=True)

@@ -21,5 +21,5 @@ def warm_up(renderer: Renderer) -> None:
     prepared = renderer.prepare(mesh)
     for name in PRESETS:
         request = RenderRequest.model_validate({"preset": name, "output": {"width": _SIZE, "height": _SIZE}})
-        renderer.render(prepared, request).png()
+        renderer.run(prepared, request).encode()
     renderer.forget("warmup")

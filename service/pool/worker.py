@@ -73,8 +73,10 @@ class Worker:
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
-            body, media_type = self.renderer.render(prepared, job.request).encode(level=self.config.png_level)
-            return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held())
+            result = self.renderer.run(prepared, job.request)
+            body, media_type = result.encode(level=self.config.png_level)
+            return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held(),
+                            result.headers)
         except InkmeshError as exc:
             return Failed(type(exc).__name__, str(exc), self.renderer.held())
         except MemoryError:

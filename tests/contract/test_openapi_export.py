@@ -40,7 +40,8 @@ def test_responses_declare_media_types_and_problem_schemas() -> None:
     for path in ("/v1/render", "/v1/meshes/{mesh_id}/render"):
         op = spec["paths"][path]["post"]
         binary = {"schema": {"type": "string", "format": "binary"}}
-        assert op["responses"]["200"]["content"] == {"image/png": binary, "image/svg+xml": binary}
+        assert op["responses"]["200"]["content"] == {"image/png": binary, "image/svg+xml": binary,
+                                                     "image/webp": binary, "image/apng": binary}
         assert op["responses"]["503"]["headers"]["Retry-After"]["required"] is True
         problems = {code: r["content"]["application/problem+json"]["schema"]["$ref"].rsplit("/", 1)[-1]
                     for code, r in op["responses"].items() if code[0] in "45"}

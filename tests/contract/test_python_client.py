@@ -22,7 +22,9 @@ from inkmesh_client.models import (
     Problem,
     RenderForm,
     RenderRequest,
+    Turntable,
     ValidationProblem,
+    ViewCamera,
 )
 from inkmesh_client.types import File
 from liveserver import LiveServer
@@ -61,7 +63,8 @@ def test_every_preset_renders_by_id(client: Client, suzanne: MeshInfo, fmt: str)
         assert response.status_code == 200, (name, response.content[:300])
         assert response.headers["content-type"] == ("image/png" if fmt == "png" else "image/svg+xml")
         size = png_size(response.content) if fmt == "png" else svg_size(response.content)
-        assert size == (SIDE, SIDE), (name, size)
+        side = 2 * SIDE if name == "three_view" else SIDE  # a drawing sheet: 2 × 2 tiles
+        assert size == (side, side), (name, size)
 
 
 def test_one_parameter_overrides_the_preset_in_a_multipart_render(client: Client, meshes_dir: Path) -> None:
@@ -74,6 +77,19 @@ def test_one_parameter_overrides_the_preset_in_a_multipart_render(client: Client
     image = render.sync(client=client, body=form)
     assert isinstance(image, File), image
     assert png_size(image.payload.read()) == (120, 72)
+
+
+def test_a_multi_view_request_renders_a_sheet_and_an_animation(client: Client, suzanne: MeshInfo) -> None:
+    views = [ViewCamera(name="front", azimuth=0.0), ViewCamera(name="side", azimuth=90.0, elevation=0.0)]
+    request = RenderRequest(views=views, output=Output(layout="sheet", width=48, height=32, gap=4))
+    response = render_mesh.sync_detailed(suzanne.id, client=client, body=request)
+    assert response.status_code == 200, response.content[:300]
+    assert png_size(response.content) == (2 * 48 + 4, 32)
+    spin = RenderRequest(turntable=Turntable(frames=8, elevation=10.0),
+                         output=Output(format_="webp", width=32, height=32))
+    animation = render_mesh.sync_detailed(suzanne.id, client=client, body=spin)
+    assert animation.status_code == 200 and animation.headers["content-type"] == "image/webp"
+    assert animation.content[:4] == b"RIFF" and animation.content[8:12] == b"WEBP"
 
 
 def test_a_bad_mesh_is_a_typed_400(client: Client) -> None:

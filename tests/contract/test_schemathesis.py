@@ -93,6 +93,51 @@ def _integers(params: dict[str, Any]) -> None:
             parent[key] = int(parent[key])
 
 
+_LAYOUT_OPTIONS = ("columns", "gap", "labels", "fps", "loop", "iso")
+
+
+def _views(params: dict[str, Any]) -> None:
+    """The rules of several views JSON Schema cannot state: one of ``views``, ``turntable``
+    and ``output.projection_method``, no ``camera`` beside it, distinct view names, a layout
+    that fits the format, only that layout's options (at most 3 views: cheap renders)."""
+    output = params["output"]
+    drawing = params.get("preset") == "three_view"  # the preset's projection_method gives the views
+    if drawing:
+        params.pop("views", None)
+        params.pop("turntable", None)
+        output.pop("projection_method", None)
+    if isinstance(params.get("views"), list):
+        params.pop("turntable", None)
+        output.pop("projection_method", None)
+        params["views"] = params["views"][:3]
+        for i, view in enumerate(params["views"]):
+            if isinstance(view, dict):
+                _camera(view)
+                if "name" in view:
+                    view["name"] = f"v{i}"
+    elif isinstance(params.get("turntable"), dict):
+        output.pop("projection_method", None)
+        params["turntable"]["frames"] = min(int(params["turntable"].get("frames", 3)), 3)
+    sources = [params.get("views"), params.get("turntable"), output.get("projection_method")]
+    if not drawing and not any(s is not None for s in sources):
+        for key in ("layout", *_LAYOUT_OPTIONS):
+            output.pop(key, None)
+        if output.get("format") in ("webp", "apng"):
+            output["format"] = "png"
+        return
+    params.pop("camera", None)
+    if output.get("format") in ("webp", "apng"):
+        output["layout"] = "animation"
+    elif output.get("layout") not in ("sheet", "sprite") or (output["layout"] == "sprite" and output.get("format") == "svg"):
+        output["layout"] = "sheet"
+    keep = {"animation": ("fps", "loop"), "sheet": ("columns", "gap", "labels", "iso"), "sprite": ("columns", "gap")}
+    for key in _LAYOUT_OPTIONS:
+        if key not in keep[output["layout"]]:
+            output.pop(key, None)
+    if output.get("projection_method") is None and not drawing:
+        output.pop("iso", None)
+
+
 def renderable(params: Any) -> Any:
     """A schema-valid RenderRequest the server must render: output capped at MAX_SIDE, and
     the two rules the schema cannot express (camera, non-zero light) respected."""
@@ -107,6 +152,8 @@ def renderable(params: Any) -> Any:
             output[side] = int(min(output.get(side, MAX_SIDE), MAX_SIDE))
     if isinstance(params.get("camera"), dict):
         _camera(params["camera"])
+    if isinstance(output, dict):
+        _views(params)
     if params.get("preset") is not None:
         _explicit_tags(params)
     _integers(params)

@@ -6,8 +6,9 @@ import io
 from pathlib import Path
 
 import pytest
+import trimesh
 from assetgen import obj_zip, zip_files
-from meshgen import cube_obj
+from meshgen import cube_obj, export_bytes
 from PIL import Image
 
 from service.cli import main
@@ -31,3 +32,30 @@ def test_a_zip_with_two_models_needs_model(tmp_path: Path, capsys: pytest.Captur
     message = capsys.readouterr().err
     assert "a.obj" in message and "b/b.obj" in message and "model" in message
     assert main(["render", str(archive), "-o", str(out), "--model", "b/b.obj"]) == 0 and out.stat().st_size > 0
+
+
+@pytest.mark.parametrize(("suffix", "pil_format"), [("webp", "WEBP"), ("apng", "PNG")])
+def test_an_animated_extension_renders_the_turntable_as_an_animation(tmp_path: Path, suffix: str, pil_format: str) -> None:
+    (tmp_path / "box.obj").write_bytes(export_bytes(trimesh.creation.box(extents=(2.0, 1.0, 0.5)), "obj"))
+    out = tmp_path / f"spin.{suffix}"
+    params = '{"turntable": {"frames": 4}, "output": {"width": 48, "height": 48, "fps": 8}}'
+    assert main(["render", str(tmp_path / "box.obj"), "-o", str(out), "--params", params]) == 0
+    animation = Image.open(io.BytesIO(out.read_bytes()))
+    assert animation.format == pil_format and animation.n_frames == 4
+
+
+def test_a_png_sheet_and_an_svg_three_view_from_the_extension(tmp_path: Path) -> None:
+    (tmp_path / "cube.obj").write_bytes(cube_obj())
+    sheet = tmp_path / "sheet.png"
+    params = '{"views": [{"azimuth": 0}, {"azimuth": 90}], "output": {"layout": "sheet", "width": 40, "height": 30}}'
+    assert main(["render", str(tmp_path / "cube.obj"), "-o", str(sheet), "--params", params]) == 0
+    assert Image.open(io.BytesIO(sheet.read_bytes())).size == (80, 30)
+    drawing = tmp_path / "drawing.svg"
+    assert main(["render", str(tmp_path / "cube.obj"), "-o", str(drawing), "--preset", "three_view"]) == 0
+    assert 'id="view-front"' in drawing.read_text() and 'id="view-top"' in drawing.read_text()
+
+
+def test_an_unknown_extension_names_the_formats(tmp_path: Path) -> None:
+    (tmp_path / "cube.obj").write_bytes(cube_obj())
+    with pytest.raises(SystemExit, match=r"\.png, \.svg, \.webp, \.apng"):
+        main(["render", str(tmp_path / "cube.obj"), "-o", str(tmp_path / "out.gif")])

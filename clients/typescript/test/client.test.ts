@@ -64,7 +64,8 @@ for (const format of ["png", "svg"] as const) {
       assert.equal(response.headers.get("content-type"), format === "png" ? "image/png" : "image/svg+xml");
       assert.ok(data instanceof Blob, name);
       const size: [number, number] = format === "png" ? pngSize(new Uint8Array(await data.arrayBuffer())) : svgSize(await data.text());
-      assert.deepEqual(size, [SIDE, SIDE], name);
+      const side: number = presets[name]?.output?.projection_method ? 2 * SIDE : SIDE; // a drawing sheet: 2 × 2 tiles
+      assert.deepEqual(size, [side, side], name);
     }
   });
 }
@@ -82,6 +83,22 @@ test("one parameter overrides the preset in a multipart render", async () => {
   assert.equal(response.status, 200);
   assert.ok(data instanceof Blob);
   assert.deepEqual(pngSize(new Uint8Array(await data.arrayBuffer())), [120, 72]);
+});
+
+test("a multi-view request renders a sprite with its frame rectangles", async () => {
+  const { data, response } = await renderMesh({
+    client,
+    path: { mesh_id: suzanne.id },
+    body: {
+      views: [{ name: "front", azimuth: 0 }, { name: "side", azimuth: 90, projection: "orthographic" }],
+      output: { layout: "sprite", width: 48, height: 32 },
+    },
+  });
+  assert.equal(response.status, 200);
+  assert.ok(data instanceof Blob);
+  assert.deepEqual(pngSize(new Uint8Array(await data.arrayBuffer())), [96, 32]);
+  const sprite = JSON.parse(response.headers.get("x-inkmesh-sprite") ?? "{}");
+  assert.deepEqual(sprite.frames.map((f: { name: string; x: number }) => [f.name, f.x]), [["front", 0], ["side", 48]]);
 });
 
 test("a bad mesh is a typed 400 problem", async () => {

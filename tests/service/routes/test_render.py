@@ -21,6 +21,7 @@ from meshgen import stl_binary_bytes, two_cubes_glb, uv_sphere_obj
 from PIL import Image
 
 from api_schemas.presets import PRESETS
+from api_schemas.request import preset_request
 
 
 def post(client: httpx.Client, mesh: bytes, name: str = "mesh.obj", params: object = SMALL,
@@ -36,7 +37,8 @@ def test_every_preset_renders_a_png_of_the_requested_size(client: httpx.Client, 
     assert r.status_code == 200, r.text
     assert r.headers["content-type"] == "image/png"
     image = Image.open(io.BytesIO(r.content))
-    assert image.format == "PNG" and image.size == (160, 120) and image.mode == "RGBA"
+    size = (320, 240) if preset_request(preset).multi_view else (160, 120)  # three_view: 2 × 2 tiles
+    assert image.format == "PNG" and image.size == size and image.mode == "RGBA"
     pixels = np.asarray(image)
     assert (pixels[..., :3] != 255).any(), "the mesh is not in the picture"
 
@@ -49,7 +51,8 @@ def test_every_preset_renders_an_svg_of_the_requested_size(client: httpx.Client,
     assert r.headers["content-type"].startswith("image/svg+xml")
     root = ElementTree.fromstring(r.content)
     assert root.tag.endswith("svg")
-    assert (float(root.get("width", "0").rstrip("px")), float(root.get("height", "0").rstrip("px"))) == (160, 120)
+    size = (320, 240) if preset_request(preset).multi_view else (160, 120)
+    assert (float(root.get("width", "0").rstrip("px")), float(root.get("height", "0").rstrip("px"))) == size
 
 
 def test_the_accept_header_picks_svg_when_params_do_not_say(client: httpx.Client) -> None:

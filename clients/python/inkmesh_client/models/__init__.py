@@ -34,6 +34,8 @@ from .output import Output
 from .output_antialias import OutputAntialias
 from .output_background_type_1 import OutputBackgroundType1
 from .output_format import OutputFormat
+from .output_layout_type_0 import OutputLayoutType0
+from .output_projection_method_type_0 import OutputProjectionMethodType0
 from .output_svg_fill import OutputSvgFill
 from .part_summary import PartSummary
 from .problem import Problem
@@ -49,9 +51,12 @@ from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
 from .toon_fill_source import ToonFillSource
+from .turntable import Turntable
 from .unavailable_problem import UnavailableProblem
 from .unsupported_format_problem import UnsupportedFormatProblem
 from .validation_problem import ValidationProblem
+from .view_camera import ViewCamera
+from .view_camera_projection import ViewCameraProjection
 from .wireframe import Wireframe
 from .wireframe_method import WireframeMethod
 from .worker_state import WorkerState
@@ -92,6 +97,8 @@ __all__ = (
     "OutputAntialias",
     "OutputBackgroundType1",
     "OutputFormat",
+    "OutputLayoutType0",
+    "OutputProjectionMethodType0",
     "OutputSvgFill",
     "PartSummary",
     "Problem",
@@ -107,9 +114,12 @@ __all__ = (
     "ToonFill",
     "ToonFillRampFilter",
     "ToonFillSource",
+    "Turntable",
     "UnavailableProblem",
     "UnsupportedFormatProblem",
     "ValidationProblem",
+    "ViewCamera",
+    "ViewCameraProjection",
     "Wireframe",
     "WireframeMethod",
     "WorkerState",

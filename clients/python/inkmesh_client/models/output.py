@@ -11,6 +11,11 @@ from ..models.output_background_type_1 import (
     check_output_background_type_1,
 )
 from ..models.output_format import OutputFormat, check_output_format
+from ..models.output_layout_type_0 import OutputLayoutType0, check_output_layout_type_0
+from ..models.output_projection_method_type_0 import (
+    OutputProjectionMethodType0,
+    check_output_projection_method_type_0,
+)
 from ..models.output_svg_fill import OutputSvgFill, check_output_svg_fill
 from ..types import UNSET, Unset
 
@@ -21,9 +26,10 @@ T = TypeVar("T", bound="Output")
 class Output:
     """
     Attributes:
-        format_ (OutputFormat | Unset): `png`: 8-bit RGBA raster. `svg`: vector line drawing. Default: 'png'.
-        width (int | Unset): Pixels; the service may set a lower limit. Default: 800.
-        height (int | Unset): Pixels; the service may set a lower limit. Default: 800.
+        format_ (OutputFormat | Unset): `png`: 8-bit RGBA raster. `svg`: vector line drawing. `webp`, `apng`: animated
+            (lossless WebP, animated PNG), `layout = animation` only. Default: 'png'.
+        width (int | Unset): Pixels, of each view when there are several. Default: 800.
+        height (int | Unset): Pixels, of each view when there are several. Default: 800.
         background (OutputBackgroundType1 | str | Unset): CSS hex color, or `transparent` for an alpha background.
             Default: '#ffffff'.
         antialias (OutputAntialias | Unset): Samples per pixel: 1 = off; 2 or 4 = MSAA where the GL context offers that
@@ -32,6 +38,22 @@ class Output:
             only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone
             regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8
             bands). Default: 'none'.
+        layout (None | OutputLayoutType0 | Unset): Default: `single` for one camera, `animation` for `format` `webp` or
+            `apng`, else `sheet` for several views. `single`: one view (`camera`). With `views`, `turntable` or
+            `projection_method`: `sheet`: the views in a grid, one PNG or SVG (one `<g id="view-<name>">` per view);
+            `animation`: one animated image, a frame per view (`format` `webp` or `apng`); `sprite`: the views side by side
+            in one PNG, their rectangles in the `X-Inkmesh-Sprite` response header (JSON).
+        columns (int | None | Unset): Views per row (`sheet`: default the ceiling of √n; `sprite`: default all in one
+            row).
+        gap (int | Unset): Pixels of background between the tiles of a `sheet` or `sprite`. Default: 0.
+        labels (bool | Unset): `sheet`: each view's name in a 20 px band under its tile. Default: False.
+        fps (int | Unset): `animation`: frames per second. Default: 12.
+        loop (int | Unset): `animation`: times the animation plays; 0 = forever. Default: 0.
+        projection_method (None | OutputProjectionMethodType0 | Unset): Drawing sheet (`layout = sheet`, no `views`):
+            orthographic front (from +Z), top (from +Y) and right (from +X) views at one shared scale, arranged by first-
+            angle (top below the front, right view left of it) or third-angle projection (top above, right view to the
+            right). The `three_view` preset sets it.
+        iso (bool | Unset): Drawing sheet: add an isometric view (`view-iso`) in the free corner. Default: False.
     """
 
     format_: OutputFormat | Unset = "png"
@@ -40,6 +62,14 @@ class Output:
     background: OutputBackgroundType1 | str | Unset = "#ffffff"
     antialias: OutputAntialias | Unset = 4
     svg_fill: OutputSvgFill | Unset = "none"
+    layout: None | OutputLayoutType0 | Unset = UNSET
+    columns: int | None | Unset = UNSET
+    gap: int | Unset = 0
+    labels: bool | Unset = False
+    fps: int | Unset = 12
+    loop: int | Unset = 0
+    projection_method: None | OutputProjectionMethodType0 | Unset = UNSET
+    iso: bool | Unset = False
 
     def to_dict(self) -> dict[str, Any]:
         format_: str | Unset = UNSET
@@ -66,6 +96,38 @@ class Output:
         if not isinstance(self.svg_fill, Unset):
             svg_fill = self.svg_fill
 
+        layout: None | str | Unset
+        if isinstance(self.layout, Unset):
+            layout = UNSET
+        elif isinstance(self.layout, str):
+            layout = self.layout
+        else:
+            layout = self.layout
+
+        columns: int | None | Unset
+        if isinstance(self.columns, Unset):
+            columns = UNSET
+        else:
+            columns = self.columns
+
+        gap = self.gap
+
+        labels = self.labels
+
+        fps = self.fps
+
+        loop = self.loop
+
+        projection_method: None | str | Unset
+        if isinstance(self.projection_method, Unset):
+            projection_method = UNSET
+        elif isinstance(self.projection_method, str):
+            projection_method = self.projection_method
+        else:
+            projection_method = self.projection_method
+
+        iso = self.iso
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -81,6 +143,22 @@ class Output:
             field_dict["antialias"] = antialias
         if svg_fill is not UNSET:
             field_dict["svg_fill"] = svg_fill
+        if layout is not UNSET:
+            field_dict["layout"] = layout
+        if columns is not UNSET:
+            field_dict["columns"] = columns
+        if gap is not UNSET:
+            field_dict["gap"] = gap
+        if labels is not UNSET:
+            field_dict["labels"] = labels
+        if fps is not UNSET:
+            field_dict["fps"] = fps
+        if loop is not UNSET:
+            field_dict["loop"] = loop
+        if projection_method is not UNSET:
+            field_dict["projection_method"] = projection_method
+        if iso is not UNSET:
+            field_dict["iso"] = iso
 
         return field_dict
 
@@ -127,6 +205,61 @@ class Output:
         else:
             svg_fill = check_output_svg_fill(_svg_fill)
 
+        def _parse_layout(data: object) -> None | OutputLayoutType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                layout_type_0 = check_output_layout_type_0(data)
+
+                return layout_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OutputLayoutType0 | Unset, data)
+
+        layout = _parse_layout(d.pop("layout", UNSET))
+
+        def _parse_columns(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        columns = _parse_columns(d.pop("columns", UNSET))
+
+        gap = d.pop("gap", UNSET)
+
+        labels = d.pop("labels", UNSET)
+
+        fps = d.pop("fps", UNSET)
+
+        loop = d.pop("loop", UNSET)
+
+        def _parse_projection_method(
+            data: object,
+        ) -> None | OutputProjectionMethodType0 | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                projection_method_type_0 = check_output_projection_method_type_0(data)
+
+                return projection_method_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OutputProjectionMethodType0 | Unset, data)
+
+        projection_method = _parse_projection_method(d.pop("projection_method", UNSET))
+
+        iso = d.pop("iso", UNSET)
+
         output = cls(
             format_=format_,
             width=width,
@@ -134,6 +267,14 @@ class Output:
             background=background,
             antialias=antialias,
             svg_fill=svg_fill,
+            layout=layout,
+            columns=columns,
+            gap=gap,
+            labels=labels,
+            fps=fps,
+            loop=loop,
+            projection_method=projection_method,
+            iso=iso,
         )
 
         return output

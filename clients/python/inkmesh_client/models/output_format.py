@@ -1,10 +1,12 @@
 from typing import Literal
 
-OutputFormat = Literal["png", "svg"]
+OutputFormat = Literal["apng", "png", "svg", "webp"]
 
 OUTPUT_FORMAT_VALUES: set[OutputFormat] = {
+    "apng",
     "png",
     "svg",
+    "webp",
 }
 
 

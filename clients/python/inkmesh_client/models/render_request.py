@@ -21,6 +21,8 @@ if TYPE_CHECKING:
     from ..models.no_fill import NoFill
     from ..models.output import Output
     from ..models.toon_fill import ToonFill
+    from ..models.turntable import Turntable
+    from ..models.view_camera import ViewCamera
 
 
 T = TypeVar("T", bound="RenderRequest")
@@ -40,6 +42,9 @@ class RenderRequest:
             light (Light | Unset):
             fill (FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset): Surface shading; `mode` picks the model.
             lines (Lines | Unset):
+            views (list[ViewCamera] | None | Unset): Several cameras instead of `camera`, each rendered with everything else
+                of the request (the mesh is prepared once); `output.layout` says how they come back.
+            turntable (None | Turntable | Unset): Evenly spaced orbit views all around the mesh instead of `camera`.
     """
 
     preset: None | RenderRequestPresetType0 | Unset = UNSET
@@ -48,12 +53,15 @@ class RenderRequest:
     light: Light | Unset = UNSET
     fill: FlatFill | GoochFill | LambertFill | NoFill | ToonFill | Unset = UNSET
     lines: Lines | Unset = UNSET
+    views: list[ViewCamera] | None | Unset = UNSET
+    turntable: None | Turntable | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.flat_fill import FlatFill
         from ..models.lambert_fill import LambertFill
         from ..models.no_fill import NoFill
         from ..models.toon_fill import ToonFill
+        from ..models.turntable import Turntable
 
         preset: None | str | Unset
         if isinstance(self.preset, Unset):
@@ -92,6 +100,26 @@ class RenderRequest:
         if not isinstance(self.lines, Unset):
             lines = self.lines.to_dict()
 
+        views: list[dict[str, Any]] | None | Unset
+        if isinstance(self.views, Unset):
+            views = UNSET
+        elif isinstance(self.views, list):
+            views = []
+            for views_type_0_item_data in self.views:
+                views_type_0_item = views_type_0_item_data.to_dict()
+                views.append(views_type_0_item)
+
+        else:
+            views = self.views
+
+        turntable: dict[str, Any] | None | Unset
+        if isinstance(self.turntable, Unset):
+            turntable = UNSET
+        elif isinstance(self.turntable, Turntable):
+            turntable = self.turntable.to_dict()
+        else:
+            turntable = self.turntable
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -107,6 +135,10 @@ class RenderRequest:
             field_dict["fill"] = fill
         if lines is not UNSET:
             field_dict["lines"] = lines
+        if views is not UNSET:
+            field_dict["views"] = views
+        if turntable is not UNSET:
+            field_dict["turntable"] = turntable
 
         return field_dict
 
@@ -121,6 +153,8 @@ class RenderRequest:
         from ..models.no_fill import NoFill
         from ..models.output import Output
         from ..models.toon_fill import ToonFill
+        from ..models.turntable import Turntable
+        from ..models.view_camera import ViewCamera
 
         d = dict(src_dict)
 
@@ -214,6 +248,45 @@ class RenderRequest:
         else:
             lines = Lines.from_dict(_lines)
 
+        def _parse_views(data: object) -> list[ViewCamera] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                views_type_0 = []
+                _views_type_0 = data
+                for views_type_0_item_data in _views_type_0:
+                    views_type_0_item = ViewCamera.from_dict(views_type_0_item_data)
+
+                    views_type_0.append(views_type_0_item)
+
+                return views_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[ViewCamera] | None | Unset, data)
+
+        views = _parse_views(d.pop("views", UNSET))
+
+        def _parse_turntable(data: object) -> None | Turntable | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                turntable_type_0 = Turntable.from_dict(data)
+
+                return turntable_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Turntable | Unset, data)
+
+        turntable = _parse_turntable(d.pop("turntable", UNSET))
+
         render_request = cls(
             preset=preset,
             output=output,
@@ -221,6 +294,8 @@ class RenderRequest:
             light=light,
             fill=fill,
             lines=lines,
+            views=views,
+            turntable=turntable,
         )
 
         return render_request

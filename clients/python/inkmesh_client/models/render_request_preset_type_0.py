@@ -1,7 +1,14 @@
 from typing import Literal
 
 RenderRequestPresetType0 = Literal[
-    "flat", "halo", "hidden_line", "lambert", "technical", "toon", "wireframe"
+    "flat",
+    "halo",
+    "hidden_line",
+    "lambert",
+    "technical",
+    "three_view",
+    "toon",
+    "wireframe",
 ]
 
 RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
@@ -10,6 +17,7 @@ RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
     "hidden_line",
     "lambert",
     "technical",
+    "three_view",
     "toon",
     "wireframe",
 }

@@ -703,19 +703,19 @@ export type Output = {
     /**
      * Format
      *
-     * `png`: 8-bit RGBA raster. `svg`: vector line drawing.
+     * `png`: 8-bit RGBA raster. `svg`: vector line drawing. `webp`, `apng`: animated (lossless WebP, animated PNG), `layout = animation` only.
      */
-    format?: 'png' | 'svg';
+    format?: 'png' | 'svg' | 'webp' | 'apng';
     /**
      * Width
      *
-     * Pixels; the service may set a lower limit.
+     * Pixels, of each view when there are several.
      */
     width?: number;
     /**
      * Height
      *
-     * Pixels; the service may set a lower limit.
+     * Pixels, of each view when there are several.
      */
     height?: number;
     /**
@@ -736,6 +736,54 @@ export type Output = {
      * The surface under the lines of an SVG (`format = svg` only): `none`: lines only (pen plotters, laser cutters); `raster`: the fill pass as an embedded PNG layer; `vector`: the fill's tone regions as filled vector shapes (toon bands exactly; flat as one region; lambert and gooch posterized into 8 bands).
      */
     svg_fill?: 'none' | 'raster' | 'vector';
+    /**
+     * Layout
+     *
+     * Default: `single` for one camera, `animation` for `format` `webp` or `apng`, else `sheet` for several views. `single`: one view (`camera`). With `views`, `turntable` or `projection_method`: `sheet`: the views in a grid, one PNG or SVG (one `<g id="view-<name>">` per view); `animation`: one animated image, a frame per view (`format` `webp` or `apng`); `sprite`: the views side by side in one PNG, their rectangles in the `X-Inkmesh-Sprite` response header (JSON).
+     */
+    layout?: 'single' | 'sheet' | 'animation' | 'sprite' | null;
+    /**
+     * Columns
+     *
+     * Views per row (`sheet`: default the ceiling of √n; `sprite`: default all in one row).
+     */
+    columns?: number | null;
+    /**
+     * Gap
+     *
+     * Pixels of background between the tiles of a `sheet` or `sprite`.
+     */
+    gap?: number;
+    /**
+     * Labels
+     *
+     * `sheet`: each view's name in a 20 px band under its tile.
+     */
+    labels?: boolean;
+    /**
+     * Fps
+     *
+     * `animation`: frames per second.
+     */
+    fps?: number;
+    /**
+     * Loop
+     *
+     * `animation`: times the animation plays; 0 = forever.
+     */
+    loop?: number;
+    /**
+     * Projection Method
+     *
+     * Drawing sheet (`layout = sheet`, no `views`): orthographic front (from +Z), top (from +Y) and right (from +X) views at one shared scale, arranged by first-angle (top below the front, right view left of it) or third-angle projection (top above, right view to the right). The `three_view` preset sets it.
+     */
+    projection_method?: 'first_angle' | 'third_angle' | null;
+    /**
+     * Iso
+     *
+     * Drawing sheet: add an isometric view (`view-iso`) in the free corner.
+     */
+    iso?: boolean;
 };
 
 /**
@@ -789,7 +837,7 @@ export type RenderRequest = {
      *
      * Named preset applied under the other fields (see GET /v1/presets).
      */
-    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | null;
+    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'three_view' | null;
     /**
      * Format, size, background, antialiasing.
      */
@@ -822,6 +870,16 @@ export type RenderRequest = {
      * Line types drawn over the surface.
      */
     lines?: Lines;
+    /**
+     * Views
+     *
+     * Several cameras instead of `camera`, each rendered with everything else of the request (the mesh is prepared once); `output.layout` says how they come back.
+     */
+    views?: Array<ViewCamera> | null;
+    /**
+     * Evenly spaced orbit views all around the mesh instead of `camera`.
+     */
+    turntable?: Turntable | null;
 };
 
 /**
@@ -953,6 +1011,107 @@ export type ToonFill = {
      */
     source?: 'auto' | 'asset' | 'uniform';
     specular?: Specular;
+};
+
+/**
+ * Turntable
+ *
+ * ``frames`` orbit views all around the up (+Y) axis, evenly spaced, one elevation.
+ */
+export type Turntable = {
+    /**
+     * Frames
+     *
+     * Number of views (frames).
+     */
+    frames?: number;
+    /**
+     * Elevation
+     *
+     * Degrees above the horizontal plane.
+     */
+    elevation?: number;
+    /**
+     * Start Azimuth
+     *
+     * Azimuth of the first frame, degrees; frame i is at start_azimuth + i × 360 / frames.
+     */
+    start_azimuth?: number;
+};
+
+/**
+ * ViewCamera
+ *
+ * A ``camera`` (same fields, same defaults) with the name its tile, SVG group
+ * (``view-<name>``) and sprite frame carry.
+ */
+export type ViewCamera = {
+    /**
+     * Azimuth
+     *
+     * Degrees around the up (+Y) axis; 0 looks from +Z toward -Z.
+     */
+    azimuth?: number;
+    /**
+     * Elevation
+     *
+     * Degrees above the horizontal plane.
+     */
+    elevation?: number;
+    /**
+     * Projection
+     *
+     * `orthographic` keeps parallel lines parallel (technical drawings).
+     */
+    projection?: 'perspective' | 'orthographic';
+    /**
+     * Fov
+     *
+     * Vertical field of view in degrees (perspective only).
+     */
+    fov?: number;
+    /**
+     * Margin
+     *
+     * Auto-fit: the bounding sphere fills 1/margin of the smaller image side.
+     */
+    margin?: number;
+    /**
+     * Eye
+     *
+     * Explicit eye in the mesh's own coordinates; turns auto-fit off (azimuth, elevation and margin are then not allowed).
+     */
+    eye?: [
+        number,
+        number,
+        number
+    ] | null;
+    /**
+     * Target
+     *
+     * Point looked at (default: bounding-box center).
+     */
+    target?: [
+        number,
+        number,
+        number
+    ] | null;
+    /**
+     * Up
+     *
+     * Up vector (default +Y).
+     */
+    up?: [
+        number,
+        number,
+        number
+    ] | null;
+    /**
+     * Name
+     *
+     * The view's name (default: its index, `0`, `1`, ...); names must differ.
+     */
+    name?: string | null;
 };
 
 /**
@@ -1291,7 +1450,7 @@ export type RenderError = RenderErrors[keyof RenderErrors];
 
 export type RenderResponses = {
     /**
-     * The rendered image.
+     * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
 };
@@ -1479,7 +1638,7 @@ export type RenderMeshError = RenderMeshErrors[keyof RenderMeshErrors];
 
 export type RenderMeshResponses = {
     /**
-     * The rendered image.
+     * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
 };

@@ -1,0 +1,52 @@
+"""A raster sheet: every view's image copied into its tile, background between, labels."""
+
+from __future__ import annotations
+
+import numpy as np
+from PIL import Image as PILImage
+from PIL import ImageDraw, ImageFont
+
+from renderer.sheet.layout import SheetLayout
+from renderer.style import hex8, rgba
+from renderer.types import Image
+
+_LABEL_SIZE = 12  # font pixels
+
+
+def background_u8(background: str) -> np.ndarray:
+    """(4,) uint8 RGBA of the request's background; ``transparent`` is (0, 0, 0, 0), as a
+    transparent render's unpremultiplied empty pixels are."""
+    if background == "transparent":
+        return np.zeros(4, np.uint8)
+    h = hex8(background)
+    return np.array([int(h[i:i + 2], 16) for i in range(0, 8, 2)], np.uint8)
+
+
+def label_color(background: str) -> str:
+    """Black on light (and transparent) backgrounds, white on dark (Rec. 709 luminance)."""
+    if background == "transparent":
+        return "#000000"
+    r, g, b, _ = rgba(background)
+    return "#000000" if 0.2126 * r + 0.7152 * g + 0.0722 * b > 0.5 else "#ffffff"
+
+
+def compose(images: list[Image], layout: SheetLayout, background: str) -> Image:
+    """(H, W, 4) uint8 sheet: ``images[i]`` (each (h, w, 4) uint8) at ``layout.tiles[i]``,
+    pixel for pixel; the rest is the background; names in the label bands if any."""
+    sheet = np.empty((layout.height, layout.width, 4), np.uint8)
+    sheet[:] = background_u8(background)
+    for tile, image in zip(layout.tiles, images, strict=True):
+        sheet[tile.y:tile.y + tile.height, tile.x:tile.x + tile.width] = image
+    if layout.label:
+        sheet = _labels(sheet, layout, label_color(background))
+    return sheet
+
+
+def _labels(sheet: Image, layout: SheetLayout, color: str) -> Image:
+    picture = PILImage.fromarray(sheet, "RGBA")
+    draw = ImageDraw.Draw(picture)
+    font = ImageFont.load_default(size=_LABEL_SIZE)
+    for tile in layout.tiles:
+        middle = (tile.x + tile.width / 2, tile.y + tile.height + layout.label / 2)
+        draw.text(middle, tile.name, fill=color, font=font, anchor="mm")
+    return np.asarray(picture).copy()

@@ -1,0 +1,30 @@
+"""SVG sheet: many drawings in one SVG, one ``<g id="view-<name>">`` per view, translated to
+its tile, the view's fill and line layers inside it (their ids prefixed ``view-<name>-``,
+their Inkscape labels kept), one background under all, names as ``<text>`` labels."""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import escape, quoteattr
+
+from renderer.sheet.layout import SheetLayout
+from renderer.sheet.raster import label_color
+from renderer.vector.svg import Drawing, background_rect, drawing_layers, paint, svg_head
+
+
+def write_sheet_svg(drawings: list[Drawing], layout: SheetLayout, *, title: str, metadata: str,
+                    background: str) -> bytes:
+    out = svg_head(layout.width, layout.height, title, metadata)
+    if background != "transparent":
+        out.append(background_rect(layout.width, layout.height, background))
+    for tile, drawing in zip(layout.tiles, drawings, strict=True):
+        gid = f"view-{tile.name}"
+        out.append(f'<g id={quoteattr(gid)} inkscape:groupmode="layer" inkscape:label={quoteattr(gid)} '
+                   f'transform="translate({tile.x} {tile.y})">\n')
+        out.extend(drawing_layers(drawing, prefix=gid + "-"))
+        if layout.label:
+            out.append(f'<text x="{tile.width / 2:g}" y="{tile.height + layout.label / 2:g}" '
+                       f'{paint("fill", label_color(background))} font-family="sans-serif" font-size="12" '
+                       f'text-anchor="middle" dominant-baseline="central">{escape(tile.name)}</text>\n')
+        out.append("</g>\n")
+    out.append("</svg>\n")
+    return "".join(out).encode("utf-8")
