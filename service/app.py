@@ -70,7 +70,8 @@ def create_app(settings: Settings) -> FastAPI:
         app.add_middleware(ApiKeys, keys=keys, metrics_auth=settings.metrics_auth, metrics=metrics)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
-                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After", "X-Request-ID"])
+                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After",
+                                                                      "X-Request-ID", "X-Inkmesh-Sprite", "Location"])
     app.add_middleware(RequestMetrics, metrics=metrics)
     app.add_middleware(RequestId)  # outermost: every answer, even a bug's 500, has the id
     return app

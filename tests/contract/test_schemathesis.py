@@ -93,6 +93,88 @@ def _integers(params: dict[str, Any]) -> None:
             parent[key] = int(parent[key])
 
 
+_LAYOUT_OPTIONS = ("columns", "gap", "labels", "fps", "loop", "iso")
+
+
+def _views(params: dict[str, Any]) -> None:
+    """The rules of several views JSON Schema cannot state: one of ``views``, ``turntable``
+    and ``output.projection_method``, no ``camera`` beside it, distinct view names, a layout
+    that fits the format, only that layout's options (at most 3 views: cheap renders)."""
+    output = params["output"]
+    drawing = params.get("preset") == "three_view"  # the preset's projection_method gives the views
+    if drawing:
+        params.pop("views", None)
+        params.pop("turntable", None)
+        output.pop("projection_method", None)
+    if isinstance(params.get("views"), list):
+        params.pop("turntable", None)
+        output.pop("projection_method", None)
+        params["views"] = params["views"][:3]
+        for i, view in enumerate(params["views"]):
+            if isinstance(view, dict):
+                _camera(view)
+                if "name" in view:
+                    view["name"] = f"v{i}"
+    elif isinstance(params.get("turntable"), dict):
+        output.pop("projection_method", None)
+        params["turntable"]["frames"] = min(int(params["turntable"].get("frames", 3)), 3)
+    sources = [params.get("views"), params.get("turntable"), output.get("projection_method")]
+    if not drawing and not any(s is not None for s in sources):
+        for key in ("layout", *_LAYOUT_OPTIONS):
+            output.pop(key, None)
+        if output.get("format") in ("webp", "apng"):
+            output["format"] = "png"
+        return
+    params.pop("camera", None)
+    if output.get("format") in ("webp", "apng"):
+        output["layout"] = "animation"
+    elif output.get("layout") not in ("sheet", "sprite") or (output["layout"] == "sprite" and output.get("format") == "svg"):
+        output["layout"] = "sheet"
+    keep = {"animation": ("fps", "loop"), "sheet": ("columns", "gap", "labels", "iso"), "sprite": ("columns", "gap")}
+    for key in _LAYOUT_OPTIONS:
+        if key not in keep[output["layout"]]:
+            output.pop(key, None)
+    if output.get("projection_method") is None and not drawing:
+        output.pop("iso", None)
+
+
+def _hatch(params: dict[str, Any]) -> None:
+    """A hatch fill's rules JSON Schema cannot state: one spacing and angle per band,
+    cross_from at most bands, a spacing wider than the line, and no object-space lines as a
+    vector SVG fill."""
+    fill = params.get("fill")
+    if not isinstance(fill, dict) or fill.get("mode") != "hatch":
+        return
+    bands = int(fill.get("bands", 4))
+    for name in ("spacing", "angles"):
+        if isinstance(fill.get(name), list):
+            values = fill[name][:bands]
+            fill[name] = values + [values[-1]] * (bands - len(values))
+    fill["cross_from"] = min(int(fill.get("cross_from", 2)), bands)
+    width = float(fill.get("width", 1.0))
+    if isinstance(fill.get("spacing"), list):
+        fill["spacing"] = [s if s == 0 or s > width else 0 for s in fill["spacing"]]
+    output = params["output"]
+    if fill.get("space") == "object" and output.get("format") == "svg" and output.get("svg_fill") == "vector":
+        fill["space"] = "screen"
+
+
+def _plotter(params: dict[str, Any]) -> None:
+    """Paper and pen order are SVG's: dropped from other formats; a margin needs a page and
+    must leave some of it."""
+    output = params["output"]
+    if params.get("preset") == "plotter":  # its paper is an SVG's
+        output["format"] = "svg"
+    if output.get("format") != "svg":
+        for key in ("units", "page", "margin", "pen_order"):
+            output.pop(key, None)
+    has_page = output["page"] is not None if "page" in output else params.get("preset") == "plotter"
+    if not has_page:
+        output["margin"] = 0.0
+    elif output.get("margin"):
+        output["margin"] = 1.0
+
+
 def renderable(params: Any) -> Any:
     """A schema-valid RenderRequest the server must render: output capped at MAX_SIDE, and
     the two rules the schema cannot express (camera, non-zero light) respected."""
@@ -107,6 +189,10 @@ def renderable(params: Any) -> Any:
             output[side] = int(min(output.get(side, MAX_SIDE), MAX_SIDE))
     if isinstance(params.get("camera"), dict):
         _camera(params["camera"])
+    if isinstance(output, dict):
+        _views(params)
+        _hatch(params)
+        _plotter(params)
     if params.get("preset") is not None:
         _explicit_tags(params)
     _integers(params)

@@ -36,8 +36,10 @@ from .output import Output
 from .output_antialias import OutputAntialias
 from .output_background_type_1 import OutputBackgroundType1
 from .output_format import OutputFormat
+from .output_layout_type_0 import OutputLayoutType0
 from .output_page_type_0 import OutputPageType0
 from .output_pen_order import OutputPenOrder
+from .output_projection_method_type_0 import OutputProjectionMethodType0
 from .output_svg_fill import OutputSvgFill
 from .output_units import OutputUnits
 from .page_size import PageSize
@@ -56,9 +58,12 @@ from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
 from .toon_fill_source import ToonFillSource
+from .turntable import Turntable
 from .unavailable_problem import UnavailableProblem
 from .unsupported_format_problem import UnsupportedFormatProblem
 from .validation_problem import ValidationProblem
+from .view_camera import ViewCamera
+from .view_camera_projection import ViewCameraProjection
 from .wireframe import Wireframe
 from .wireframe_method import WireframeMethod
 from .worker_state import WorkerState
@@ -101,8 +106,10 @@ __all__ = (
     "OutputAntialias",
     "OutputBackgroundType1",
     "OutputFormat",
+    "OutputLayoutType0",
     "OutputPageType0",
     "OutputPenOrder",
+    "OutputProjectionMethodType0",
     "OutputSvgFill",
     "OutputUnits",
     "PageSize",
@@ -121,9 +128,12 @@ __all__ = (
     "ToonFill",
     "ToonFillRampFilter",
     "ToonFillSource",
+    "Turntable",
     "UnavailableProblem",
     "UnsupportedFormatProblem",
     "ValidationProblem",
+    "ViewCamera",
+    "ViewCameraProjection",
     "Wireframe",
     "WireframeMethod",
     "WorkerState",

@@ -8,6 +8,7 @@ RenderRequestPresetType0 = Literal[
     "lambert",
     "plotter",
     "technical",
+    "three_view",
     "toon",
     "wireframe",
 ]
@@ -20,6 +21,7 @@ RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
     "lambert",
     "plotter",
     "technical",
+    "three_view",
     "toon",
     "wireframe",
 }
