@@ -3,7 +3,7 @@
     .venv/bin/pip install vpype==1.15.0      # the comparison only (pyproject extra "bench")
     .venv/bin/python bench/plotter_bench.py [--size 1024] [--repeat 5]
 
-For each case (bunny and fandisk with the default lines; a hatched sphere) the SVG is drawn
+For each case (bunny and fandisk with the default lines; a hatched sphere and bunny) the SVG is drawn
 once in drawing order (``pen_order = none``, pixels). Then, on the same paths:
 
 - inkmesh: ``renderer.vector.page.on_page`` with pen order on (merge within 0.5 px,
@@ -128,6 +128,7 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "bunny": ("stanford-bunny.obj", {"output": {"svg_fill": "none"}}),
     "fandisk": ("fandisk.obj", {"output": {"svg_fill": "none"}}),
     "hatched sphere": ("sphere", {"fill": {"mode": "hatch"}, "output": {"svg_fill": "vector"}}),
+    "hatched bunny": ("stanford-bunny.obj", {"fill": {"mode": "hatch"}, "output": {"svg_fill": "vector"}}),
 }
 
 

@@ -31,6 +31,7 @@ from renderer.vector.drawing import Fill, build_drawing, visibility_scale
 from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
 from renderer.vector.hatch import (
     HATCH_SCALE,
+    OFF_SURFACE,
     band_fill,
     band_index,
     band_regions,
@@ -213,7 +214,7 @@ class Renderer:
         out = request.output
         size = (out.width * HATCH_SCALE, out.height * HATCH_SCALE)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
-        plan = plan_fill_layer(prepared, request, band_fill(fill), view, scale=1)
+        plan = plan_fill_layer(prepared, request, band_fill(fill), view, scale=1, background=OFF_SURFACE)
         index = band_index(self._raster(prepared, plan, size, Sampling.choose(1, self.info.max_samples)))
         full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         index = cut_along(index, contour_segments(prepared, full, items, scale), HATCH_SCALE)

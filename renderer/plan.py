@@ -236,17 +236,18 @@ def _hatch(prepared: PreparedMesh, fill: Fill, view: View, scale: int, paper: RG
 
 
 def plan_fill_layer(prepared: PreparedMesh, request: RenderRequest, fill: Fill, view: View, *, scale: int,
-                    asset: bool = False) -> FramePlan:
-    """The surface of ``request`` alone, shaded by ``fill``, on a transparent background: the
-    fill layer under an SVG's lines. Nothing else is drawn; depth is written as usual, pushed
-    by the default offset (there are no lines to keep clear of)."""
+                    asset: bool = False, background: str = "transparent") -> FramePlan:
+    """The surface of ``request`` alone, shaded by ``fill``, on ``background`` (transparent:
+    the fill layer under an SVG's lines; an opaque colour where only the surface's own
+    colours are read back, which spares the un-premultiplying). Nothing else is drawn; depth
+    is written as usual, pushed by the default offset (there are no lines to keep clear of)."""
     offset = Offset()
     off = Hidden()
     return FramePlan(
         view=view, light=light_direction(request.light, view), scale=scale,
-        clear=background_rgba("transparent"), background="transparent",
+        clear=background_rgba(background), background=background,
         surface=SurfacePlan("fill", fill, writes_depth=True, offset=fill_offset(offset, ()), asset=asset,
-                            hatch=_hatch(prepared, fill, view, scale, background_rgba("transparent"))),
+                            hatch=_hatch(prepared, fill, view, scale, background_rgba(background))),
         silhouette_pass=None, line_offset=PolygonOffset.of(offset), lines=(),
         hidden=HiddenPlan(removed=True, drawn=False, ink=Ink.of(off, scale), dash=0.0), halo=None,
     )

@@ -34,6 +34,7 @@ Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
 
 HATCH_SCALE = 1  # band image pixels per output pixel: edges within half a pixel
+OFF_SURFACE = "#ffffff"  # the band image's clear: red 255, no band's (bands are 0..7)
 MIN_AREA = 0.5  # of a spacing²: band pieces smaller than this get no lines
 MIN_LENGTH = 0.5  # output pixels: shorter clipped pieces are dropped
 TRACE_TOLERANCE = 0.25  # output pixels: simplification of the traced band outlines
@@ -46,9 +47,10 @@ def band_fill(fill: HatchFill) -> ToonFill:
 
 
 def band_index(image: Image) -> NDArray[np.int16]:
-    """(h, w) int16 band of each pixel of a :func:`band_fill` render (unantialiased, on a
-    transparent clear); -1 off the surface."""
-    index: NDArray[np.int16] = np.where(image[..., 3] > 0, image[..., 0].astype(np.int16), -1).astype(np.int16)
+    """(h, w) int16 band of each pixel of a :func:`band_fill` render (unantialiased, cleared
+    to ``OFF_SURFACE``); -1 off the surface."""
+    red = image[..., 0].astype(np.int16)
+    index: NDArray[np.int16] = np.where(red == 255, np.int16(-1), red)
     return index
 
 

@@ -32,7 +32,8 @@ from renderer.vector.polylines import Polylines, _jump_to_end, simplify
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
 
-NEIGHBOURS = 8  # candidate ends per 2-opt move
+NEIGHBOURS = 6  # candidate ends per 2-opt move
+TABLE = 16  # nearest ends kept per end for the greedy walk
 SWEEPS = 2  # 2-opt passes over the tour (a third gains ~2 % for as much time again)
 
 
@@ -140,8 +141,9 @@ def greedy_order(lines: Polylines) -> tuple[Ints, NDArray[np.bool_]]:
     """Order and reversal: from (0, 0), the path with the nearest free end next.
 
     Sequential by nature (each step starts where the last ended): a loop over paths on
-    Python scalars, the k-d tree of free ends queried for the 8 nearest and rebuilt from
-    the free ends whenever half of it is used.
+    Python scalars. The ``TABLE`` nearest ends of every end are found at once; the k-d tree
+    of the free ends is asked only when all of those are used, and rebuilt from the free
+    ends when half of it is used.
     """
     p = len(lines)
     start, end = _ends(lines)
@@ -149,38 +151,45 @@ def greedy_order(lines: Polylines) -> tuple[Ints, NDArray[np.bool_]]:
     used = bytearray(p)
     order = np.empty(p, np.int64)
     flip = np.zeros(p, bool)
+    # The pen always stands on a path end: each end's nearest ends, found once, answer
+    # most steps; the tree is asked only when all of them are used.
+    table = cKDTree(xy).query(xy, k=min(TABLE + 1, 2 * p))[1].tolist()
     ids = np.arange(2 * p)
     ids_list = ids.tolist()
-    tree = cKDTree(xy)
-    sx, sy, ex, ey = start[:, 0].tolist(), start[:, 1].tolist(), end[:, 0].tolist(), end[:, 1].tolist()
-    at = (0.0, 0.0)
+    tree: cKDTree | None = None
+    at: tuple[float, float] = (0.0, 0.0)
+    here = -1  # the end the pen stands on; -1 at the origin
     dead = 0
+    pts = xy.tolist()
     for step in range(p):
-        k = min(8, len(ids_list))
         e = -1
-        while e < 0:
-            near = np.atleast_1d(tree.query(at, k=k)[1]).tolist()
-            for n in near:
-                c = ids_list[n]
+        if here >= 0:
+            for c in table[here]:
                 if not used[c % p]:
                     e = c
                     break
-            k = min(2 * k, len(ids_list))
+        if e < 0:
+            if tree is None or dead * 2 > len(ids_list):  # half the tree is used ends: rebuild it
+                free = np.frombuffer(bytes(used), np.uint8) == 0
+                ids = np.flatnonzero(np.concatenate([free, free]))
+                ids_list = ids.tolist()
+                tree = cKDTree(xy[ids])
+                dead = 0
+            k = min(8, len(ids_list))
+            while e < 0:
+                for n in np.atleast_1d(tree.query(at, k=k)[1]).tolist():
+                    c = ids_list[n]
+                    if not used[c % p]:
+                        e = c
+                        break
+                k = min(2 * k, len(ids_list))
         path = e % p
         used[path] = 1
-        order[step] = path
-        if e >= p:
-            flip[step] = True
-            at = (sx[path], sy[path])
-        else:
-            at = (ex[path], ey[path])
         dead += 2
-        if dead * 2 > len(ids_list) and step + 1 < p:  # half the tree is used ends: rebuild it
-            free = np.frombuffer(bytes(used), np.uint8) == 0
-            ids = np.flatnonzero(np.concatenate([free, free]))
-            ids_list = ids.tolist()
-            tree = cKDTree(xy[ids])
-            dead = 0
+        order[step] = path
+        flip[step] = e >= p
+        here = e - p if e >= p else e + p  # out at the other end
+        at = (pts[here][0], pts[here][1])
     return order, flip
 
 
