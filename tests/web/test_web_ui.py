@@ -131,3 +131,19 @@ def test_the_narrow_layout_has_no_horizontal_scroll_and_nothing_logged(seen: dic
     for name in ("wide-1280x800.png", "compare-silhouettes-1280x800.png", "narrow-390x844.png"):
         assert (seen["out"] / name).stat().st_size > 10_000
     assert seen["console_errors"] == []
+
+
+def test_the_plotter_preview_draws_the_page_and_shows_the_pen_up_travel(seen: dict[str, Any]) -> None:
+    plotter = step(seen, "plotter")
+    optimized = plotter["optimized"]
+    assert optimized["image"]["type"] == "image/svg+xml" and optimized["paper"]
+    assert optimized["request"] == {"preset": "plotter"}
+    controls = dict(plotter["controls"])
+    assert controls == {"hatch-space": "screen", "hatch-bands": "4", "page": "A4", "units": "mm", "margin": "15",
+                        "pen-order": "none"}
+
+    def travel(text: str) -> float:
+        assert text.startswith("· pen-up travel ") and " mm over " in text, text
+        return float(text.split()[3])
+
+    assert 0 < travel(optimized["travel"]) < travel(plotter["none"])

@@ -209,6 +209,22 @@ try {
     return { mesh_info: await page.textContent("#mesh-info"), error_hidden: await page.$eval("#mesh-error", (el) => el.hidden) };
   });
 
+  await step("plotter", async () => {
+    let n = await renders();
+    await page.selectOption("#preset", "plotter");
+    await waitRender(n);
+    const optimized = { image: await shown(), travel: await page.textContent("#travel"),
+                        paper: await page.$eval("#view", (el) => el.classList.contains("paper")),
+                        request: JSON.parse(await page.textContent("#request-json")) };
+    await page.screenshot({ path: join(out, "plotter-1280x800.png") });
+    n = await renders();
+    await page.selectOption("#pen-order", "none");
+    await waitRender(n);
+    return { optimized, none: await page.textContent("#travel"),
+             controls: await page.$$eval("#hatch-space, #hatch-bands, #page, #units, #margin, #pen-order",
+                                         (els) => els.map((el) => [el.id, el.value])) };
+  });
+
 } catch {
   // recorded in results.failed
 } finally {

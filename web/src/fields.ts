@@ -27,6 +27,8 @@ export type Section = { id: string; title: string; fields: Field[] };
 
 const TOON = { path: "fill.mode", values: ["toon"] };
 const COLORED = { path: "fill.mode", values: ["flat", "lambert", "gooch"] };
+const HATCH = { path: "fill.mode", values: ["hatch"] };
+const SVG = { path: "output.format", values: ["svg"] };
 
 export const SILHOUETTE_METHODS: [string, string][] = [
   ["object_space", "object space (edges)"],
@@ -46,7 +48,14 @@ export const SECTIONS: Section[] = [
   {
     id: "fill", title: "Fill", fields: [
       { id: "fill-mode", label: "Fill mode", path: "fill.mode", kind: "select", initial: "toon",
-        options: [["none", "none (lines only)"], ["flat", "flat"], ["lambert", "Lambert"], ["toon", "toon"], ["gooch", "Gooch (cool to warm)"]] },
+        options: [["none", "none (lines only)"], ["flat", "flat"], ["lambert", "Lambert"], ["toon", "toon"], ["gooch", "Gooch (cool to warm)"], ["hatch", "hatching (tone from lines)"]] },
+      { id: "hatch-space", label: "Hatch space", path: "fill.space", kind: "select", initial: "screen", when: HATCH,
+        options: [["screen", "screen (fixed to the image)"], ["object", "object (follows the surface)"]],
+        help: "Object-space hatching is drawn in PNG and as the SVG's raster layer; the SVG's vector hatch is screen space." },
+      { id: "hatch-bands", label: "Hatch bands", path: "fill.bands", kind: "number", initial: 4, min: 2, max: 8, step: 1, when: HATCH },
+      { id: "hatch-width", label: "Hatch line width", path: "fill.width", kind: "range", initial: 1, min: 0.25, max: 4, step: 0.25, unit: "px", when: HATCH },
+      { id: "hatch-cross", label: "Cross-hatch the darkest", path: "fill.cross_from", kind: "number", initial: 2, min: 0, max: 8, step: 1, when: HATCH,
+        help: "How many of the darkest bands get a second, crossing direction (at most the number of bands)." },
       { id: "tone-count", label: "Tones", path: "fill.tones.count", kind: "number", initial: 3, min: 2, max: 16, step: 1, when: TOON },
       { id: "tone-color", label: "Lightest tone", path: "fill.tones.color", kind: "color", initial: "#f0a040", when: TOON },
       { id: "tone-dark", label: "Darkest tone brightness", path: "fill.tones.dark", kind: "range", initial: 0.35, min: 0, max: 1, step: 0.05, when: TOON },
@@ -101,7 +110,15 @@ export const SECTIONS: Section[] = [
     id: "output", title: "Output", fields: [
       { id: "format", label: "Format", path: "output.format", kind: "select", initial: "png", options: [["png", "PNG (raster)"], ["svg", "SVG (vector)"]] },
       { id: "svg-fill", label: "SVG surface", path: "output.svg_fill", kind: "select", initial: "none", when: { path: "output.format", values: ["svg"] },
-        options: [["none", "none (lines only)"], ["raster", "raster layer"], ["vector", "vector regions"]] },
+        options: [["none", "none (lines only)"], ["raster", "raster layer"], ["vector", "vector regions (hatch: lines)"]] },
+      { id: "page", label: "Paper", path: "ui.page", kind: "select", initial: "", when: SVG,
+        options: [["", "none (the image's size)"], ["A4", "A4 (210 × 297 mm)"], ["A3", "A3 (297 × 420 mm)"], ["letter", "letter (8.5 × 11 in)"]] },
+      { id: "units", label: "Units", path: "output.units", kind: "select", initial: "px", when: SVG,
+        options: [["px", "px"], ["mm", "mm"], ["in", "in"]] },
+      { id: "margin", label: "Margin", path: "output.margin", kind: "number", initial: 0, min: 0, max: 1000, step: 0.5, when: { path: "ui.page", values: ["A4", "A3", "letter"] },
+        help: "In the units above, on every side of the paper." },
+      { id: "pen-order", label: "Pen order", path: "output.pen_order", kind: "select", initial: "none", when: SVG,
+        options: [["none", "drawing order"], ["optimize", "optimized for plotters (merge, order)"]] },
       { id: "width", label: "Width", path: "output.width", kind: "number", initial: 800, min: 1, max: 4096, step: 1, unit: "px" },
       { id: "height", label: "Height", path: "output.height", kind: "number", initial: 800, min: 1, max: 4096, step: 1, unit: "px" },
       { id: "background", label: "Background", path: "output.background", kind: "color", initial: "#ffffff", requires: "!ui.transparent" },

@@ -10,6 +10,7 @@ import { attachOrbit } from "./orbit";
 import { describe, type Placement } from "./problems";
 import { applyPreset, buildRequest, withField } from "./request";
 import { asCurl, asJson, copy, save } from "./share";
+import { penTravel } from "./travel";
 import type { MeshInfo, PresetName, Problem, RenderRequest, Sample } from "./types";
 import { View, type Mode, type Variant } from "./view";
 
@@ -43,11 +44,23 @@ const view = new View(figure, image, compare, {
   onProblem: (problem) => place(describe(problem, { upload: false, paths: form.paths() }), { render: true }),
   onRendered: (r) => {
     setText("timing", `Rendered in ${Math.round(r.ms)} ms`);
+    void showTravel(r.blob);
     setText("renderer", `· GL renderer: ${r.renderer}`);
     image.alt = `${mesh?.file.name ?? "The mesh"}, ${presetSelect.value} preset, azimuth ${form.value("camera.azimuth")}°, `
       + `elevation ${form.value("camera.elevation")}°`;
   },
 });
+
+/** For SVG: the paper drawn round the image and the pen-up travel as a number. */
+async function showTravel(blob: Blob): Promise<void> {
+  const svg = blob.type.startsWith("image/svg");
+  // the request holds only what differs from the preset: the paper is the form's
+  figure.classList.toggle("paper", svg && String(form.value("ui.page") ?? "") !== "");
+  if (!svg) { setText("travel", ""); return; }
+  const travel = penTravel(await blob.text());
+  const digits = travel?.unit === "px" ? 0 : travel?.unit === "mm" ? 1 : 2;
+  setText("travel", travel ? `· pen-up travel ${travel.length.toFixed(digits)} ${travel.unit} over ${travel.paths} paths` : "");
+}
 
 function setText(id: string, text: string): void {
   $(id).textContent = text;

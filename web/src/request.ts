@@ -51,13 +51,17 @@ export function buildRequest(form: Form, preset: PresetName, baseline: RenderReq
     if (typeof value === "number" && !Number.isFinite(value)) {
       return { path: field.path, message: `${field.label}: enter a number` };
     }
-    if (field.kind === "number" && typeof value === "number") value = Math.round(value);
+    if (field.path === "output.margin" && !form.active(FIELDS.find((f) => f.path === "ui.page")!)) continue;
+    if (field.kind === "number" && typeof value === "number" && field.step === 1) value = Math.round(value);
     const whole = replaced.some((root) => field.path.startsWith(root));
     const base = get(baseline, field.path);
     if (!whole && (value === base || sameColor(value, base))) continue;
     set(out, field.path, value);
   }
   if (custom && String(form.value("fill.mode")) === "toon") set(out, "fill.tones", form.tones());
+  const page = String(form.value("ui.page") ?? "");
+  const svg = form.value("output.format") === "svg";
+  if (svg && page !== (get(baseline, "output.page") ?? "")) set(out, "output.page", page === "" ? null : page);
   if (form.value("ui.transparent") && get(baseline, "output.background") !== "transparent") {
     set(out, "output.background", "transparent");
   }
@@ -73,6 +77,8 @@ export function applyPreset(form: Form, request: RenderRequest): void {
   const tones = get(request, "fill.tones");
   if (Array.isArray(tones)) form.setTones(tones as string[]);
   else if (tones) form.setTones(null);
+  const page = get(request, "output.page");
+  form.set("ui.page", typeof page === "string" ? page : "");
   const background = get(request, "output.background");
   form.set("ui.transparent", background === "transparent");
   if (background === "transparent") form.set("output.background", "#ffffff");
