@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -40,6 +41,7 @@ from renderer.vector.hatch import (
     hatch_lines,
 )
 from renderer.vector.page import on_page
+from renderer.vector.polylines import Polylines
 from renderer.vector.svg import Drawing, LineLayer, Stroke, write_svg
 
 
@@ -200,26 +202,29 @@ class Renderer:
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.mesh.bounds, size, margin=2)
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
-        if isinstance(request.fill, HatchFill) and out.svg_fill == "vector" and plan.surface.hatch is not None:
-            fill = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale)
-        else:
-            fill = self._svg_fill(prepared, request)
+        hatched = isinstance(request.fill, HatchFill) and out.svg_fill == "vector" and plan.surface.hatch is not None
+        fill = Fill() if hatched else self._svg_fill(prepared, request)
         drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, fill)
+        if hatched and isinstance(request.fill, HatchFill) and plan.surface.hatch is not None:
+            drawn = {layer.name: layer.lines for layer in drawing.layers}
+            layer = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale, drawn)
+            drawing = replace(drawing, layers=[layer, *drawing.layers])  # the bottom pen
         return on_page(drawing, page_plan(out))
 
     def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
-                   items: np.ndarray | None, scale: int) -> Fill:
+                   items: np.ndarray | None, scale: int, drawn: dict[str, Polylines]) -> LineLayer:
         """The hatch layer: the bands drawn at ``HATCH_SCALE`` × the size as exact tones,
-        cut along the visible contours, traced, and filled with clipped parallel lines."""
+        cut along the visible contours (``drawn``: the drawing's own silhouettes and
+        boundaries, where it has them), traced, and filled with clipped parallel lines."""
         out = request.output
         size = (out.width * HATCH_SCALE, out.height * HATCH_SCALE)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
         plan = plan_fill_layer(prepared, request, band_fill(fill), view, scale=1, background=OFF_SURFACE)
         index = band_index(self._raster(prepared, plan, size, Sampling.choose(1, self.info.max_samples)))
         full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
-        index = cut_along(index, contour_segments(prepared, full, items, scale), HATCH_SCALE)
+        index = cut_along(index, contour_segments(prepared, full, items, scale, drawn), HATCH_SCALE)
         lines, _ = hatch_lines(band_regions(index, fill.bands, HATCH_SCALE), hatch, out.height)
-        return Fill(hatch=LineLayer("hatch", Stroke(hatch.ink.color, hatch.ink.width), lines))
+        return LineLayer("hatch", Stroke(hatch.ink.color, hatch.ink.width), lines)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions

@@ -33,11 +33,11 @@ def visibility_scale(width: int, height: int) -> int:
 
 @dataclass(frozen=True)
 class Fill:
-    """The surface under the lines: a PNG, traced tone regions, or hatch lines (a layer)."""
+    """The surface under the lines: a PNG or traced tone regions (a hatch fill's lines are a
+    layer of their own, added by the engine under the others)."""
 
     raster: bytes | None = None
     vector: list[Region] | None = None
-    hatch: LineLayer | None = None
 
 
 def build_drawing(
@@ -71,8 +71,6 @@ def build_drawing(
     if hidden:
         h = plan.hidden
         layers.insert(0, LineLayer("hidden", Stroke(h.ink.color, h.ink.width, h.dash), Polylines.concat(hidden)))
-    if fill.hatch is not None:
-        layers.insert(0, fill.hatch)  # the bottom pen: under hidden lines, without halos
     width, height = size
     return Drawing(
         width=width, height=height,

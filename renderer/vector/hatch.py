@@ -5,9 +5,12 @@ exact colour per band at ``HATCH_SCALE`` × the output size (:func:`band_fill`),
 as a band index per pixel (:func:`band_index`). Visible occluding contours
 (silhouettes, boundaries) are burnt into that image as "no band" (:func:`cut_along`), so a
 band that runs on behind an ear is two regions, and no hatch line crosses a silhouette.
-Each band is traced into polygons with holes (contourpy's filled contours, one pass for
-all of them), crumbs smaller than a hatch cell dropped, and cut with shapely
-(GEOS): one intersection per band and direction of every parallel line at once.
+Each band is traced into closed rings (contourpy's marching squares), specks smaller than
+half a hatch cell dropped, and every parallel line of a band and direction clipped to its
+rings at once by scanline (:func:`clip_lines`, even-odd, exact for the rings; the tests
+check it against shapely's point-in-polygon and intersection). An earlier version clipped
+with shapely (GEOS overlay of all lines with the band's multipolygon); it drew the same
+lines at about 20 times the cost, most of the hatched SVG's time.
 
 Lines are the integers of g = (-x sin a + (H - y) cos a) / s over output pixels (x right,
 y down, H the height): the same lines the screen-space PNG pass draws. Output depends only
@@ -18,7 +21,6 @@ from __future__ import annotations
 
 import contourpy
 import numpy as np
-import shapely  # type: ignore[import-untyped]
 from numpy.typing import NDArray
 
 from api_schemas.fill import HatchFill, Specular, ToonFill
@@ -35,9 +37,8 @@ Ints = NDArray[np.int64]
 
 HATCH_SCALE = 1  # band image pixels per output pixel: edges within half a pixel
 OFF_SURFACE = "#ffffff"  # the band image's clear: red 255, no band's (bands are 0..7)
-MIN_AREA = 0.5  # of a spacing²: band pieces smaller than this get no lines
+MIN_AREA = 0.5  # of a spacing²: rings smaller than this are dropped (specks)
 MIN_LENGTH = 0.5  # output pixels: shorter clipped pieces are dropped
-TRACE_TOLERANCE = 0.25  # output pixels: simplification of the traced band outlines
 
 
 def band_fill(fill: HatchFill) -> ToonFill:
@@ -74,95 +75,135 @@ def cut_along(index: NDArray[np.int16], segments: Floats, scale: int) -> NDArray
     return out
 
 
-def band_regions(index: NDArray[np.int16], bands: int, scale: int) -> list[shapely.Geometry]:
-    """Per band (0 = darkest) the pixels of that band as one (multi)polygon in output
-    pixels, traced at the 0.5 level between pixel centres."""
+def band_regions(index: NDArray[np.int16], bands: int, scale: int) -> list[Polylines]:
+    """Per band (0 = darkest) the outlines of its pixels, traced at the 0.5 level between
+    pixel centres (marching squares on the band's mask), in output pixels: closed rings,
+    outer and hole alike (inside = inside an odd number of them)."""
     out = []
     for k in range(bands):  # at most 8
         mask = index == k
         rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
         if len(rows) == 0:
-            out.append(shapely.Polygon())
+            out.append(Polylines.empty())
             continue
         # the band's bounding box, padded by one empty pixel so every ring closes
         y0, x0 = rows[0], cols[0]
         z = np.pad(mask[y0:rows[-1] + 1, x0:cols[-1] + 1], 1).astype(np.float64)
-        gen = contourpy.contour_generator(z=z, fill_type="ChunkCombinedOffsetOffset", name="serial")
-        points, offsets, outer = gen.filled(0.5, 1.5)  # type: ignore[misc]
+        gen = contourpy.contour_generator(z=z, line_type="ChunkCombinedOffset", name="serial")
+        points, offsets = gen.lines(0.5)  # type: ignore[misc]
         xy = (np.asarray(points[0], np.float64) + [x0 - 0.5, y0 - 0.5]) / scale
-        offs, outs = np.asarray(offsets[0], np.int64), np.asarray(outer[0], np.int64)
-        ring_of_point = np.repeat(np.arange(len(offs) - 1), np.diff(offs))
-        rings = shapely.linearrings(xy, indices=ring_of_point)
-        polys = shapely.polygons(rings, indices=np.repeat(np.arange(len(outs) - 1), np.diff(outs)))
-        out.append(shapely.simplify(shapely.multipolygons(polys), TRACE_TOLERANCE))
+        offs = np.asarray(offsets[0], np.int64)
+        out.append(Polylines(np.hstack([xy, np.zeros((len(xy), 1))]), offs, np.ones(len(offs) - 1, bool)))
     return out
 
 
-def hatch_lines(regions: list[shapely.Geometry], plan: HatchPlan, height: float) -> tuple[Polylines, Ints]:
-    """Hatch lines of each band clipped to its region, and the band of each line.
+def ring_areas(rings: Polylines) -> Floats:
+    """(r,) float64 unsigned area of each closed ring (shoelace)."""
+    xy = rings.points[:, :2]
+    nxt = np.roll(xy, -1, axis=0)
+    cross = xy[:, 0] * nxt[:, 1] - nxt[:, 0] * xy[:, 1]
+    last = rings.offsets[1:] - 1
+    cross[last] = 0.0  # a ring repeats its first point last: no wrap-around term
+    areas: Floats = np.abs(np.add.reduceat(cross, rings.offsets[:-1])) / 2 if len(rings) else np.zeros(0)
+    return areas
 
-    ``plan``: spacing and width in output pixels (the vector plan, scale 1).
+
+def hatch_lines(regions: list[Polylines], plan: HatchPlan, height: float) -> tuple[Polylines, Ints]:
+    """Hatch lines of each band clipped to its rings, and the band of each line.
+
+    ``plan``: spacing and width in output pixels (the vector plan, scale 1). Rings smaller
+    than ``MIN_AREA`` × spacing² are dropped first (specks; a speck's holes are smaller still).
     """
-    parts: list[shapely.Geometry] = []
+    parts: list[Floats] = []
     band_of: list[Ints] = []
-    for k, region in enumerate(regions):  # bands x directions: at most 16 clips
+    for k, rings in enumerate(regions):  # bands x directions: at most 16 clips
         s = float(plan.spacing[k])
-        if s <= 0 or region.is_empty:
+        if s <= 0 or len(rings) == 0:
             continue
-        polys = shapely.get_parts(region)
-        keep = polys[shapely.area(polys) >= MIN_AREA * s * s]
-        if len(keep) == 0:
-            continue
-        area = shapely.multipolygons(keep)
-        shapely.prepare(area)
+        rings = rings.take(np.flatnonzero(ring_areas(rings) >= MIN_AREA * s * s))
         angles = [plan.angle[k]] + ([plan.angle[k] + np.pi / 2] if plan.crossed[k] else [])
         for a in angles:
-            lines = _parallel_lines(shapely.bounds(area), float(a), s, height)
-            clipped = shapely.get_parts(shapely.intersection(lines, area))
-            clipped = clipped[shapely.get_type_id(clipped) == 1]  # LineStrings (not touching points)
-            clipped = clipped[shapely.length(clipped) >= MIN_LENGTH]
-            parts.append(clipped)
-            band_of.append(np.full(len(clipped), k, np.int64))
+            seg = clip_lines(rings, float(a), s, height)
+            seg = seg[np.hypot(*(seg[:, 1] - seg[:, 0]).T) >= MIN_LENGTH]
+            parts.append(seg)
+            band_of.append(np.full(len(seg), k, np.int64))
     if not parts:
         return Polylines.empty(), np.zeros(0, np.int64)
-    geoms = np.concatenate(parts)
-    xy, owner = shapely.get_coordinates(geoms, return_index=True)
-    sizes = np.bincount(owner, minlength=len(geoms))
-    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
-    points = np.hstack([xy, np.zeros((len(xy), 1))])
-    return Polylines(points, offsets, np.zeros(len(geoms), bool)), np.concatenate(band_of)
+    seg = np.concatenate(parts)
+    points = np.hstack([seg.reshape(-1, 2), np.zeros((2 * len(seg), 1))])
+    offsets = np.arange(0, 2 * len(seg) + 1, 2, dtype=np.int64)
+    return Polylines(points, offsets, np.zeros(len(seg), bool)), np.concatenate(band_of)
 
 
-def _parallel_lines(bounds: Floats, angle: float, spacing: float, height: float) -> shapely.Geometry:
-    """One MultiLineString: the lines g = m (integers m) across the box ``bounds``
-    (xmin, ymin, xmax, ymax), g = (-x sin a + (H - y) cos a) / s."""
-    x0, y0, x1, y1 = (float(v) for v in bounds)
-    corners = np.array([[x0, y0], [x1, y0], [x0, y1], [x1, y1]])
-    normal = np.array([-np.sin(angle), -np.cos(angle)])  # d g / d(x, y) × s, y down
+def clip_lines(rings: Polylines, angle: float, spacing: float, height: float) -> Floats:
+    """(n, 2, 2) segments: the lines g = m (integers m), g = (-x sin a + (H - y) cos a) / s,
+    where they run inside ``rings`` (even-odd), ordered by line, then along it.
+
+    Scanline clipping: in the frame (u along the lines, v = g across them) every ring edge
+    crosses the lines m with min(v0, v1) <= m < max(v0, v1) (half open, so a vertex on a
+    line is counted once); a closed ring crosses each line an even number of times, so
+    the crossings of one line sorted by u pair up into inside runs (1st-2nd, 3rd-4th, ...).
+    """
+    if len(rings) == 0:
+        return np.zeros((0, 2, 2))
+    normal = np.array([-np.sin(angle), -np.cos(angle)])  # unit; g s = p . normal + H cos a
     along = np.array([np.cos(angle), -np.sin(angle)])
-    offset = height * np.cos(angle)  # g s = p . normal + H cos a
-    g = (corners @ normal + offset) / spacing
-    m = np.arange(np.ceil(g.min()), np.floor(g.max()) + 1)
-    t = corners @ along
-    foot = ((m * spacing - offset)[:, None]) * normal[None, :]  # |normal| = 1: the point of g = m nearest 0
-    a = foot + along * (t.min() - 1.0)
-    b = foot + along * (t.max() + 1.0)
-    coords = np.stack([a, b], axis=1)
-    return shapely.multilinestrings(shapely.linestrings(coords))
+    offset = height * np.cos(angle)
+    xy = rings.points[:, :2]
+    v = (xy @ normal + offset) / spacing
+    u = xy @ along
+    # edges i -> i + 1 within each ring (rings repeat their first point last)
+    start = np.ones(len(xy), bool)
+    start[rings.offsets[1:] - 1] = False
+    i = np.flatnonzero(start)
+    v0, v1, u0, u1 = v[i], v[i + 1], u[i], u[i + 1]
+    lo, hi = np.ceil(np.minimum(v0, v1)), np.ceil(np.maximum(v0, v1))
+    count = (hi - lo).astype(np.int64)
+    edge = np.repeat(np.arange(len(i)), count)
+    m = lo[edge] + (np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count))
+    t = (m - v0[edge]) / (v1[edge] - v0[edge])  # count > 0: v0 != v1
+    cross_u = u0[edge] + t * (u1[edge] - u0[edge])
+    order = np.lexsort((cross_u, m))
+    m, cross_u = m[order], cross_u[order]
+    m_pair, u_pair = m.reshape(-1, 2), cross_u.reshape(-1, 2)
+    foot = (m_pair[:, 0] * spacing - offset)[:, None] * normal[None, :]
+    seg: Floats = foot[:, None, :] + u_pair[:, :, None] * along[None, None, :]
+    return seg
 
 
-def contour_segments(prepared: PreparedMesh, view: View, items: NDArray[np.uint32] | None, scale: int) -> Floats:
+def contour_segments(prepared: PreparedMesh, view: View, items: NDArray[np.uint32] | None, scale: int,
+                     drawn: dict[str, Polylines]) -> Floats:
     """(s, 2, 2) output-pixel (x, y) ends of the visible pieces of the occluding contours:
-    object-space silhouette and boundary edges (whether or not the request draws them).
-    ``items``: the item buffer at ``scale`` × the size, None when nothing is hidden."""
+    object-space silhouette and boundary edges, whether or not the request draws them.
+
+    ``drawn``: the drawing's own visible ``silhouette``/``boundary`` polylines where it has
+    them (their segments are taken as they are); the kinds it lacks are found here against
+    ``items``, the item buffer at ``scale`` × the size (None when nothing is hidden).
+    """
     features = prepared.features
-    edges = np.vstack([silhouette_edges(features, prepared.centroids, view, prepared.manifold),
-                       features.boundary_edges]).astype(np.int32)
-    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
-    if items is None:
-        runs = all_visible(screen, edges)
-    else:
-        runs = edge_runs(screen, edges, edge_faces_of(edges, features.edges, features.edge_faces), items, scale)
-    seg, nodes = run_segments(runs.select(True), edges, screen.points)
-    ends: Floats = nodes[seg][:, :, :2]
+    have = [polyline_segments(drawn[k]) for k in ("silhouette", "boundary") if k in drawn]
+    missing = []
+    if "silhouette" not in drawn:
+        missing.append(silhouette_edges(features, prepared.centroids, view, prepared.manifold))
+    if "boundary" not in drawn:
+        missing.append(features.boundary_edges)
+    if missing:
+        edges = np.vstack(missing).astype(np.int32)
+        screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
+        if items is None:
+            runs = all_visible(screen, edges)
+        else:
+            runs = edge_runs(screen, edges, edge_faces_of(edges, features.edges, features.edge_faces), items, scale)
+        seg, nodes = run_segments(runs.select(True), edges, screen.points)
+        have.append(nodes[seg][:, :, :2])
+    ends: Floats = np.concatenate(have) if have else np.zeros((0, 2, 2))
     return ends
+
+
+def polyline_segments(lines: Polylines) -> Floats:
+    """(s, 2, 2) consecutive point pairs of every polyline, (x, y)."""
+    inner = np.ones(len(lines.points), bool)
+    inner[lines.offsets[1:] - 1] = False
+    i = np.flatnonzero(inner)
+    seg: Floats = np.stack([lines.points[i, :2], lines.points[i + 1, :2]], axis=1)
+    return seg

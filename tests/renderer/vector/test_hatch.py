@@ -3,6 +3,7 @@ cross a visible silhouette, follow the band's spacing, are deterministic and few
 
 from __future__ import annotations
 
+from functools import reduce
 from pathlib import Path
 from typing import Any
 
@@ -18,7 +19,8 @@ from renderer.camera import make_view
 from renderer.mesh import load_mesh
 from renderer.plan import hatch_plan
 from renderer.prepared import PreparedMesh
-from renderer.vector.hatch import band_regions, cut_along, hatch_lines
+from renderer.vector.hatch import band_regions, clip_lines, cut_along, hatch_lines
+from renderer.vector.polylines import Polylines
 
 SPHERE = PreparedMesh.build(load_mesh(uv_sphere_obj(24, 48), "sphere.obj"))
 
@@ -39,6 +41,13 @@ def _rings_index(size: int = 200) -> np.ndarray:
     return index
 
 
+def _even_odd(rings: Polylines) -> shapely.Geometry:
+    """The region of ``rings`` by shapely alone: the symmetric difference of their polygons."""
+    polys = [shapely.Polygon(rings.points[a:b, :2]) for a, b in
+             zip(rings.offsets[:-1].tolist(), rings.offsets[1:].tolist(), strict=True)]
+    return reduce(shapely.symmetric_difference, polys, shapely.Polygon())
+
+
 def _plan(**fill: Any):  # type: ignore[no-untyped-def]
     view = make_view(RenderRequest().camera, SPHERE.center, SPHERE.radius, 200, 200)
     return hatch_plan(HatchFill(**fill), SPHERE, view, scale=1, paper=(1.0, 1.0, 1.0, 1.0))
@@ -52,13 +61,36 @@ def test_every_vertex_lies_in_its_band_region() -> None:
     owner_band = band[lines.owner()]
     for k in range(4):
         pts = lines.points[owner_band == k, :2]
-        grown = shapely.buffer(regions[k], 1e-6)  # the clip's own rounding
+        grown = shapely.buffer(_even_odd(regions[k]), 1e-6)  # the clip's own rounding
         assert shapely.contains_xy(grown, pts[:, 0], pts[:, 1]).all()
         # and on the raster: every vertex within a pixel of a pixel of band k
         ix = np.clip(np.floor(pts).astype(int), 0, 199)
         near = index == k
         near = near | np.roll(near, 1, 0) | np.roll(near, -1, 0) | np.roll(near, 1, 1) | np.roll(near, -1, 1)
         assert near[ix[:, 1], ix[:, 0]].all()
+
+
+@pytest.mark.parametrize("angle", [0.1, 0.3, 0.8, 2.0])
+def test_the_scanline_clip_draws_what_shapely_cuts(angle: float) -> None:
+    """Against GEOS: the same lines intersected with the same region (holes, islands). The
+    angles avoid lines lying along the traced outline's own edges (0, 45, 90°), where a
+    line on the boundary is inside for GEOS and either side for the scanline."""
+    rings = band_regions(_rings_index(), 4, 1)[1]  # an annulus: a ring with a hole
+    seg = clip_lines(rings, angle, 3.0, 200)
+    region = _even_odd(rings)
+    assert len(seg) > 40
+    # every clipped piece lies in the region, and together they are shapely's cut of the lines
+    mid = seg.mean(axis=1)
+    assert shapely.contains_xy(shapely.buffer(region, 1e-6), mid[:, 0], mid[:, 1]).all()
+    along = np.array([np.cos(angle), -np.sin(angle)])
+    normal = np.array([-np.sin(angle), -np.cos(angle)])
+    # every line g = m across the whole picture, from the definition g = (-x sin a + (H - y) cos a) / s
+    m = np.arange(-200, 200)
+    foot = (m * 3.0 - 200 * np.cos(angle))[:, None] * normal
+    long = shapely.linestrings(np.stack([foot - 600 * along, foot + 600 * along], axis=1))
+    ours = float(np.hypot(*(seg[:, 1] - seg[:, 0]).T).sum())
+    theirs = float(shapely.length(shapely.intersection(long, region)).sum())
+    assert ours == pytest.approx(theirs, rel=1e-6)
 
 
 def test_lines_are_spacing_apart_at_their_angle() -> None:
