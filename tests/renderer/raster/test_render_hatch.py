@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 from meshgen import uv_sphere_obj
 
+from api_schemas.request import RenderRequest
+
 NO_LINES = {"silhouette": {"enabled": False}, "crease": {"enabled": False}, "boundary": {"enabled": False}}
 LIGHT = [0.5, 0.5, 0.7071]  # view space
 # darkest first; bands 0 and 1 crossed: ink 2w/s (well, 1 - (1 - w/s)^2), then w/s, light to dark rising
@@ -111,3 +113,23 @@ def test_object_space_hatching_turns_with_the_model(scene) -> None:  # type: ign
         b = _hatch(scene, size=256, space=space, camera={"azimuth": 25.0}).astype(float)
         return float(np.abs(a - b).mean())
     assert change("screen") < 1.0 and change("object") > 5.0
+
+
+@pytest.mark.parametrize("lines", [
+    {"wireframe": {"enabled": True, "method": "texture"}},
+    {"wireframe": {"enabled": True, "method": "stencil"}},
+    {"hidden": {"mode": "show"}},
+    {"halo": {"width": 2.0}},
+    {"silhouette": {"method": "image_space"}},
+])
+@pytest.mark.parametrize("fmt", ["png", "svg"])
+def test_hatching_goes_with_every_line_technique(scene, lines: dict[str, Any], fmt: str) -> None:  # type: ignore[no-untyped-def]
+    s = scene(uv_sphere_obj(16, 32), "obj")
+    out = {"width": 96, "height": 96, "format": fmt, **({"svg_fill": "vector"} if fmt == "svg" else {})}
+    result = s.renderer.render(s.prepared, RenderRequest.model_validate(
+        {"output": out, "fill": {"mode": "hatch", "spacing": [3.0, 4.0, 5.0, 0.0]}, "lines": lines}))
+    if fmt == "png":
+        inked = result.image[..., :3].max(axis=-1) < 128
+        assert 0.02 < inked.mean() < 0.6
+    else:
+        assert b'id="hatch"' in result.svg()
