@@ -224,7 +224,7 @@ def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> tuple[Int
             best, best_j = 1e-9, -1
             for q in near[qi]:
                 j = slot[q]
-                if j <= i + 1:
+                if j <= i:  # j = i + 1: that path alone turned round
                     continue
                 gain = gap_i - math.hypot(lx[q] - ox, ly[q] - oy)
                 if j + 1 < p:
