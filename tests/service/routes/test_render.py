@@ -21,6 +21,10 @@ from meshgen import stl_binary_bytes, two_cubes_glb, uv_sphere_obj
 from PIL import Image
 
 from api_schemas.presets import PRESETS
+from api_schemas.request import preset_request
+
+# presets that put the drawing on paper (SVG only, sized by the page, not in pixels)
+ON_PAPER = [name for name in PRESETS if preset_request(name).output.page is not None]
 
 
 def post(client: httpx.Client, mesh: bytes, name: str = "mesh.obj", params: object = SMALL,
@@ -29,7 +33,7 @@ def post(client: httpx.Client, mesh: bytes, name: str = "mesh.obj", params: obje
     return client.post("/v1/render", files={"mesh": (name, mesh)}, data=data, **kwargs)  # type: ignore[arg-type]
 
 
-@pytest.mark.parametrize("preset", list(PRESETS))
+@pytest.mark.parametrize("preset", [name for name in PRESETS if name not in ON_PAPER])
 def test_every_preset_renders_a_png_of_the_requested_size(client: httpx.Client, meshes_dir: Path, preset: str) -> None:
     mesh = (meshes_dir / "suzanne.obj").read_bytes()
     r = post(client, mesh, "suzanne.obj", {"preset": preset, "output": {"width": 160, "height": 120}})
@@ -41,7 +45,7 @@ def test_every_preset_renders_a_png_of_the_requested_size(client: httpx.Client, 
     assert (pixels[..., :3] != 255).any(), "the mesh is not in the picture"
 
 
-@pytest.mark.parametrize("preset", list(PRESETS))
+@pytest.mark.parametrize("preset", [name for name in PRESETS if name not in ON_PAPER])
 def test_every_preset_renders_an_svg_of_the_requested_size(client: httpx.Client, meshes_dir: Path, preset: str) -> None:
     mesh = (meshes_dir / "suzanne.obj").read_bytes()
     r = post(client, mesh, "suzanne.obj", {"preset": preset, "output": {"format": "svg", "width": 160, "height": 120}})
@@ -50,6 +54,16 @@ def test_every_preset_renders_an_svg_of_the_requested_size(client: httpx.Client,
     root = ElementTree.fromstring(r.content)
     assert root.tag.endswith("svg")
     assert (float(root.get("width", "0").rstrip("px")), float(root.get("height", "0").rstrip("px"))) == (160, 120)
+
+
+def test_the_plotter_preset_is_an_a4_svg_and_a_png_of_it_is_refused(client: httpx.Client) -> None:
+    r = post(client, CUBE, "cube.obj", {"preset": "plotter", "output": {"width": 160, "height": 120}})
+    assert r.status_code == 200, r.text
+    assert r.headers["content-type"].startswith("image/svg+xml")
+    root = ElementTree.fromstring(r.content)
+    assert (root.get("width"), root.get("height"), root.get("viewBox")) == ("210mm", "297mm", "0 0 210 297")
+    png = post(client, CUBE, "cube.obj", {"preset": "plotter", "output": {"format": "png"}})
+    assert png.status_code == 422 and "set output.format to 'svg'" in png.text
 
 
 def test_the_accept_header_picks_svg_when_params_do_not_say(client: httpx.Client) -> None:
