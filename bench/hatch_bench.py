@@ -96,13 +96,17 @@ def main() -> None:
     drawing = r.render(bunny, hatched).drawing
     assert drawing is not None
     hatch = next(layer.lines for layer in drawing.layers if layer.name == "hatch")
-    print("\nPen order (ms, travel in px before -> after)")
+    print("\nPen order (ms wall / ms CPU of this process, travel in px before -> after)")
     for label, lines in ((f"{n} random segments", segments), (f"bunny hatch layer ({len(hatch)} paths)", hatch)):
         t = interleaved({"opt": lambda lines=lines: optimize(lines, merge=MERGE_TOLERANCE, tolerance=PEN_SIMPLIFY)},
                         repeat)
-        done = optimize(lines, merge=MERGE_TOLERANCE, tolerance=PEN_SIMPLIFY)
-        print(f"{label:34s} {statistics.median(t['opt']):7.1f}   {travel(lines):10.0f} -> {travel(done):8.0f}"
-              f" ({len(done)} paths)")
+        cpu = []
+        for _ in range(repeat):  # CPU time: what the step costs when the machine is shared
+            c = time.process_time()
+            done = optimize(lines, merge=MERGE_TOLERANCE, tolerance=PEN_SIMPLIFY)
+            cpu.append(1000 * (time.process_time() - c))
+        print(f"{label:34s} {statistics.median(t['opt']):7.1f} / {statistics.median(cpu):6.1f}   "
+              f"{travel(lines):10.0f} -> {travel(done):8.0f} ({len(done)} paths)")
     r.close()
 
 
