@@ -154,3 +154,19 @@ def test_an_uploaded_textured_model_shows_its_texture_and_the_colors_control_swi
     green, magenta = asset["near"]
     assert green > 500 and magenta > 500, asset["near"]  # both cells of the texture on screen
     assert asset["uniform_near"] == [0, 0]  # "uniform": the fill color instead
+
+
+def test_the_plotter_preview_draws_the_page_and_shows_the_pen_up_travel(seen: dict[str, Any]) -> None:
+    plotter = step(seen, "plotter")
+    optimized = plotter["optimized"]
+    assert optimized["image"]["type"] == "image/svg+xml" and optimized["paper"]
+    assert optimized["request"] == {"preset": "plotter"}
+    controls = dict(plotter["controls"])
+    assert controls == {"hatch-space": "screen", "hatch-bands": "4", "page": "A4", "units": "mm", "margin": "15",
+                        "pen-order": "none"}
+
+    def travel(text: str) -> float:
+        assert text.startswith("· pen-up travel ") and " mm over " in text, text
+        return float(text.split()[3])
+
+    assert 0 < travel(optimized["travel"]) < travel(plotter["none"])
