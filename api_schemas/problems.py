@@ -47,3 +47,10 @@ class UnavailableProblem(Problem):
     """A 503: no capacity now; retry after ``retry_after_s`` (also the Retry-After header)."""
 
     retry_after_s: int = Field(description="Seconds to wait before retrying.")
+
+
+class RateLimitedProblem(Problem):
+    """A 429: over the caller's request budget or render cap; retry after ``retry_after_s``
+    (also the Retry-After header; RateLimit-Policy and RateLimit say the budget)."""
+
+    retry_after_s: int = Field(description="Seconds to wait before retrying.")

@@ -14,11 +14,13 @@ from fastapi.middleware.cors import CORSMiddleware
 from service.http import openapi, problems, webui
 from service.http.middleware.api_keys import ApiKeys
 from service.http.middleware.body_limit import BodyLimit
+from service.http.middleware.rate_limit import RateLimits
 from service.http.middleware.request_id import RequestId
 from service.http.middleware.request_metrics import RequestMetrics
 from service.keys import KeyRing
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
+from service.ratelimit.limiter import Limiter
 from service.routes import health, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store
@@ -35,10 +37,14 @@ def create_app(settings: Settings) -> FastAPI:
     :class:`~service.keys.KeysFileError` saying what is wrong with it)."""
     metrics = Metrics()
     keys = KeyRing(settings.api_keys_file) if settings.api_keys_file is not None else None
+    # a render slot lapses by itself past the longest a render may take (queue wait + run)
+    limiter = Limiter(None if settings.mesh_store == "disk" else settings.mesh_store,
+                      lease_s=2 * settings.render_timeout_s + 5)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         reload_on_sighup = keys is not None and _on_signal(signal.SIGHUP, keys.reload)
+        limiter.start()
         app.state.store = open_store(settings)
         metrics.store_bytes.set(app.state.store.total_bytes)
         pool = RenderPool(settings, metrics)
@@ -53,6 +59,7 @@ def create_app(settings: Settings) -> FastAPI:
                 asyncio.get_running_loop().remove_signal_handler(signal.SIGHUP)
             await pool.close(settings.shutdown_grace_s)
             app.state.store.close()
+            await limiter.close()
             log.info("inkmesh: workers stopped")
 
     app = FastAPI(title="inkmesh", version=package_version(), description=DESCRIPTION, lifespan=lifespan,
@@ -66,11 +73,13 @@ def create_app(settings: Settings) -> FastAPI:
     problems.install(app)
     openapi.install(app)
     app.add_middleware(BodyLimit, max_bytes=settings.max_upload_bytes)
+    app.add_middleware(RateLimits, limiter=limiter, settings=settings, metrics=metrics)  # after the key check
     if keys is not None:  # outside the body limit: no 413 tells a caller without a key anything
         app.add_middleware(ApiKeys, keys=keys, metrics_auth=settings.metrics_auth, metrics=metrics)
     if settings.cors_origins:
+        exposed = ["ETag", "X-Inkmesh-Renderer", "Retry-After", "X-Request-ID", "RateLimit", "RateLimit-Policy"]
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins, allow_methods=["*"],
-                           allow_headers=["*"], expose_headers=["ETag", "X-Inkmesh-Renderer", "Retry-After", "X-Request-ID"])
+                           allow_headers=["*"], expose_headers=exposed)
     app.add_middleware(RequestMetrics, metrics=metrics)
     app.add_middleware(RequestId)  # outermost: every answer, even a bug's 500, has the id
     return app

@@ -16,6 +16,7 @@ to that table)::
       ServiceError         500   service.errors (this module)
         Unauthorized       401   no API key, or not a valid one (INKMESH_API_KEYS_FILE)
         NotFound           404   unknown mesh id, preset or sample
+        RateLimited        429   over the caller's request budget or render cap
         NotAcceptable      406   Accept names no format inkmesh writes
         InvalidParams      422   params failed a check of this server (or malformed JSON)
         Unavailable        503   queue full, no worker free in time, shutting down
@@ -46,6 +47,16 @@ class Unauthorized(ServiceError):
 
 class NotFound(ServiceError):
     """No such mesh id, preset name or sample."""
+
+
+class RateLimited(ServiceError):
+    """Over the caller's request budget or concurrent-render cap (429, Retry-After and the
+    RateLimit headers in ``headers``)."""
+
+    def __init__(self, message: str, *, retry_after_s: int, headers: dict[str, str]) -> None:
+        super().__init__(message)
+        self.retry_after_s = retry_after_s
+        self.headers = headers
 
 
 class NotAcceptable(ServiceError):

@@ -34,6 +34,8 @@ class Metrics:
                                    registry=r)
         self.auth_failures = Counter("inkmesh_auth_failures", "Requests refused 401, by reason (missing, invalid).",
                                      ["reason"], registry=r)
+        self.rate_limited = Counter("inkmesh_rate_limited", "Requests refused 429, by limit (requests: the budget; renders: the cap).",
+                                    ["limit"], registry=r)
         self.mesh_parses = Counter("inkmesh_mesh_parses", "Meshes parsed and prepared by a worker (a cache miss).", registry=r)
         self.mesh_cache_hits = Counter("inkmesh_mesh_cache_hits", "Jobs whose worker already held the prepared mesh.", registry=r)
         self.store_bytes = Gauge("inkmesh_mesh_store_bytes", "Bytes held by the mesh store.", registry=r)
@@ -48,6 +50,8 @@ class Metrics:
             self.rejected.labels(reason)
         for reason in ("missing", "invalid"):
             self.auth_failures.labels(reason)
+        for limit in ("requests", "renders"):
+            self.rate_limited.labels(limit)
         for outcome in ("new", "existing"):
             self.store_meshes_uploaded.labels(outcome)
 

@@ -74,6 +74,14 @@ class Settings(BaseSettings):
                                        '"max_concurrent": 4}}`, hashes only); set: every /v1 route '
                                        "needs `Authorization: Bearer <key>` or `X-API-Key`, each key "
                                        "its own mesh space. Re-read on SIGHUP. Unset: no auth.")
+    rate_per_s: Positive | None = Field(default=None, description="Requests per second, sustained, each API "
+                                        "key may make to /v1 (a key's own `rate_per_s` wins); with keys "
+                                        "off, each client address. Unset: no request budget.")
+    rate_burst: int | None = Field(default=None, ge=1, description="Requests at once above the sustained "
+                                   "rate (a key's own `burst` wins); unset: the rate rounded up.")
+    max_concurrent: int | None = Field(default=None, ge=1, description="Renders and uploads in flight at "
+                                       "once per API key (a key's own `max_concurrent` wins) or, with "
+                                       "keys off, per client address. Unset: no cap.")
     metrics_auth: bool = Field(default=False, description="With API keys: /metrics needs a key too.")
     worker_cache_size: int = Field(default=16, ge=1, description="Prepared meshes (features and GPU "
                                    "buffers) each worker keeps, least recently used dropped.")

@@ -10,7 +10,13 @@ from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute
 
 from api_schemas.presets import BASE, PRESETS
-from api_schemas.problems import Problem, UnavailableProblem, UnsupportedFormatProblem, ValidationProblem
+from api_schemas.problems import (
+    Problem,
+    RateLimitedProblem,
+    UnavailableProblem,
+    UnsupportedFormatProblem,
+    ValidationProblem,
+)
 from api_schemas.request import preset_request
 
 _REF = "#/components/schemas/{model}"
@@ -18,6 +24,8 @@ _REF = "#/components/schemas/{model}"
 ERRORS: dict[int, tuple[str, str]] = {
     401: ("Problem", "With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send "
                      "`Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`."),
+    429: ("RateLimitedProblem", "Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or "
+                                "render cap (`max_concurrent`); retry after `Retry-After` seconds."),
     400: ("Problem", "The mesh could not be parsed or failed a check (the detail names it)."),
     404: ("Problem", "No mesh with this id, or no preset with this name."),
     406: ("Problem", "The Accept header allows neither image/png nor image/svg+xml."),
@@ -33,7 +41,7 @@ ERRORS: dict[int, tuple[str, str]] = {
 
 # FastAPI names a multipart body model "Body_<operation id>"; these are the names clients see
 FORM_NAMES = {"Body_render": "RenderForm", "Body_upload_mesh": "MeshUploadForm"}
-PROBLEMS = (Problem, ValidationProblem, UnsupportedFormatProblem, UnavailableProblem)
+PROBLEMS = (Problem, ValidationProblem, UnsupportedFormatProblem, UnavailableProblem, RateLimitedProblem)
 
 
 def operation_id(route: APIRoute) -> str:
@@ -53,6 +61,12 @@ def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
         if code == 401:
             entry["headers"] = {"WWW-Authenticate": {"schema": {"type": "string"}, "required": True,
                                                      "description": "`Bearer realm=\"inkmesh\"`."}}
+        if code == 429:
+            entry["headers"] = {
+                "Retry-After": {"schema": {"type": "integer"}, "required": True, "description": "Seconds to wait."},
+                "RateLimit-Policy": {"schema": {"type": "string"}, "description": '`"requests";q=<burst>;w=<window s>`.'},
+                "RateLimit": {"schema": {"type": "string"}, "description": '`"requests";r=<left>;t=<s until one frees>`.'},
+            }
         if code == 503:
             entry["headers"] = {"Retry-After": {"schema": {"type": "integer"}, "required": True,
                                                 "description": "Seconds to wait before retrying."}}
@@ -200,11 +214,12 @@ def _validation_problems(schema: dict[str, Any]) -> None:
 
 
 def _access(schema: dict[str, Any]) -> None:
-    """Every ``/v1`` operation may answer 401 (API keys on): documented once, here."""
+    """Every ``/v1`` operation may answer 401 (API keys on) and 429 (limits on): documented
+    once, here."""
     for path, item in schema.get("paths", {}).items():
         if path.startswith("/v1/"):
             for op in item.values():
-                op.setdefault("responses", {}).update({str(k): v for k, v in errors(401).items()})
+                op.setdefault("responses", {}).update({str(k): v for k, v in errors(401, 429).items()})
 
 
 def _upload_links(schema: dict[str, Any]) -> None:

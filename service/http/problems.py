@@ -34,6 +34,7 @@ from service.errors import (
     InvalidParams,
     NotAcceptable,
     NotFound,
+    RateLimited,
     ServiceError,
     Unauthorized,
     Unavailable,
@@ -63,6 +64,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (RenderError, Kind(500, "render-failed", "Render failed")),
     (Unauthorized, Kind(401, "unauthorized", "API key needed")),
     (NotFound, Kind(404, "not-found", "Not found")),
+    (RateLimited, Kind(429, "rate-limited", "Too many requests")),
     (NotAcceptable, Kind(406, "not-acceptable", "No acceptable output format")),
     (InvalidParams, Kind(422, "invalid-params", "Invalid parameters")),
     (Unavailable, Kind(503, "unavailable", "Service busy")),
@@ -110,6 +112,10 @@ def problem_for(exc: Exception, instance: str) -> JSONResponse:
         extra["errors"] = [{"loc": ["camera"], "msg": str(exc), "type": "value_error"}]
     if isinstance(exc, Unauthorized):
         headers["WWW-Authenticate"] = 'Bearer realm="inkmesh"' + (', error="invalid_token"' if exc.invalid else "")
+    if isinstance(exc, RateLimited):
+        headers.update(exc.headers)
+        headers["Retry-After"] = str(exc.retry_after_s)
+        extra["retry_after_s"] = exc.retry_after_s
     if isinstance(exc, Unavailable):
         headers["Retry-After"] = str(exc.retry_after_s)
         extra["retry_after_s"] = exc.retry_after_s

@@ -46,7 +46,8 @@ def test_responses_declare_media_types_and_problem_schemas() -> None:
                     for code, r in op["responses"].items() if code[0] in "45"}
         assert problems["422"] == "ValidationProblem" and problems["503"] == "UnavailableProblem"
         assert set(problems.values()) <= {"Problem", "ValidationProblem", "UnsupportedFormatProblem",
-                                          "UnavailableProblem"}
+                                          "UnavailableProblem", "RateLimitedProblem"}
+        assert problems["429"] == "RateLimitedProblem" and problems["401"] == "Problem"
     form = spec["components"]["schemas"]["RenderForm"]["properties"]
     assert form["params"]["allOf"] == [{"$ref": "#/components/schemas/RenderRequest"}]
     assert form["format"]["type"] == "string"  # a multipart part is never null

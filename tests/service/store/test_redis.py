@@ -7,6 +7,7 @@ import json
 import subprocess
 import time
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import httpx
@@ -269,3 +270,50 @@ def test_another_keys_mesh_is_404_with_the_redis_store(fresh: RedisServer, keyed
         assert alice.post(f"/v1/meshes/{mesh_id}/render", json=SMALL).status_code == 200
         assert bob.delete(f"/v1/meshes/{mesh_id}").status_code == 204
         assert alice.get(f"/v1/meshes/{mesh_id}").status_code == 200
+
+
+@pytest.fixture(scope="module")
+def limited_replicas(redis_server: RedisServer, tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[LiveServer, LiveServer]]:
+    """Two keyed replicas on one Redis: alice 3 requests per 2 s, bob one render at a time."""
+    directory = tmp_path_factory.mktemp("limited-redis")
+    path = keys_file(directory, {"alice": {"rate_per_s": 1.5, "burst": 3}, "bob": {"max_concurrent": 1}})
+    servers = [start_server(base_settings(directory / name, workers=1, mesh_store=redis_server.url,
+                                          api_keys_file=path)) for name in "ab"]
+    yield servers[0], servers[1]
+    for s in servers:
+        stop_server(s)
+
+
+def test_the_budget_and_the_render_cap_are_shared_through_redis(
+        fresh: RedisServer, limited_replicas: tuple[LiveServer, LiveServer]) -> None:
+    a, b = limited_replicas
+    with keyed(a, "alice") as on_a, keyed(b, "alice") as on_b:
+        assert [c.get("/v1/presets").status_code for c in (on_a, on_b, on_a)] == [200, 200, 200]
+        refused = on_b.get("/v1/presets")
+        assert_problem(refused, 429, "request budget")
+        assert refused.headers["ratelimit-policy"] == '"requests";q=3;w=2'
+        time.sleep(int(refused.headers["retry-after"]) + 0.1)
+        assert on_b.get("/v1/presets").status_code == 200
+    with keyed(a, "bob") as on_a, keyed(b, "bob") as on_b, ThreadPoolExecutor(1) as executor:
+        slow = executor.submit(on_a.post, "/v1/render", files={"mesh": ("cube.obj", CUBE)},
+                               data={"params": json.dumps(SMALL)}, headers={"X-Inkmesh-Fault": "sleep:1.5"})
+        a.wait_for("inkmesh_workers_busy", 1)
+        other = on_b.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(SMALL)})
+        assert_problem(other, 429, "in flight")
+        assert slow.result().status_code == 200
+        again = on_b.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(SMALL)})
+        assert again.status_code == 200, again.text
+
+
+def test_limits_let_requests_through_while_redis_is_down(
+        fresh: RedisServer, limited_replicas: tuple[LiveServer, LiveServer]) -> None:
+    """Limits protect the service; they must not take it down with Redis."""
+    a, _ = limited_replicas
+    fresh.stop()
+    try:
+        for name in ("alice", "bob"):
+            with keyed(a, name) as client:
+                inline = client.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(SMALL)})
+                assert inline.status_code == 200, inline.text
+    finally:
+        fresh.start()

@@ -37,6 +37,7 @@ from .output_format import OutputFormat
 from .output_svg_fill import OutputSvgFill
 from .part_summary import PartSummary
 from .problem import Problem
+from .rate_limited_problem import RateLimitedProblem
 from .readiness import Readiness
 from .readiness_status import ReadinessStatus
 from .render_form import RenderForm
@@ -95,6 +96,7 @@ __all__ = (
     "OutputSvgFill",
     "PartSummary",
     "Problem",
+    "RateLimitedProblem",
     "Readiness",
     "ReadinessStatus",
     "RenderForm",

@@ -1230,6 +1230,58 @@ export type UnavailableProblem = {
 };
 
 /**
+ * RateLimitedProblem
+ *
+ * A 429: over the caller's request budget or render cap; retry after ``retry_after_s``
+ * (also the Retry-After header; RateLimit-Policy and RateLimit say the budget).
+ */
+export type RateLimitedProblem = {
+    /**
+     * Type
+     *
+     * URI naming the kind of problem.
+     */
+    type: string;
+    /**
+     * Title
+     *
+     * Short summary of the kind of problem.
+     */
+    title: string;
+    /**
+     * Status
+     *
+     * The HTTP status code.
+     */
+    status: number;
+    /**
+     * Detail
+     *
+     * What went wrong with this request and what to change.
+     */
+    detail: string;
+    /**
+     * Instance
+     *
+     * The request path.
+     */
+    instance: string;
+    /**
+     * Request Id
+     *
+     * The request's id, as in the X-Request-ID response header (the one the client sent, when valid); server logs carry it too.
+     */
+    request_id?: string | null;
+    /**
+     * Retry After S
+     *
+     * Seconds to wait before retrying.
+     */
+    retry_after_s: number;
+    [key: string]: unknown;
+};
+
+/**
  * RenderForm
  */
 export type RenderForm = {
@@ -1302,6 +1354,10 @@ export type RenderErrors = {
      */
     422: ValidationProblem;
     /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
+    /**
      * The worker rendering the request crashed (it has been replaced), or the renderer failed.
      */
     500: Problem;
@@ -1354,6 +1410,10 @@ export type UploadMeshErrors = {
      * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
      */
     422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
     /**
      * The worker rendering the request crashed (it has been replaced), or the renderer failed.
      */
@@ -1410,6 +1470,10 @@ export type DeleteMeshErrors = {
      * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
      */
     422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
 };
 
 export type DeleteMeshError = DeleteMeshErrors[keyof DeleteMeshErrors];
@@ -1450,6 +1514,10 @@ export type GetMeshErrors = {
      * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
      */
     422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
 };
 
 export type GetMeshError = GetMeshErrors[keyof GetMeshErrors];
@@ -1506,6 +1574,10 @@ export type RenderMeshErrors = {
      */
     422: ValidationProblem;
     /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
+    /**
      * The worker rendering the request crashed (it has been replaced), or the renderer failed.
      */
     500: Problem;
@@ -1542,6 +1614,10 @@ export type ListPresetsErrors = {
      * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
      */
     401: Problem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
 };
 
 export type ListPresetsError = ListPresetsErrors[keyof ListPresetsErrors];
@@ -1584,6 +1660,10 @@ export type GetPresetErrors = {
      * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
      */
     422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
 };
 
 export type GetPresetError = GetPresetErrors[keyof GetPresetErrors];

@@ -7,6 +7,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.validation_problem import ValidationProblem
 from ...types import Response
 
@@ -27,7 +28,7 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Any | Problem | ValidationProblem | None:
+) -> Any | Problem | RateLimitedProblem | ValidationProblem | None:
     if response.status_code == 204:
         response_204 = cast(Any, None)
         return response_204
@@ -47,6 +48,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -55,7 +61,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Any | Problem | ValidationProblem]:
+) -> Response[Any | Problem | RateLimitedProblem | ValidationProblem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -68,7 +74,7 @@ def sync_detailed(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[Any | Problem | ValidationProblem]:
+) -> Response[Any | Problem | RateLimitedProblem | ValidationProblem]:
     """Delete a stored mesh
 
     Args:
@@ -79,7 +85,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | Problem | ValidationProblem]
+        Response[Any | Problem | RateLimitedProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -97,7 +103,7 @@ def sync(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Any | Problem | ValidationProblem | None:
+) -> Any | Problem | RateLimitedProblem | ValidationProblem | None:
     """Delete a stored mesh
 
     Args:
@@ -108,7 +114,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | Problem | ValidationProblem
+        Any | Problem | RateLimitedProblem | ValidationProblem
     """
 
     return sync_detailed(
@@ -121,7 +127,7 @@ async def asyncio_detailed(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[Any | Problem | ValidationProblem]:
+) -> Response[Any | Problem | RateLimitedProblem | ValidationProblem]:
     """Delete a stored mesh
 
     Args:
@@ -132,7 +138,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | Problem | ValidationProblem]
+        Response[Any | Problem | RateLimitedProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -148,7 +154,7 @@ async def asyncio(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Any | Problem | ValidationProblem | None:
+) -> Any | Problem | RateLimitedProblem | ValidationProblem | None:
     """Delete a stored mesh
 
     Args:
@@ -159,7 +165,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | Problem | ValidationProblem
+        Any | Problem | RateLimitedProblem | ValidationProblem
     """
 
     return (

@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.mesh_info import MeshInfo
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.validation_problem import ValidationProblem
 from ...types import Response
 
@@ -28,7 +29,7 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> MeshInfo | Problem | ValidationProblem | None:
+) -> MeshInfo | Problem | RateLimitedProblem | ValidationProblem | None:
     if response.status_code == 200:
         response_200 = MeshInfo.from_dict(response.json())
 
@@ -49,6 +50,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -57,7 +63,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[MeshInfo | Problem | ValidationProblem]:
+) -> Response[MeshInfo | Problem | RateLimitedProblem | ValidationProblem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -70,7 +76,7 @@ def sync_detailed(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[MeshInfo | Problem | ValidationProblem]:
+) -> Response[MeshInfo | Problem | RateLimitedProblem | ValidationProblem]:
     """A stored mesh's stats
 
     Args:
@@ -81,7 +87,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[MeshInfo | Problem | ValidationProblem]
+        Response[MeshInfo | Problem | RateLimitedProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -99,7 +105,7 @@ def sync(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> MeshInfo | Problem | ValidationProblem | None:
+) -> MeshInfo | Problem | RateLimitedProblem | ValidationProblem | None:
     """A stored mesh's stats
 
     Args:
@@ -110,7 +116,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        MeshInfo | Problem | ValidationProblem
+        MeshInfo | Problem | RateLimitedProblem | ValidationProblem
     """
 
     return sync_detailed(
@@ -123,7 +129,7 @@ async def asyncio_detailed(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[MeshInfo | Problem | ValidationProblem]:
+) -> Response[MeshInfo | Problem | RateLimitedProblem | ValidationProblem]:
     """A stored mesh's stats
 
     Args:
@@ -134,7 +140,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[MeshInfo | Problem | ValidationProblem]
+        Response[MeshInfo | Problem | RateLimitedProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -150,7 +156,7 @@ async def asyncio(
     mesh_id: str,
     *,
     client: AuthenticatedClient | Client,
-) -> MeshInfo | Problem | ValidationProblem | None:
+) -> MeshInfo | Problem | RateLimitedProblem | ValidationProblem | None:
     """A stored mesh's stats
 
     Args:
@@ -161,7 +167,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        MeshInfo | Problem | ValidationProblem
+        MeshInfo | Problem | RateLimitedProblem | ValidationProblem
     """
 
     return (

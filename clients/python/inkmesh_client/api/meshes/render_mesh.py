@@ -8,6 +8,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.render_request import RenderRequest
 from ...models.unavailable_problem import UnavailableProblem
 from ...models.validation_problem import ValidationProblem
@@ -41,7 +42,15 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+) -> (
+    Any
+    | File
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
+    | None
+):
     if response.status_code == 200:
         response_200 = File(payload=BytesIO(response.content))
 
@@ -81,6 +90,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if response.status_code == 500:
         response_500 = Problem.from_dict(response.json())
 
@@ -104,7 +118,9 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+) -> Response[
+    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -118,7 +134,9 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+) -> Response[
+    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
@@ -133,7 +151,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -153,7 +171,15 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+) -> (
+    Any
+    | File
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
+    | None
+):
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
@@ -168,7 +194,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | ValidationProblem
+        Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
     """
 
     return sync_detailed(
@@ -183,7 +209,9 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+) -> Response[
+    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
@@ -198,7 +226,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -216,7 +244,15 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+) -> (
+    Any
+    | File
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
+    | None
+):
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
@@ -231,7 +267,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | ValidationProblem
+        Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
     """
 
     return (

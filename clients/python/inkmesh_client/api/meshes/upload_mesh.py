@@ -8,6 +8,7 @@ from ...client import AuthenticatedClient, Client
 from ...models.mesh_info import MeshInfo
 from ...models.mesh_upload_form import MeshUploadForm
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.unavailable_problem import UnavailableProblem
 from ...models.unsupported_format_problem import UnsupportedFormatProblem
 from ...models.validation_problem import ValidationProblem
@@ -38,6 +39,7 @@ def _parse_response(
 ) -> (
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -78,6 +80,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if response.status_code == 500:
         response_500 = Problem.from_dict(response.json())
 
@@ -104,6 +111,7 @@ def _build_response(
 ) -> Response[
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -123,6 +131,7 @@ def sync_detailed(
 ) -> Response[
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -140,7 +149,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[MeshInfo | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[MeshInfo | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -161,6 +170,7 @@ def sync(
 ) -> (
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -179,7 +189,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        MeshInfo | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        MeshInfo | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return sync_detailed(
@@ -195,6 +205,7 @@ async def asyncio_detailed(
 ) -> Response[
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -212,7 +223,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[MeshInfo | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[MeshInfo | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -231,6 +242,7 @@ async def asyncio(
 ) -> (
     MeshInfo
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -249,7 +261,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        MeshInfo | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        MeshInfo | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return (

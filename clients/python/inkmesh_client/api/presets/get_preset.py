@@ -7,6 +7,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.render_request import RenderRequest
 from ...models.validation_problem import ValidationProblem
 from ...types import Response
@@ -28,7 +29,7 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Problem | RenderRequest | ValidationProblem | None:
+) -> Problem | RateLimitedProblem | RenderRequest | ValidationProblem | None:
     if response.status_code == 200:
         response_200 = RenderRequest.from_dict(response.json())
 
@@ -49,6 +50,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -57,7 +63,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | RenderRequest | ValidationProblem]:
+) -> Response[Problem | RateLimitedProblem | RenderRequest | ValidationProblem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -70,7 +76,7 @@ def sync_detailed(
     name: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[Problem | RenderRequest | ValidationProblem]:
+) -> Response[Problem | RateLimitedProblem | RenderRequest | ValidationProblem]:
     """One preset
 
     Args:
@@ -81,7 +87,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | RenderRequest | ValidationProblem]
+        Response[Problem | RateLimitedProblem | RenderRequest | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -99,7 +105,7 @@ def sync(
     name: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Problem | RenderRequest | ValidationProblem | None:
+) -> Problem | RateLimitedProblem | RenderRequest | ValidationProblem | None:
     """One preset
 
     Args:
@@ -110,7 +116,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | RenderRequest | ValidationProblem
+        Problem | RateLimitedProblem | RenderRequest | ValidationProblem
     """
 
     return sync_detailed(
@@ -123,7 +129,7 @@ async def asyncio_detailed(
     name: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Response[Problem | RenderRequest | ValidationProblem]:
+) -> Response[Problem | RateLimitedProblem | RenderRequest | ValidationProblem]:
     """One preset
 
     Args:
@@ -134,7 +140,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | RenderRequest | ValidationProblem]
+        Response[Problem | RateLimitedProblem | RenderRequest | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -150,7 +156,7 @@ async def asyncio(
     name: str,
     *,
     client: AuthenticatedClient | Client,
-) -> Problem | RenderRequest | ValidationProblem | None:
+) -> Problem | RateLimitedProblem | RenderRequest | ValidationProblem | None:
     """One preset
 
     Args:
@@ -161,7 +167,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | RenderRequest | ValidationProblem
+        Problem | RateLimitedProblem | RenderRequest | ValidationProblem
     """
 
     return (

@@ -7,6 +7,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.list_presets_response_list_presets import ListPresetsResponseListPresets
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...types import Response
 
 
@@ -22,7 +23,7 @@ def _get_kwargs() -> dict[str, Any]:
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ListPresetsResponseListPresets | Problem | None:
+) -> ListPresetsResponseListPresets | Problem | RateLimitedProblem | None:
     if response.status_code == 200:
         response_200 = ListPresetsResponseListPresets.from_dict(response.json())
 
@@ -33,6 +34,11 @@ def _parse_response(
 
         return response_401
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -41,7 +47,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ListPresetsResponseListPresets | Problem]:
+) -> Response[ListPresetsResponseListPresets | Problem | RateLimitedProblem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -53,7 +59,7 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-) -> Response[ListPresetsResponseListPresets | Problem]:
+) -> Response[ListPresetsResponseListPresets | Problem | RateLimitedProblem]:
     """Every preset
 
      Name -> full RenderRequest. A request may name a preset and override any field.
@@ -63,7 +69,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ListPresetsResponseListPresets | Problem]
+        Response[ListPresetsResponseListPresets | Problem | RateLimitedProblem]
     """
 
     kwargs = _get_kwargs()
@@ -78,7 +84,7 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-) -> ListPresetsResponseListPresets | Problem | None:
+) -> ListPresetsResponseListPresets | Problem | RateLimitedProblem | None:
     """Every preset
 
      Name -> full RenderRequest. A request may name a preset and override any field.
@@ -88,7 +94,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ListPresetsResponseListPresets | Problem
+        ListPresetsResponseListPresets | Problem | RateLimitedProblem
     """
 
     return sync_detailed(
@@ -99,7 +105,7 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-) -> Response[ListPresetsResponseListPresets | Problem]:
+) -> Response[ListPresetsResponseListPresets | Problem | RateLimitedProblem]:
     """Every preset
 
      Name -> full RenderRequest. A request may name a preset and override any field.
@@ -109,7 +115,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ListPresetsResponseListPresets | Problem]
+        Response[ListPresetsResponseListPresets | Problem | RateLimitedProblem]
     """
 
     kwargs = _get_kwargs()
@@ -122,7 +128,7 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-) -> ListPresetsResponseListPresets | Problem | None:
+) -> ListPresetsResponseListPresets | Problem | RateLimitedProblem | None:
     """Every preset
 
      Name -> full RenderRequest. A request may name a preset and override any field.
@@ -132,7 +138,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ListPresetsResponseListPresets | Problem
+        ListPresetsResponseListPresets | Problem | RateLimitedProblem
     """
 
     return (

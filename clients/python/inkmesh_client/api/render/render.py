@@ -7,6 +7,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.render_form import RenderForm
 from ...models.unavailable_problem import UnavailableProblem
 from ...models.unsupported_format_problem import UnsupportedFormatProblem
@@ -39,6 +40,7 @@ def _parse_response(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -83,6 +85,11 @@ def _parse_response(
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = RateLimitedProblem.from_dict(response.json())
+
+        return response_429
+
     if response.status_code == 500:
         response_500 = Problem.from_dict(response.json())
 
@@ -110,6 +117,7 @@ def _build_response(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -130,6 +138,7 @@ def sync_detailed(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -148,7 +157,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -170,6 +179,7 @@ def sync(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -189,7 +199,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        Any | File | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return sync_detailed(
@@ -206,6 +216,7 @@ async def asyncio_detailed(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -224,7 +235,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
@@ -244,6 +255,7 @@ async def asyncio(
     Any
     | File
     | Problem
+    | RateLimitedProblem
     | UnavailableProblem
     | UnsupportedFormatProblem
     | ValidationProblem
@@ -263,7 +275,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        Any | File | Problem | RateLimitedProblem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return (
