@@ -52,6 +52,9 @@ class Settings(BaseSettings):
     )
     max_width: int = Field(default=4096, ge=1, le=4096, description="Widest output image, pixels (422).")
     max_height: int = Field(default=4096, ge=1, le=4096, description="Tallest output image, pixels (422).")
+    max_svg_bytes: int = Field(default=64 * 2**20, ge=1, description="Largest SVG a render may write, "
+                               "bytes, as estimated from its paths and points before writing; "
+                               "larger is refused with 413.")
     mesh_store: str = Field(default="disk", pattern=r"^(disk|(rediss?|unix)://.+)$",
                             description="Where uploaded meshes live: `disk` (a local directory, "
                             "INKMESH_STORE_DIR), or a Redis URL shared by every replica "

@@ -33,6 +33,7 @@ class WorkerConfig:
     llvmpipe_threads: int | None
     png_level: int
     fault_injection: bool
+    max_svg_bytes: int = 64 * 2**20
     log_level: str = "info"
     log_format: str = "text"  # service.logs.LogFormat
 

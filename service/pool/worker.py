@@ -19,11 +19,13 @@ from api_schemas.lines import Crease
 from api_schemas.meshes import MeshStats
 from renderer.assets import asset_summary
 from renderer.engine import Renderer
-from renderer.errors import InkmeshError, RenderError
+from renderer.errors import InkmeshError, LimitExceeded, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
+from renderer.vector.svg import Drawing
 from service import logs
 from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
 
 log = logging.getLogger("inkmesh.worker")
@@ -88,7 +90,10 @@ class Worker:
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
-            body, media_type = self.renderer.render(prepared, job.request).encode(level=self.config.png_level)
+            result = self.renderer.render(prepared, job.request)
+            if result.drawing is not None:
+                self._check_svg(result.drawing)
+            body, media_type = result.encode(level=self.config.png_level)
             return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held())
         except InkmeshError as exc:
             return Failed(type(exc).__name__, str(exc), self.renderer.held())
@@ -99,6 +104,17 @@ class Worker:
             log.exception("worker %d: unexpected error", self.config.index)
             return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
                           "the error is logged on the server", self.renderer.held())
+
+    def _check_svg(self, drawing: Drawing) -> None:
+        """Refuse (413) an SVG whose size bound passes ``max_svg_bytes``, before writing it."""
+        size = estimate_svg_bytes(drawing)
+        if size.bytes > self.config.max_svg_bytes:
+            raise LimitExceeded(
+                f"the SVG would be up to {size.bytes:,} bytes ({size.paths:,} paths, {size.points:,} points), "
+                f"over this server's INKMESH_MAX_SVG_BYTES ({self.config.max_svg_bytes:,}): draw fewer line "
+                "types (turn off lines.wireframe or lines.boundary), a narrower crease range (raise "
+                "lines.crease.angle), a smaller output.width/height, a simpler mesh, or ask for "
+                "output.format png")
 
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
