@@ -6,6 +6,8 @@
 - :mod:`service.pool.protocol`  the messages over the pipe
 - :mod:`service.pool.worker`    what runs inside a worker process (the ``spawn`` target)
 - :mod:`service.pool.warmup`    a fresh worker's first renders
+- :mod:`service.pool.quarantine` jobs that crashed two workers, refused for a while
+- :mod:`service.pool.svg_size`  an SVG's size bound, checked before it is written
 
 Nothing is imported here: a worker process imports only what it runs.
 """

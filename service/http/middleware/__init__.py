@@ -1,1 +1,2 @@
-"""ASGI middleware, one per file: :mod:`.body_limit`, :mod:`.request_metrics` (on :mod:`.base`)."""
+"""ASGI middleware, one per file (on :mod:`.base`), outermost first: :mod:`.request_id`,
+:mod:`.request_metrics`, (CORS), :mod:`.api_keys`, :mod:`.rate_limit`, :mod:`.body_limit`."""
