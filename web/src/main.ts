@@ -148,9 +148,15 @@ async function upload(file: File): Promise<MeshInfo | null> {
   }
 }
 
+let refused: File | null = null;  // the last file whose upload failed, retried with a new API key
+
 async function useFile(file: File): Promise<void> {
   // the render in flight (of the previous mesh) goes on unless this upload succeeds
-  if (!(await upload(file))) return;
+  refused = null;
+  if (!(await upload(file))) {
+    refused = file;
+    return;
+  }
   $("placeholder").hidden = true;
   image.hidden = false;
   for (const b of buttons) b.disabled = false;
@@ -277,7 +283,8 @@ async function loadPresets(): Promise<void> {
 keyInput.addEventListener("change", () => {
   setApiKey(keyInput.value);
   if (!Object.keys(presets).length) void loadPresets();
-  if (mesh) rerender(0);
+  if (refused) void useFile(refused);
+  else if (mesh) rerender(0);
 });
 
 async function start(): Promise<void> {

@@ -3,11 +3,15 @@ open probes, /metrics open unless INKMESH_METRICS_AUTH, each key its own mesh sp
 
 from __future__ import annotations
 
+import asyncio
+from pathlib import Path
+
 import httpx
 import pytest
-from keyed import keyed
+from keyed import KEYS, keyed, keys_file
 from liveserver import CUBE, SMALL, LiveServer, assert_problem, assert_still_serves, start_server, stop_server
 
+from service.app import create_app
 from service.settings import Settings
 
 
@@ -44,7 +48,7 @@ def test_probes_and_metrics_stay_open(keyed_server: LiveServer) -> None:
         assert httpx.get(keyed_server.url + path, timeout=30).status_code == 200, path
 
 
-def test_metrics_need_a_key_with_metrics_auth(tmp_path: object, keyed_server: LiveServer) -> None:
+def test_metrics_need_a_key_with_metrics_auth(keyed_server: LiveServer) -> None:
     settings = Settings(**{**keyed_server.settings.model_dump(), "metrics_auth": True})
     live = start_server(settings)
     try:
@@ -92,3 +96,27 @@ def test_a_key_past_its_store_cap_loses_its_own_oldest_mesh_only(keyed_server: L
         big = alice.post("/v1/meshes", files={"mesh": ("big.obj", CUBE + b"#" + b"x" * 4_000 + b"\n")})
         assert_problem(big, 413, "INKMESH_STORE_KEY_MAX_BYTES")
         assert_still_serves(alice)
+
+
+def test_a_browser_preflight_needs_no_key_and_a_401_is_readable_cross_origin(tmp_path: Path) -> None:
+    """CORS sits outside the key check: the preflight passes, the 401 carries the CORS headers."""
+    settings = Settings(workers=1, store_dir=tmp_path, cors_origins=["https://app.example"],
+                        api_keys_file=keys_file(tmp_path))
+    origin = {"Origin": "https://app.example"}
+    preflight = call(settings, "OPTIONS", "/v1/presets", {**origin, "Access-Control-Request-Method": "GET",
+                                                          "Access-Control-Request-Headers": "authorization"})
+    assert preflight.status_code == 200
+    assert "authorization" in preflight.headers["access-control-allow-headers"].lower()
+    refused = call(settings, "GET", "/v1/presets", origin)
+    assert refused.status_code == 401 and refused.headers["access-control-allow-origin"] == "https://app.example"
+    allowed = call(settings, "GET", "/v1/presets", {**origin, "Authorization": f"Bearer {KEYS['alice']}"})
+    assert allowed.status_code == 200
+
+
+def call(settings: Settings, method: str, path: str, headers: dict[str, str]) -> httpx.Response:
+    async def go() -> httpx.Response:
+        transport = httpx.ASGITransport(app=create_app(settings))
+        async with httpx.AsyncClient(transport=transport, base_url="http://inkmesh") as client:
+            return await client.request(method, path, headers=headers)
+
+    return asyncio.run(go())
