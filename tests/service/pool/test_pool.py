@@ -123,7 +123,8 @@ def test_a_job_that_crashes_two_workers_is_quarantined(server: LiveServer) -> No
     params = {"output": {"width": 59, "height": 41}}
     restarts = server.metric("inkmesh_worker_restarts_total", reason="crash")
     quarantined = server.metric("inkmesh_jobs_quarantined_total")
-    assert_problem(render(server, fault="crash", params=params), 500, "crashed two workers", "INKMESH_POISON_TTL_S")
+    assert_problem(render(server, fault="crash", params=params), 500, "crashed two workers",
+                   "quarantined for 600 s (INKMESH_POISON_TTL_S)")
     assert server.metric("inkmesh_jobs_quarantined_total") == quarantined + 1
     for fault in ("crash", None):
         started = time.monotonic()
@@ -137,3 +138,16 @@ def test_a_job_that_crashes_two_workers_is_quarantined(server: LiveServer) -> No
     assert server.metric("inkmesh_worker_restarts_total", reason="crash") == restarts + 2
     with server.client() as client:
         assert_still_serves(client)
+
+
+def test_the_quarantine_ends_after_poison_ttl_s(tight_server: LiveServer) -> None:
+    """INKMESH_POISON_TTL_S=3 here: refused at once within it, rendered again after it."""
+    tight_server.wait_ready()
+    params = {"output": {"width": 57, "height": 43}}
+    assert_problem(render(tight_server, fault="crash", params=params), 500, "quarantined for 3 s")
+    crashed = time.monotonic()
+    assert_problem(render(tight_server, params=params), 500, "quarantined", "INKMESH_POISON_TTL_S")
+    tight_server.wait_ready()
+    time.sleep(max(0.0, 3.2 - (time.monotonic() - crashed)))
+    r = render(tight_server, params=params)
+    assert r.status_code == 200, r.text
