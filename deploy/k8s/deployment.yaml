@@ -93,6 +93,12 @@ spec:
               mountPath: /tmp
             - name: home
               mountPath: /var/lib/inkmesh
+            # The API keys (README.md, "API keys"): set INKMESH_API_KEYS_FILE in configmap.yaml
+            # to /etc/inkmesh/keys.json to turn them on, after creating the Secret with
+            # `kubectl create secret generic inkmesh-api-keys --from-file=keys.json`.
+            - name: api-keys
+              mountPath: /etc/inkmesh
+              readOnly: true
       volumes:
         # Writable scratch for a read-only root: Python's and Mesa's temporary and cache files.
         - name: tmp
@@ -101,3 +107,8 @@ spec:
         - name: home
           emptyDir:
             sizeLimit: 256Mi
+        - name: api-keys
+          secret:
+            secretName: inkmesh-api-keys
+            optional: true  # no Secret: an empty directory, and keys stay off unless set
+            defaultMode: 0440
