@@ -19,11 +19,14 @@ from api_schemas.lines import Crease
 from api_schemas.meshes import MeshStats
 from renderer.assets import asset_summary
 from renderer.engine import Renderer
-from renderer.errors import InkmeshError, RenderError
+from renderer.errors import InkmeshError, LimitExceeded, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
+from renderer.vector.svg import Drawing
+from renderer.views import ViewsResult
 from service import logs
 from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
 
 log = logging.getLogger("inkmesh.worker")
@@ -89,6 +92,8 @@ class Worker:
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
             result = self.renderer.run(prepared, job.request)
+            renders = result.renders if isinstance(result, ViewsResult) else [result]
+            self._check_svg([r.drawing for r in renders if r.drawing is not None])
             body, media_type = result.encode(level=self.config.png_level)
             return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held(),
                             result.headers)
@@ -101,6 +106,21 @@ class Worker:
             log.exception("worker %d: unexpected error", self.config.index)
             return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
                           "the error is logged on the server", self.renderer.held())
+
+    def _check_svg(self, drawings: list[Drawing]) -> None:
+        """Refuse (413) an SVG (a sheet: its views' drawings together) whose size bound passes
+        ``max_svg_bytes``, before writing it."""
+        if not drawings:
+            return
+        sizes = [estimate_svg_bytes(d) for d in drawings]
+        total, paths, points = (sum(getattr(z, k) for z in sizes) for k in ("bytes", "paths", "points"))
+        if total > self.config.max_svg_bytes:
+            raise LimitExceeded(
+                f"the SVG would be up to {total:,} bytes ({paths:,} paths, {points:,} points), "
+                f"over this server's INKMESH_MAX_SVG_BYTES ({self.config.max_svg_bytes:,}): draw fewer line "
+                "types (turn off lines.wireframe or lines.boundary), a narrower crease range (raise "
+                "lines.crease.angle), a smaller output.width/height, a simpler mesh, or ask for "
+                "output.format png")
 
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:

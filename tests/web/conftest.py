@@ -4,7 +4,6 @@ two workers, the built front end, the shared meshes as samples) and the browser 
 from __future__ import annotations
 
 import shutil
-import socket
 import threading
 import time
 from collections.abc import Iterator
@@ -13,17 +12,10 @@ from pathlib import Path
 import httpx
 import pytest
 import uvicorn
-from webtools import CHROMIUM, WEB, WebServer
+from webtools import CHROMIUM, WEB, WebServer, free_socket
 
 from service.app import create_app
 from service.settings import Settings
-
-
-def _free_socket() -> socket.socket:
-    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-    sock.bind(("127.0.0.1", 0))
-    return sock
 
 
 @pytest.fixture(scope="session")
@@ -33,7 +25,7 @@ def web_server(tmp_path_factory: pytest.TempPathFactory, meshes_dir: Path) -> It
         max_width=2048, max_height=2048, store_dir=tmp_path_factory.mktemp("web-store"),
         web_dir=WEB / "dist", samples_dir=meshes_dir, log_level="warning", shutdown_grace_s=5.0,
     )
-    sock = _free_socket()
+    sock = free_socket()
     url = f"http://127.0.0.1:{sock.getsockname()[1]}"
     server = uvicorn.Server(uvicorn.Config(create_app(settings), log_level="warning", ws="none",
                                            lifespan="on", timeout_graceful_shutdown=5))

@@ -3,6 +3,7 @@ so ``from conftest import ...`` would depend on which one was imported first).""
 
 from __future__ import annotations
 
+import socket
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,3 +18,10 @@ CHROMIUM = Path("/usr/bin/chromium")
 class WebServer:
     url: str
     settings: Settings
+
+
+def free_socket() -> socket.socket:
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    sock.bind(("127.0.0.1", 0))
+    return sock

@@ -45,6 +45,7 @@ from .output_units import OutputUnits
 from .page_size import PageSize
 from .part_summary import PartSummary
 from .problem import Problem
+from .rate_limited_problem import RateLimitedProblem
 from .readiness import Readiness
 from .readiness_status import ReadinessStatus
 from .render_form import RenderForm
@@ -115,6 +116,7 @@ __all__ = (
     "PageSize",
     "PartSummary",
     "Problem",
+    "RateLimitedProblem",
     "Readiness",
     "ReadinessStatus",
     "RenderForm",
