@@ -101,6 +101,17 @@ class RenderRequest(Strict):
         return "sheet" if self._view_sources() else "single"
 
     @property
+    def frames(self) -> int:
+        """How many views (frames) the request renders: 1 for one camera."""
+        if not self.multi_view:
+            return 1
+        if self.views is not None:
+            return len(self.views)
+        if self.turntable is not None:
+            return self.turntable.frames
+        return 4 if self.output.iso else 3
+
+    @property
     def multi_view(self) -> bool:
         """Several views (``views``, ``turntable`` or a drawing sheet), not one ``camera``."""
         return self.layout != "single"

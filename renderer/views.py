@@ -75,17 +75,6 @@ def view_specs(request: RenderRequest) -> list[ViewSpec]:
     return drawing_views(request.output.iso)
 
 
-def view_count(request: RenderRequest) -> int:
-    """Frames the request renders (1 for a single camera)."""
-    if not request.multi_view:
-        return 1
-    if request.views is not None:
-        return len(request.views)
-    if request.turntable is not None:
-        return request.turntable.frames
-    return 4 if request.output.iso else 3
-
-
 def view_request(request: RenderRequest, camera: Camera) -> RenderRequest:
     """The single-camera request one view renders: ``request`` with ``camera`` and the
     layout options back at their defaults (PNG frames for animations and sprites)."""

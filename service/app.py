@@ -12,9 +12,11 @@ from fastapi.middleware.cors import CORSMiddleware
 from service.http import openapi, problems, webui
 from service.http.middleware.body_limit import BodyLimit
 from service.http.middleware.request_metrics import RequestMetrics
+from service.jobs import open_job_store
+from service.jobs.runner import JobRunner
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
-from service.routes import health, meshes, presets, render, samples
+from service.routes import health, jobs, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store
 from service.version import package_version
@@ -35,12 +37,15 @@ def create_app(settings: Settings) -> FastAPI:
         pool = RenderPool(settings, metrics)
         app.state.pool = pool
         await pool.start()
+        app.state.jobs = JobRunner(open_job_store(settings), pool, settings)
         log.info("inkmesh: %d workers starting; mesh store %s", settings.workers,
                  settings.store_dir if settings.mesh_store == "disk" else "Redis")
         try:
             yield
         finally:
+            await app.state.jobs.close()
             await pool.close(settings.shutdown_grace_s)
+            app.state.jobs.store.close()
             app.state.store.close()
             log.info("inkmesh: workers stopped")
 
@@ -48,7 +53,7 @@ def create_app(settings: Settings) -> FastAPI:
                   separate_input_output_schemas=False, generate_unique_id_function=openapi.operation_id)
     app.state.settings = settings
     app.state.metrics = metrics
-    for module in (render, meshes, presets, health, samples):
+    for module in (render, meshes, jobs, presets, health, samples):
         app.include_router(module.router)
     webui.install(app, settings.web_dir)
     problems.install(app)

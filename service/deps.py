@@ -11,6 +11,7 @@ from typing import Annotated, cast
 
 from fastapi import Depends, Header, Request
 
+from service.jobs.runner import JobRunner
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
 from service.settings import Settings
@@ -31,6 +32,10 @@ def get_store(request: Request) -> MeshStore:
     return cast(MeshStore, request.app.state.store)
 
 
+def get_jobs(request: Request) -> JobRunner:
+    return cast(JobRunner, request.app.state.jobs)
+
+
 def get_metrics(request: Request) -> Metrics:
     return cast(Metrics, request.app.state.metrics)
 
@@ -46,6 +51,9 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
 PoolDep = Annotated[RenderPool, Depends(get_pool)]
 StoreDep = Annotated[MeshStore, Depends(get_store)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
+JobsDep = Annotated[JobRunner, Depends(get_jobs)]
+PreferHeader = Annotated[str | None, Header(description="`respond-async` (RFC 7240): answer 202 at once "
+                                             "with a job (`Location: /v1/jobs/{id}`) instead of the image.")]
 FaultDep = Annotated[str | None, Depends(get_fault)]
 AcceptHeader = Annotated[str | None, Header(include_in_schema=False)]
 IfNoneMatchHeader = Annotated[str | None, Header(include_in_schema=False)]

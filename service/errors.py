@@ -14,7 +14,8 @@ to that table)::
       RenderError          500   the GL side failed (context, driver)
         ShaderError        500   a shader failed to load, include or compile
       ServiceError         500   service.errors (this module)
-        NotFound           404   unknown mesh id, preset or sample
+        NotFound           404   unknown mesh id, preset, sample or job
+        JobNotDone         409   the result of a job that has not finished (or failed)
         NotAcceptable      406   Accept names no format inkmesh writes
         InvalidParams      422   params failed a check of this server (or malformed JSON)
         Unavailable        503   queue full, no worker free in time, shutting down
@@ -37,6 +38,10 @@ class ServiceError(InkmeshError):
 
 class NotFound(ServiceError):
     """No such mesh id, preset name or sample."""
+
+
+class JobNotDone(ServiceError):
+    """The result of an async job asked for before it is done (or of a failed job)."""
 
 
 class NotAcceptable(ServiceError):

@@ -43,6 +43,15 @@ class Settings(BaseSettings):
                                        "the request gets 504. Also the longest wait in the queue.")
     max_upload_bytes: int = Field(default=64 * 2**20, ge=1, description="Largest request body (mesh "
                                   "upload plus params), bytes; larger is refused with 413.")
+    max_request_pixels: int = Field(default=64 * 2**20, ge=1, description="Most output pixels one "
+                                    "request may render: width × height × views (frames); more is "
+                                    "refused with 413.")
+    frame_timeout_s: Positive = Field(default=5.0, description="Deadline added per view after the "
+                                      "first: a request of n views has render_timeout_s + (n - 1) × "
+                                      "frame_timeout_s in its worker (and as its longest queue wait).")
+    job_ttl_s: int = Field(default=3600, ge=1, description="An async job (`Prefer: respond-async`) and "
+                           "its result are kept this long after it was accepted, seconds; kept in "
+                           "the mesh store's backend (the disk directory, or Redis).")
     max_faces: int = Field(default=2_000_000, ge=1, description="Most triangles a mesh may have (413).")
     stencil_max_faces: int = Field(
         default=50_000, ge=1,

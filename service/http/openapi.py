@@ -9,6 +9,7 @@ from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute
 
+from api_schemas.jobs import JobStatus
 from api_schemas.presets import BASE, PRESETS
 from api_schemas.problems import Problem, UnavailableProblem, UnsupportedFormatProblem, ValidationProblem
 from api_schemas.request import preset_request
@@ -17,9 +18,11 @@ _REF = "#/components/schemas/{model}"
 
 ERRORS: dict[int, tuple[str, str]] = {
     400: ("Problem", "The mesh could not be parsed or failed a check (the detail names it)."),
-    404: ("Problem", "No mesh with this id, or no preset with this name."),
+    404: ("Problem", "No mesh with this id, no preset with this name, or no job with this id (or it expired)."),
     406: ("Problem", "The Accept header allows neither image/png nor image/svg+xml."),
-    413: ("Problem", "Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit)."),
+    409: ("Problem", "The job has not finished (or failed): it has no result yet."),
+    413: ("Problem", "Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels "
+                     "(width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit)."),
     415: ("UnsupportedFormatProblem", "Unknown mesh format; `supported_formats` lists those accepted. Also: a compressed request body."),
     422: ("ValidationProblem", "Invalid params: `errors` gives each field path and reason (malformed JSON too; "
                                "a camera whose eye is the point it looks at)."),
@@ -55,15 +58,17 @@ def errors(*codes: int) -> dict[int | str, dict[str, Any]]:
     return out
 
 
+_BINARY = {"schema": {"type": "string", "format": "binary"}}
+IMAGE_MEDIA_TYPES = {"image/png": _BINARY, "image/svg+xml": _BINARY, "image/webp": _BINARY, "image/apng": _BINARY}
+
+
 def image(*codes: int) -> dict[int | str, dict[str, Any]]:
     """``responses=`` of a render route: the 200 image, with its caching and provenance
     headers, a 304, then the problem+json entries for ``codes``."""
-    binary = {"schema": {"type": "string", "format": "binary"}}
     return {
         200: {"description": "The rendered image (several views: a sheet, animation or sprite strip, "
                              "as `output.layout` says).",
-              "content": {"image/png": binary, "image/svg+xml": binary, "image/webp": binary,
-                          "image/apng": binary},
+              "content": IMAGE_MEDIA_TYPES,
               "headers": {
                   "ETag": {"schema": {"type": "string"}, "description": "Weak tag of mesh + resolved params."},
                   "Cache-Control": {"schema": {"type": "string"}},
@@ -73,6 +78,9 @@ def image(*codes: int) -> dict[int | str, dict[str, Any]]:
                                        "camera}]}`, each frame's rectangle in the strip (pixels, top-left "
                                        "origin) and its camera."},
               }},
+        202: {"model": JobStatus, "description": "`Prefer: respond-async`: the render runs as a job; "
+              "poll its `Location`, `/v1/jobs/{id}`.",
+              "headers": {"Location": {"schema": {"type": "string"}, "description": "/v1/jobs/{id}"}}},
         304: {"description": "If-None-Match matched: the image is unchanged."},
         **errors(*codes),
     }

@@ -14,6 +14,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from api_schemas.request import RenderRequest
+from renderer.errors import LimitExceeded
 from service.errors import InvalidParams, NotAcceptable
 from service.http.problems import field_errors, summarize
 from service.settings import Settings
@@ -44,7 +45,8 @@ def parse_params(text: str | None) -> RenderRequest:
 
 def finalize(request: RenderRequest, *, accept: str | None, settings: Settings,
              loc: tuple[str, ...]) -> RenderRequest:
-    """Apply ``Accept`` (when ``output.format`` was not given) and the size limits."""
+    """Apply ``Accept`` (when ``output.format`` was not given) and the size limits: each
+    side (422) and the request's total pixels over all its views (413)."""
     if "format" not in request.output.model_fields_set:
         fmt = negotiate(accept)
         if fmt != request.output.format:
@@ -59,6 +61,13 @@ def finalize(request: RenderRequest, *, accept: str | None, settings: Settings,
     ]
     if errors:
         raise InvalidParams(summarize(errors), errors)
+    o, frames = request.output, request.frames
+    pixels = o.width * o.height * frames
+    if pixels > settings.max_request_pixels:
+        raise LimitExceeded(
+            f"this request renders {pixels:,} pixels ({frames} view{'s' if frames > 1 else ''} of "
+            f"{o.width}x{o.height}), over this server's INKMESH_MAX_REQUEST_PIXELS "
+            f"({settings.max_request_pixels:,}); render fewer or smaller views")
     return request
 
 

@@ -31,6 +31,7 @@ from renderer.errors import (
 from renderer.mesh import supported_formats
 from service.errors import (
     InvalidParams,
+    JobNotDone,
     NotAcceptable,
     NotFound,
     ServiceError,
@@ -59,6 +60,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (ShaderError, Kind(500, "shader-error", "Shader failure")),
     (RenderError, Kind(500, "render-failed", "Render failed")),
     (NotFound, Kind(404, "not-found", "Not found")),
+    (JobNotDone, Kind(409, "job-not-done", "Job not done")),
     (NotAcceptable, Kind(406, "not-acceptable", "No acceptable output format")),
     (InvalidParams, Kind(422, "invalid-params", "Invalid parameters")),
     (Unavailable, Kind(503, "unavailable", "Service busy")),

@@ -23,9 +23,21 @@ from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError, RenderTimeout
 from service.errors import ServiceError, Unavailable, WorkerCrashed
 from service.metrics import Metrics
+from service.pool.deadline import deadline_s
 from service.pool.dispatch import IdleWorker, assign
 from service.pool.process import WorkerProcess
-from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.protocol import (
+    Cancel,
+    Failed,
+    Job,
+    Progress,
+    Ready,
+    Rendered,
+    Reply,
+    StartFailed,
+    Stats,
+    WorkerConfig,
+)
 from service.settings import Settings
 
 log = logging.getLogger("inkmesh.pool")
@@ -40,6 +52,7 @@ class _Pending:
     load: Callable[[], bytes] | None
     enqueued: float
     timer: asyncio.TimerHandle | None = None
+    progress: Callable[[int, int], None] | None = None  # (views done, total), on the loop
 
 
 @dataclass(eq=False)
@@ -108,8 +121,11 @@ class RenderPool:
 
     # -- jobs ------------------------------------------------------------------------------
 
-    async def run(self, job: Job, *, load: Callable[[], bytes] | None = None) -> Rendered | Stats:
-        """Run ``job`` on a worker. ``load`` supplies the mesh bytes if the worker lacks them.
+    async def run(self, job: Job, *, load: Callable[[], bytes] | None = None,
+                  progress: Callable[[int, int], None] | None = None) -> Rendered | Stats:
+        """Run ``job`` on a worker. ``load`` supplies the mesh bytes if the worker lacks them;
+        ``progress(done, total)`` is called (on the loop) when a worker takes the job and
+        after each view. Cancelling the awaiting task withdraws the job or stops its worker.
 
         Raises the renderer's errors as the worker reported them, or :class:`Unavailable`,
         :class:`RenderTimeout`, :class:`WorkerCrashed`.
@@ -125,8 +141,8 @@ class RenderPool:
                 f"all {len(self._slots)} workers are busy and {len(self._queue)} requests are "
                 f"waiting (the queue holds {self.settings.queue_depth}); retry after {retry} s",
                 retry_after_s=retry)
-        pending = _Pending(job, loop.create_future(), load, loop.time())
-        pending.timer = loop.call_later(self.settings.render_timeout_s, self._expire, pending)
+        pending = _Pending(job, loop.create_future(), load, loop.time(), progress=progress)
+        pending.timer = loop.call_later(deadline_s(self.settings, job), self._expire, pending)
         self._queue.append(pending)
         self._dispatch()
         try:
@@ -167,11 +183,13 @@ class RenderPool:
             self._fail(pending, exc)
             return
         slot.current, slot.state, slot.started = pending, "busy", time.perf_counter()
-        slot.deadline = self._loop.call_later(self.settings.render_timeout_s, self._overrun, slot)
+        slot.deadline = self._loop.call_later(deadline_s(self.settings, job), self._overrun, slot)
         try:
             slot.proc.send(job)
         except OSError:
             pass  # the worker is gone: its reader reports the exit and this job fails there
+        if pending.progress is not None:
+            pending.progress(0, job.request.frames if job.request is not None else 1)
 
     # -- events from workers (loop thread) -------------------------------------------------
 
@@ -185,6 +203,10 @@ class RenderPool:
         elif isinstance(message, StartFailed):
             slot.detail = message.message
             log.error("worker %d could not start: %s", slot.index, message.message)
+        elif isinstance(message, Progress):
+            if slot.current is not None and slot.current.progress is not None:
+                slot.current.progress(message.done, message.total)
+            return
         elif isinstance(message, (Rendered, Stats, Failed)):
             self._finish(slot, message)
         self._dispatch()
@@ -241,8 +263,9 @@ class RenderPool:
         if pending is None or slot.proc is None:
             return
         self._fail(pending, RenderTimeout(
-            f"the render took longer than the {self.settings.render_timeout_s:g} s deadline and "
-            "was stopped; lower output.width/height or antialias, or send a smaller mesh"))
+            f"the render took longer than the {deadline_s(self.settings, pending.job):g} s deadline and "
+            "was stopped; lower output.width/height or antialias, render fewer views, or send a "
+            "smaller mesh"))
         slot.current, slot.state, slot.kill_reason = None, "restarting", "timeout"
         slot.proc.kill()
         self._gauges()
@@ -252,7 +275,7 @@ class RenderPool:
             self._queue.remove(pending)
             self.metrics.rejected.labels("queue_timeout").inc()
             self._fail(pending, Unavailable(
-                f"no worker became free within {self.settings.render_timeout_s:g} s; retry later",
+                f"no worker became free within {deadline_s(self.settings, pending.job):g} s; retry later",
                 retry_after_s=self.settings.retry_after_s))
             self._gauges()
 
@@ -287,6 +310,12 @@ class RenderPool:
         return any(s.state == "ready" for s in self._slots)
 
     def _withdraw(self, pending: _Pending) -> None:
+        for slot in self._slots:  # running: tell its worker to stop after the current view
+            if slot.current is pending and slot.proc is not None:
+                try:
+                    slot.proc.send(Cancel())
+                except OSError:
+                    pass
         if pending in self._queue:
             self._queue.remove(pending)
             if pending.timer is not None:

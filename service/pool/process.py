@@ -15,7 +15,7 @@ from collections.abc import Callable
 from multiprocessing.context import SpawnContext, SpawnProcess
 
 from service.pool import worker
-from service.pool.protocol import Job, WorkerConfig
+from service.pool.protocol import Cancel, Job, WorkerConfig
 
 log = logging.getLogger("inkmesh.pool")
 _REAP_TIMEOUT_S = 10.0
@@ -46,7 +46,7 @@ class WorkerProcess:
         self._child.close()  # only the worker holds its end now: its death is our EOF
         self._reader.start()
 
-    def send(self, job: Job | None) -> None:
+    def send(self, job: Job | Cancel | None) -> None:
         """Raises OSError when the worker is gone (the reader thread reports the exit)."""
         self._conn.send(job)
 

@@ -1,8 +1,10 @@
 """Messages between the pool (API process) and a worker process, over one duplex pipe.
 
-API -> worker: a :class:`Job` (or ``None``: finish and exit).
-worker -> API: :class:`Ready` or :class:`StartFailed` once, then one reply per job:
-:class:`Rendered`, :class:`Stats` or :class:`Failed`.
+API -> worker: a :class:`Job` (or ``None``: finish and exit); while a multi-view job runs,
+:class:`Cancel` (stop it: the worker answers :class:`Failed` after the current view).
+worker -> API: :class:`Ready` or :class:`StartFailed` once, then per job any number of
+:class:`Progress` (after each view of a multi-view job) and one reply: :class:`Rendered`,
+:class:`Stats` or :class:`Failed`.
 
 Every reply carries ``held``, the mesh ids the worker's cache holds after the job, so the
 dispatcher's view of each worker is exact (a worker handles one job at a time).
@@ -43,6 +45,17 @@ class Job:
     data: bytes | None  # the mesh file; None when the worker already holds ``mesh_id``
     request: RenderRequest | None  # for kind "render"
     fault: str | None = None  # test-only fault, honoured when the worker's config allows
+
+
+@dataclass(frozen=True)
+class Cancel:
+    """Stop the job in progress (its request was cancelled)."""
+
+
+@dataclass(frozen=True)
+class Progress:
+    done: int  # views rendered
+    total: int
 
 
 @dataclass(frozen=True)

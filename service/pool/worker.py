@@ -13,6 +13,7 @@ import os
 import resource
 import signal
 import time
+from collections.abc import Callable
 from multiprocessing.connection import Connection
 
 from api_schemas.lines import Crease
@@ -22,7 +23,18 @@ from renderer.engine import Renderer
 from renderer.errors import InkmeshError, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
-from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.protocol import (
+    Cancel,
+    Failed,
+    Job,
+    Progress,
+    Ready,
+    Rendered,
+    Reply,
+    StartFailed,
+    Stats,
+    WorkerConfig,
+)
 from service.pool.warmup import warm_up
 
 log = logging.getLogger("inkmesh.worker")
@@ -45,8 +57,32 @@ def main(conn: Connection, config: WorkerConfig) -> None:
             break
         if job is None:
             break
-        conn.send(worker.handle(job))
+        if isinstance(job, Cancel):  # came after its job had finished
+            continue
+        conn.send(worker.handle(job, progress=_reporter(conn, worker)))
+        if worker.stopping:
+            break
     worker.close()
+
+
+class Cancelled(InkmeshError):
+    """The job was cancelled between two of its views (its request went away)."""
+
+
+def _reporter(conn: Connection, worker: Worker) -> Callable[[int, int], None]:
+    """A progress callback: each view done is reported; a Cancel (or the pool's stop, None)
+    that arrived meanwhile stops the job before the next view."""
+
+    def report(done: int, total: int) -> None:
+        conn.send(Progress(done, total))
+        if conn.poll():
+            message = conn.recv()
+            if message is None:
+                worker.stopping = True
+            if message is None or isinstance(message, Cancel):
+                raise Cancelled(f"cancelled after {done} of {total} views")
+
+    return report
 
 
 class Worker:
@@ -57,12 +93,15 @@ class Worker:
             resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
         if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
+        self.stopping = False
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
                                  max_faces=config.max_faces, max_bytes=config.max_bytes,
                                  stencil_max_faces=config.stencil_max_faces)
         warm_up(self.renderer)
 
-    def handle(self, job: Job) -> Reply:
+    def handle(self, job: Job, *, progress: Callable[[int, int], None] | None = None) -> Reply:
+        """Run ``job``; ``progress(done, total)`` after each view of a multi-view request (it
+        may raise :class:`Cancelled`)."""
         try:
             if job.fault and self.config.fault_injection:
                 inject(job.fault)
@@ -73,7 +112,7 @@ class Worker:
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
-            result = self.renderer.run(prepared, job.request)
+            result = self.renderer.run(prepared, job.request, progress=self._frames(job, progress))
             body, media_type = result.encode(level=self.config.png_level)
             return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held(),
                             result.headers)
@@ -86,6 +125,19 @@ class Worker:
             log.exception("worker %d: unexpected error", self.config.index)
             return Failed("RenderError", f"the renderer failed unexpectedly ({type(exc).__name__}); "
                           "the error is logged on the server", self.renderer.held())
+
+    def _frames(self, job: Job, progress: Callable[[int, int], None] | None) -> Callable[[int, int], None] | None:
+        """``progress``, after the test-only ``frame_sleep:S`` fault's sleep per view."""
+        if not (job.fault and job.fault.startswith("frame_sleep:") and self.config.fault_injection):
+            return progress
+        pause = float(job.fault.split(":", 1)[1])
+
+        def slow(done: int, total: int) -> None:
+            time.sleep(pause)
+            if progress is not None:
+                progress(done, total)
+
+        return slow
 
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
@@ -115,7 +167,8 @@ def mesh_stats(prepared: PreparedMesh) -> MeshStats:
 
 
 def inject(fault: str) -> None:
-    """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``."""
+    """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``
+    (``frame_sleep:S``, S seconds after each view, is :meth:`Worker._frames`'s)."""
     if fault == "crash":
         os.kill(os.getpid(), signal.SIGSEGV)
     elif fault == "hang":

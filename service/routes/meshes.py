@@ -4,17 +4,27 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Body, File, Form, Path, Response, UploadFile
+from fastapi import APIRouter, Body, File, Form, Path, Request, Response, UploadFile
 from fastapi.concurrency import run_in_threadpool
 
 from api_schemas.meshes import MeshInfo
 from api_schemas.request import RenderRequest
-from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, MetricsDep, PoolDep, SettingsDep, StoreDep
+from service.deps import (
+    AcceptHeader,
+    FaultDep,
+    IfNoneMatchHeader,
+    JobsDep,
+    MetricsDep,
+    PoolDep,
+    PreferHeader,
+    SettingsDep,
+    StoreDep,
+)
 from service.errors import NotFound
 from service.http import openapi
 from service.http.params import finalize
-from service.http.responses import render_image
 from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.jobs.respond import render_or_accept
 from service.pool.protocol import Job, Stats
 from service.store import MeshStore
 
@@ -84,18 +94,22 @@ async def delete_mesh(mesh_id: MeshId, store: StoreDep, metrics: MetricsDep) -> 
              responses=openapi.image(400, 404, 406, 413, 422, 500, 503, 504))
 async def render_mesh(
     mesh_id: MeshId,
+    http: Request,
     pool: PoolDep,
+    jobs: JobsDep,
     store: StoreDep,
     settings: SettingsDep,
     fault: FaultDep,
     params: Annotated[RenderRequest | None, Body(openapi_examples=openapi.preset_examples())] = None,
     accept: AcceptHeader = None,
     if_none_match: IfNoneMatchHeader = None,
+    prefer: PreferHeader = None,
 ) -> Response:
     """Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred."""
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll."""
     info = await _info(store, mesh_id)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
-    return await render_image(pool, Job("render", mesh_id, info.format, None, request, fault),
-                              if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
-                              load=lambda: store.read(mesh_id))
+    return await render_or_accept(pool, jobs, Job("render", mesh_id, info.format, None, request, fault),
+                                  prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
+                                  instance=http.url.path, load=lambda: store.read(mesh_id))

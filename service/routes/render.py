@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, File, Form, Response, UploadFile
+from fastapi import APIRouter, File, Form, Request, Response, UploadFile
 
-from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, PoolDep, SettingsDep
+from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, JobsDep, PoolDep, PreferHeader, SettingsDep
 from service.http import openapi
 from service.http.params import finalize, parse_params
-from service.http.responses import render_image
 from service.http.upload import FORMAT_PART, MESH_PART, read_upload
+from service.jobs.respond import render_or_accept
 from service.pool.protocol import Job
 
 router = APIRouter(tags=["render"])
@@ -20,7 +20,9 @@ router = APIRouter(tags=["render"])
              responses=openapi.image(400, 406, 413, 415, 422, 500, 503, 504))
 async def render(
     mesh: Annotated[UploadFile, File(description=MESH_PART)],
+    http: Request,
     pool: PoolDep,
+    jobs: JobsDep,
     settings: SettingsDep,
     fault: FaultDep,
     params: Annotated[str | None, Form(description="RenderRequest as JSON (optional: defaults "
@@ -28,11 +30,13 @@ async def render(
     format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
     accept: AcceptHeader = None,
     if_none_match: IfNoneMatchHeader = None,
+    prefer: PreferHeader = None,
 ) -> Response:
     """Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
     the Accept header). For repeated renders of one mesh, upload it once with
-    `POST /v1/meshes`."""
+    `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll."""
     request = finalize(parse_params(params), accept=accept, settings=settings, loc=("params",))
     upload = await read_upload(mesh, format, settings)
-    return await render_image(pool, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault),
-                              if_none_match=if_none_match, max_age_s=settings.cache_max_age_s)
+    return await render_or_accept(pool, jobs, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault),
+                                  prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
+                                  instance=http.url.path)

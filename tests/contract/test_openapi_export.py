@@ -32,6 +32,8 @@ def test_operation_ids_are_the_route_names() -> None:
         ("post", "/v1/meshes/{mesh_id}/render"): "render_mesh", ("get", "/v1/presets"): "list_presets",
         ("get", "/v1/presets/{name}"): "get_preset", ("get", "/healthz"): "healthz",
         ("get", "/readyz"): "readyz", ("get", "/metrics"): "metrics",
+        ("get", "/v1/jobs/{job_id}"): "get_job", ("delete", "/v1/jobs/{job_id}"): "cancel_job",
+        ("get", "/v1/jobs/{job_id}/result"): "get_job_result",
     }
 
 

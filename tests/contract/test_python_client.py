@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import subprocess
 import sys
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -12,10 +13,12 @@ import httpx
 import pytest
 from images import png_size, svg_size
 from inkmesh_client import Client
+from inkmesh_client.api.jobs import cancel_job, get_job, get_job_result
 from inkmesh_client.api.meshes import delete_mesh, get_mesh, render_mesh, upload_mesh
 from inkmesh_client.api.presets import get_preset, list_presets
 from inkmesh_client.api.render import render
 from inkmesh_client.models import (
+    JobStatus,
     MeshInfo,
     MeshUploadForm,
     Output,
@@ -90,6 +93,26 @@ def test_a_multi_view_request_renders_a_sheet_and_an_animation(client: Client, s
     animation = render_mesh.sync_detailed(suzanne.id, client=client, body=spin)
     assert animation.status_code == 200 and animation.headers["content-type"] == "image/webp"
     assert animation.content[:4] == b"RIFF" and animation.content[8:12] == b"WEBP"
+
+
+def test_an_async_job_reports_progress_and_returns_the_sync_bytes(client: Client, suzanne: MeshInfo) -> None:
+    request = RenderRequest(turntable=Turntable(frames=4), output=Output(layout="sprite", width=32, height=32))
+    accepted = render_mesh.sync(suzanne.id, client=client, body=request, prefer="respond-async")
+    assert isinstance(accepted, JobStatus) and accepted.state == "queued" and accepted.progress.total == 4
+    status = accepted
+    for _ in range(600):
+        polled = get_job.sync(accepted.id, client=client)
+        assert isinstance(polled, JobStatus)
+        status = polled
+        if status.state in ("done", "failed"):
+            break
+        time.sleep(0.05)
+    assert status.state == "done" and status.progress.done == 4, status
+    result = get_job_result.sync_detailed(accepted.id, client=client)
+    sync = render_mesh.sync_detailed(suzanne.id, client=client, body=request)
+    assert result.status_code == 200 and result.content == sync.content
+    cancelled = cancel_job.sync(accepted.id, client=client)
+    assert isinstance(cancelled, JobStatus) and cancelled.state == "done", "a finished job stays as it is"
 
 
 def test_a_bad_mesh_is_a_typed_400(client: Client) -> None:

@@ -19,11 +19,12 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
 
 @pytest.fixture(scope="session")
 def tight_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[LiveServer]:
-    """One worker, a queue of one, a 3 s deadline and small limits: for overload and limits."""
+    """One worker, a queue of one, a 3 s deadline (+5 s per further view) and small limits
+    (at most 2**20 pixels a request): for overload and limits."""
     live = start_server(base_settings(
         tmp_path_factory.mktemp("tight-store"), workers=1, queue_depth=1, render_timeout_s=3.0,
         max_upload_bytes=256 * 2**10, max_faces=5_000, store_max_bytes=3_000, max_width=512,
-        max_height=512,
+        max_height=512, max_request_pixels=2**20, frame_timeout_s=5.0,
     ))
     yield live
     stop_server(live)

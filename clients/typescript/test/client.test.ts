@@ -9,7 +9,10 @@ import { before, test } from "node:test";
 import {
   createClient,
   createConfig,
+  cancelJob,
   deleteMesh,
+  getJob,
+  getJobResult,
   getMesh,
   getPreset,
   listPresets,
@@ -99,6 +102,29 @@ test("a multi-view request renders a sprite with its frame rectangles", async ()
   assert.deepEqual(pngSize(new Uint8Array(await data.arrayBuffer())), [96, 32]);
   const sprite = JSON.parse(response.headers.get("x-inkmesh-sprite") ?? "{}");
   assert.deepEqual(sprite.frames.map((f: { name: string; x: number }) => [f.name, f.x]), [["front", 0], ["side", 48]]);
+});
+
+test("an async job reports progress, returns the sync bytes, and cancels", async () => {
+  const body: RenderRequest = { turntable: { frames: 4 }, output: { layout: "sprite", width: 32, height: 32 } };
+  const { data: accepted, response } = await renderMesh({
+    client, path: { mesh_id: suzanne.id }, body, headers: { Prefer: "respond-async" },
+  });
+  assert.equal(response.status, 202);
+  assert.ok(accepted && "state" in accepted);
+  assert.equal(response.headers.get("location"), `/v1/jobs/${accepted.id}`);
+  let state = accepted.state;
+  for (let i = 0; i < 600 && state !== "done" && state !== "failed"; i++) {
+    await new Promise((resolve) => setTimeout(resolve, 50));
+    const { data } = await getJob({ client, path: { job_id: accepted.id } });
+    state = data?.state ?? "failed";
+  }
+  assert.equal(state, "done");
+  const { data: result } = await getJobResult({ client, path: { job_id: accepted.id } });
+  const { data: sync } = await renderMesh({ client, path: { mesh_id: suzanne.id }, body });
+  assert.ok(result instanceof Blob && sync instanceof Blob);
+  assert.deepEqual(new Uint8Array(await result.arrayBuffer()), new Uint8Array(await sync.arrayBuffer()));
+  const { data: after } = await cancelJob({ client, path: { job_id: accepted.id } });
+  assert.equal(after?.state, "done");
 });
 
 test("a bad mesh is a typed 400 problem", async () => {

@@ -44,7 +44,8 @@ def test_openapi_documents_every_error_as_problem_json(client: httpx.Client) -> 
                 assert "application/problem+json" in response["content"], (path, method, code)
     render = spec["paths"]["/v1/render"]["post"]
     assert {"400", "413", "415", "422", "500", "503", "504"} <= set(render["responses"])
-    assert set(render["responses"]["200"]["content"]) == {"image/png", "image/svg+xml"}
+    assert set(render["responses"]["200"]["content"]) == {"image/png", "image/svg+xml", "image/webp", "image/apng"}
+    assert render["responses"]["202"]["content"]["application/json"]["schema"]["$ref"].endswith("/JobStatus")
     assert "Retry-After" in render["responses"]["503"]["headers"]
 
 

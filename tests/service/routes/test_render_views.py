@@ -44,7 +44,7 @@ def test_a_stored_mesh_renders_a_webp_turntable_and_a_sheet(client: httpx.Client
 def test_bad_view_combinations_are_422_naming_the_fields(client: httpx.Client) -> None:
     for params, words in (
         ({"views": [{}], "turntable": {}, "output": {"layout": "sheet"}}, "views and turntable each give the views"),
-        ({"turntable": {}}, "output.layout"),
+        ({"turntable": {"frames": 2}, "output": {"layout": "single"}}, "output.layout"),
         ({"turntable": {}, "output": {"layout": "animation"}}, "'webp' or 'apng'"),
     ):
         assert_problem(post(client, params), 422, words)

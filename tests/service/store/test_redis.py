@@ -226,3 +226,55 @@ def test_redis_down_is_a_503_problem_and_service_recovers(fresh: RedisServer, re
         assert r.status_code == 201, r.text
         img = cb.post(f"/v1/meshes/{r.json()['id']}/render", json=SMALL)
         assert img.status_code == 200, img.text
+
+
+# ---- async jobs in the same Redis ------------------------------------------------------
+
+
+def test_job_records_and_results_round_trip_and_expire(fresh: RedisServer) -> None:
+    from service.jobs import JobRecord
+    from service.jobs.redis import KEY_PREFIX as JOB_PREFIX
+    from service.jobs.redis import RedisJobStore
+
+    store = RedisJobStore(fresh.url, retry_after_s=2)
+    record = JobRecord(id="a" * 32, state="queued", done=0, total=3, expires=time.time() + 2)
+    store.put(record)
+    assert store.get(record.id) == record and store.result(record.id) is None
+    done = record.but(state="done", done=3, media_type="image/png", headers={"X-Inkmesh-Sprite": "{}"})
+    store.put_result(done, b"\x89PNG\0")
+    assert store.get(record.id) == done and store.result(record.id) == b"\x89PNG\0"
+    assert 0 < fresh.client().ttl(JOB_PREFIX + record.id + ":result") <= 3
+    time.sleep(3.1)
+    assert store.get(record.id) is None and store.result(record.id) is None
+    fresh.stop()
+    try:
+        with pytest.raises(StoreUnavailable, match="job store"):
+            store.get(record.id)
+    finally:
+        fresh.start()
+
+
+def test_a_job_accepted_by_one_replica_is_polled_and_cancelled_on_the_other(
+        replicas: tuple[LiveServer, LiveServer]) -> None:
+    a, b = replicas
+    spin = {"turntable": {"frames": 4}, "output": {"width": 32, "height": 32, "layout": "sprite"}}
+    with a.client() as ca, b.client() as cb:
+        r = ca.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(spin)},
+                    headers={"Prefer": "respond-async"})
+        assert r.status_code == 202, r.text
+        location = r.headers["location"]
+        end = time.monotonic() + 60
+        while (status := cb.get(location).json())["state"] not in ("done", "failed") and time.monotonic() < end:
+            time.sleep(0.05)
+        assert status["state"] == "done", status
+        assert cb.get(status["result"]).content == ca.get(status["result"]).content
+        long = {"turntable": {"frames": 36}, "output": {"width": 32, "height": 32, "layout": "sprite"}}
+        r = ca.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(long)},
+                    headers={"Prefer": "respond-async", "X-Inkmesh-Fault": "frame_sleep:0.2"})
+        location = r.headers["location"]
+        while cb.get(location).json()["progress"]["done"] < 1 and time.monotonic() < end:
+            time.sleep(0.05)
+        assert cb.delete(location).json()["state"] == "cancelled"
+        time.sleep(1.0)
+        later = ca.get(location).json()
+        assert later["state"] == "cancelled" and later["progress"]["done"] < 36

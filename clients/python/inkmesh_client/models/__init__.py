@@ -16,6 +16,10 @@ from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
+from .job_progress import JobProgress
+from .job_status import JobStatus
+from .job_status_error_type_0 import JobStatusErrorType0
+from .job_status_state import JobStatusState
 from .lambert_fill import LambertFill
 from .lambert_fill_source import LambertFillSource
 from .light import Light
@@ -79,6 +83,10 @@ __all__ = (
     "Hidden",
     "HiddenMode",
     "ImageSpace",
+    "JobProgress",
+    "JobStatus",
+    "JobStatusErrorType0",
+    "JobStatusState",
     "LambertFill",
     "LambertFillSource",
     "Light",

@@ -2,7 +2,7 @@
 
 import { client } from './client.gen.js';
 import { type Client, formDataBodySerializer, type Options as Options2, type TDataShape } from './client/index.js';
-import type { DeleteMeshData, DeleteMeshErrors, DeleteMeshResponses, GetMeshData, GetMeshErrors, GetMeshResponses, GetPresetData, GetPresetErrors, GetPresetResponses, HealthzData, HealthzResponses, ListPresetsData, ListPresetsResponses, MetricsData, MetricsResponses, ReadyzData, ReadyzErrors, ReadyzResponses, RenderData, RenderErrors, RenderMeshData, RenderMeshErrors, RenderMeshResponses, RenderResponses, UploadMeshData, UploadMeshErrors, UploadMeshResponses } from './types.gen.js';
+import type { CancelJobData, CancelJobErrors, CancelJobResponses, DeleteMeshData, DeleteMeshErrors, DeleteMeshResponses, GetJobData, GetJobErrors, GetJobResponses, GetJobResultData, GetJobResultErrors, GetJobResultResponses, GetMeshData, GetMeshErrors, GetMeshResponses, GetPresetData, GetPresetErrors, GetPresetResponses, HealthzData, HealthzResponses, ListPresetsData, ListPresetsResponses, MetricsData, MetricsResponses, ReadyzData, ReadyzErrors, ReadyzResponses, RenderData, RenderErrors, RenderMeshData, RenderMeshErrors, RenderMeshResponses, RenderResponses, UploadMeshData, UploadMeshErrors, UploadMeshResponses } from './types.gen.js';
 
 export type Options<TData extends TDataShape = TDataShape, ThrowOnError extends boolean = boolean, TResponse = unknown> = Options2<TData, ThrowOnError, TResponse> & {
     /**
@@ -23,7 +23,7 @@ export type Options<TData extends TDataShape = TDataShape, ThrowOnError extends 
  *
  * Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
  * the Accept header). For repeated renders of one mesh, upload it once with
- * `POST /v1/meshes`.
+ * `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll.
  */
 export const render = <ThrowOnError extends boolean = false>(options: Options<RenderData, ThrowOnError>) => (options.client ?? client).post<RenderResponses, RenderErrors, ThrowOnError>({
     ...formDataBodySerializer,
@@ -65,7 +65,8 @@ export const getMesh = <ThrowOnError extends boolean = false>(options: Options<G
  * Render a stored mesh
  *
  * Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
- * absent for all defaults. The worker that already holds the mesh is preferred.
+ * absent for all defaults. The worker that already holds the mesh is preferred. With
+ * `Prefer: respond-async`: 202 and a job to poll.
  */
 export const renderMesh = <ThrowOnError extends boolean = false>(options: Options<RenderMeshData, ThrowOnError>) => (options.client ?? client).post<RenderMeshResponses, RenderMeshErrors, ThrowOnError>({
     url: '/v1/meshes/{mesh_id}/render',
@@ -75,6 +76,28 @@ export const renderMesh = <ThrowOnError extends boolean = false>(options: Option
         ...options.headers
     }
 });
+
+/**
+ * Cancel a render job
+ *
+ * A queued job is withdrawn, a running one stops after its current view; either is then
+ * `cancelled`. A finished job is left as it is.
+ */
+export const cancelJob = <ThrowOnError extends boolean = false>(options: Options<CancelJobData, ThrowOnError>) => (options.client ?? client).delete<CancelJobResponses, CancelJobErrors, ThrowOnError>({ url: '/v1/jobs/{job_id}', ...options });
+
+/**
+ * A render job's state and progress
+ *
+ * `progress` counts the views (frames) rendered; when `state` is `done`, `result` is the
+ * URL of the image; when `failed`, `error` is the problem the synchronous call would have
+ * answered.
+ */
+export const getJob = <ThrowOnError extends boolean = false>(options: Options<GetJobData, ThrowOnError>) => (options.client ?? client).get<GetJobResponses, GetJobErrors, ThrowOnError>({ url: '/v1/jobs/{job_id}', ...options });
+
+/**
+ * A finished render job's image
+ */
+export const getJobResult = <ThrowOnError extends boolean = false>(options: Options<GetJobResultData, ThrowOnError>) => (options.client ?? client).get<GetJobResultResponses, GetJobResultErrors, ThrowOnError>({ url: '/v1/jobs/{job_id}/result', ...options });
 
 /**
  * Every preset

@@ -367,6 +367,69 @@ export type ImageSpace = {
 };
 
 /**
+ * JobProgress
+ */
+export type JobProgress = {
+    /**
+     * Done
+     *
+     * Views (frames) rendered so far.
+     */
+    done: number;
+    /**
+     * Total
+     *
+     * Views (frames) the request renders.
+     */
+    total: number;
+};
+
+/**
+ * JobStatus
+ */
+export type JobStatus = {
+    /**
+     * Id
+     *
+     * The job's id (the last segment of its Location).
+     */
+    id: string;
+    /**
+     * State
+     *
+     * `queued` → `running` → `done` | `failed`; `cancelled` after DELETE.
+     */
+    state: 'queued' | 'running' | 'done' | 'failed' | 'cancelled';
+    progress: JobProgress;
+    /**
+     * Result
+     *
+     * `done`: the URL of the rendered bytes (GET it).
+     */
+    result?: string | null;
+    /**
+     * Media Type
+     *
+     * `done`: the result's content type.
+     */
+    media_type?: string | null;
+    /**
+     * Error
+     *
+     * `failed`: the problem+json the synchronous request would have answered (its `status` included).
+     */
+    error?: {
+        [key: string]: unknown;
+    } | null;
+    /**
+     * Expires In S
+     *
+     * Seconds until the job and its result are dropped.
+     */
+    expires_in_s: number;
+};
+
+/**
  * LambertFill
  *
  * color × max(n·l, 0) + color × ambient.
@@ -1406,6 +1469,14 @@ export type MeshUploadForm = {
 
 export type RenderData = {
     body: RenderForm;
+    headers?: {
+        /**
+         * Prefer
+         *
+         * `respond-async` (RFC 7240): answer 202 at once with a job (`Location: /v1/jobs/{id}`) instead of the image.
+         */
+        prefer?: string | null;
+    };
     path?: never;
     query?: never;
     url: '/v1/render';
@@ -1421,7 +1492,7 @@ export type RenderErrors = {
      */
     406: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1453,6 +1524,10 @@ export type RenderResponses = {
      * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
+    /**
+     * `Prefer: respond-async`: the render runs as a job; poll its `Location`, `/v1/jobs/{id}`.
+     */
+    202: JobStatus;
 };
 
 export type RenderResponse = RenderResponses[keyof RenderResponses];
@@ -1470,7 +1545,7 @@ export type UploadMeshErrors = {
      */
     400: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1526,7 +1601,7 @@ export type DeleteMeshData = {
 
 export type DeleteMeshErrors = {
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1562,7 +1637,7 @@ export type GetMeshData = {
 
 export type GetMeshErrors = {
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1587,6 +1662,14 @@ export type RenderMeshData = {
      * Params
      */
     body?: RenderRequest | null;
+    headers?: {
+        /**
+         * Prefer
+         *
+         * `respond-async` (RFC 7240): answer 202 at once with a job (`Location: /v1/jobs/{id}`) instead of the image.
+         */
+        prefer?: string | null;
+    };
     path: {
         /**
          * Mesh Id
@@ -1605,7 +1688,7 @@ export type RenderMeshErrors = {
      */
     400: Problem;
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1613,7 +1696,7 @@ export type RenderMeshErrors = {
      */
     406: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1641,9 +1724,137 @@ export type RenderMeshResponses = {
      * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
+    /**
+     * `Prefer: respond-async`: the render runs as a job; poll its `Location`, `/v1/jobs/{id}`.
+     */
+    202: JobStatus;
 };
 
 export type RenderMeshResponse = RenderMeshResponses[keyof RenderMeshResponses];
+
+export type CancelJobData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}';
+};
+
+export type CancelJobErrors = {
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type CancelJobError = CancelJobErrors[keyof CancelJobErrors];
+
+export type CancelJobResponses = {
+    /**
+     * Successful Response
+     */
+    200: JobStatus;
+};
+
+export type CancelJobResponse = CancelJobResponses[keyof CancelJobResponses];
+
+export type GetJobData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}';
+};
+
+export type GetJobErrors = {
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type GetJobError = GetJobErrors[keyof GetJobErrors];
+
+export type GetJobResponses = {
+    /**
+     * Successful Response
+     */
+    200: JobStatus;
+};
+
+export type GetJobResponse = GetJobResponses[keyof GetJobResponses];
+
+export type GetJobResultData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}/result';
+};
+
+export type GetJobResultErrors = {
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * The job has not finished (or failed): it has no result yet.
+     */
+    409: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type GetJobResultError = GetJobResultErrors[keyof GetJobResultErrors];
+
+export type GetJobResultResponses = {
+    /**
+     * The rendered bytes, as the synchronous call answers them.
+     */
+    200: Blob | File;
+};
+
+export type GetJobResultResponse = GetJobResultResponses[keyof GetJobResultResponses];
 
 export type ListPresetsData = {
     body?: never;
@@ -1679,7 +1890,7 @@ export type GetPresetData = {
 
 export type GetPresetErrors = {
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**

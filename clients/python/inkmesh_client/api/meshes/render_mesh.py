@@ -7,6 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.job_status import JobStatus
 from ...models.problem import Problem
 from ...models.render_request import RenderRequest
 from ...models.unavailable_problem import UnavailableProblem
@@ -18,8 +19,11 @@ def _get_kwargs(
     mesh_id: str,
     *,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+    if not isinstance(prefer, Unset):
+        headers["prefer"] = prefer
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -41,11 +45,16 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+) -> Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem | None:
     if response.status_code == 200:
         response_200 = File(payload=BytesIO(response.content))
 
         return response_200
+
+    if response.status_code == 202:
+        response_202 = JobStatus.from_dict(response.json())
+
+        return response_202
 
     if response.status_code == 304:
         response_304 = cast(Any, None)
@@ -99,7 +108,9 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+) -> Response[
+    Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem
+]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -113,14 +124,20 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+    prefer: None | str | Unset = UNSET,
+) -> Response[
+    Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem
+]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -128,12 +145,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         mesh_id=mesh_id,
         body=body,
+        prefer=prefer,
     )
 
     response = client.get_httpx_client().request(
@@ -148,14 +166,18 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+    prefer: None | str | Unset = UNSET,
+) -> Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem | None:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -163,13 +185,14 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | ValidationProblem
+        Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem
     """
 
     return sync_detailed(
         mesh_id=mesh_id,
         client=client,
         body=body,
+        prefer=prefer,
     ).parsed
 
 
@@ -178,14 +201,20 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Response[Any | File | Problem | UnavailableProblem | ValidationProblem]:
+    prefer: None | str | Unset = UNSET,
+) -> Response[
+    Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem
+]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -193,12 +222,13 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         mesh_id=mesh_id,
         body=body,
+        prefer=prefer,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -211,14 +241,18 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
-) -> Any | File | Problem | UnavailableProblem | ValidationProblem | None:
+    prefer: None | str | Unset = UNSET,
+) -> Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem | None:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -226,7 +260,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | ValidationProblem
+        Any | File | JobStatus | Problem | UnavailableProblem | ValidationProblem
     """
 
     return (
@@ -234,5 +268,6 @@ async def asyncio(
             mesh_id=mesh_id,
             client=client,
             body=body,
+            prefer=prefer,
         )
     ).parsed

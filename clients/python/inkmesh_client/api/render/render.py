@@ -6,19 +6,23 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.job_status import JobStatus
 from ...models.problem import Problem
 from ...models.render_form import RenderForm
 from ...models.unavailable_problem import UnavailableProblem
 from ...models.unsupported_format_problem import UnsupportedFormatProblem
 from ...models.validation_problem import ValidationProblem
-from ...types import File, Response
+from ...types import UNSET, File, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: RenderForm,
+    prefer: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+    if not isinstance(prefer, Unset):
+        headers["prefer"] = prefer
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -38,6 +42,7 @@ def _parse_response(
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -48,6 +53,11 @@ def _parse_response(
         response_200 = File(payload=BytesIO(response.content))
 
         return response_200
+
+    if response.status_code == 202:
+        response_202 = JobStatus.from_dict(response.json())
+
+        return response_202
 
     if response.status_code == 304:
         response_304 = cast(Any, None)
@@ -104,6 +114,7 @@ def _build_response(
 ) -> Response[
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -121,9 +132,11 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: RenderForm,
+    prefer: None | str | Unset = UNSET,
 ) -> Response[
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -133,9 +146,11 @@ def sync_detailed(
 
      Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
     the Accept header). For repeated renders of one mesh, upload it once with
-    `POST /v1/meshes`.
+    `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (RenderForm):
 
     Raises:
@@ -143,11 +158,12 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        prefer=prefer,
     )
 
     response = client.get_httpx_client().request(
@@ -161,9 +177,11 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     body: RenderForm,
+    prefer: None | str | Unset = UNSET,
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -174,9 +192,11 @@ def sync(
 
      Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
     the Accept header). For repeated renders of one mesh, upload it once with
-    `POST /v1/meshes`.
+    `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (RenderForm):
 
     Raises:
@@ -184,12 +204,13 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        Any | File | JobStatus | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return sync_detailed(
         client=client,
         body=body,
+        prefer=prefer,
     ).parsed
 
 
@@ -197,9 +218,11 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: RenderForm,
+    prefer: None | str | Unset = UNSET,
 ) -> Response[
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -209,9 +232,11 @@ async def asyncio_detailed(
 
      Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
     the Accept header). For repeated renders of one mesh, upload it once with
-    `POST /v1/meshes`.
+    `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (RenderForm):
 
     Raises:
@@ -219,11 +244,12 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        prefer=prefer,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -235,9 +261,11 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     body: RenderForm,
+    prefer: None | str | Unset = UNSET,
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | UnavailableProblem
     | UnsupportedFormatProblem
@@ -248,9 +276,11 @@ async def asyncio(
 
      Upload a mesh with its params and get the image (PNG or SVG: `output.format`, else
     the Accept header). For repeated renders of one mesh, upload it once with
-    `POST /v1/meshes`.
+    `POST /v1/meshes`. With `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (RenderForm):
 
     Raises:
@@ -258,12 +288,13 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
+        Any | File | JobStatus | Problem | UnavailableProblem | UnsupportedFormatProblem | ValidationProblem
     """
 
     return (
         await asyncio_detailed(
             client=client,
             body=body,
+            prefer=prefer,
         )
     ).parsed
