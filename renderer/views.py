@@ -104,6 +104,7 @@ class ViewsResult:
         self.specs = specs
         self.renders = renders
         self.layout = sheet_layout(request, [s.name for s in specs])
+        self._sheet: Image | None = None
         self.provenance = self._provenance(info)
 
     def _provenance(self, info: dict[str, str]) -> dict[str, Any]:
@@ -127,8 +128,10 @@ class ViewsResult:
 
     @property
     def image(self) -> Image:
-        """The raster sheet (or sprite strip): (H, W, 4) uint8 RGBA."""
-        return compose(self.frames, self.layout, self.request.output.background)
+        """The raster sheet (or sprite strip): (H, W, 4) uint8 RGBA (composed once)."""
+        if self._sheet is None:
+            self._sheet = compose(self.frames, self.layout, self.request.output.background)
+        return self._sheet
 
     def sprite(self) -> dict[str, Any]:
         """The sprite sidecar: the strip's size and each frame's rectangle and camera."""

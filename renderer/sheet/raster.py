@@ -33,10 +33,13 @@ def label_color(background: str) -> str:
 def compose(images: list[Image], layout: SheetLayout, background: str) -> Image:
     """(H, W, 4) uint8 sheet: ``images[i]`` (each (h, w, 4) uint8) at ``layout.tiles[i]``,
     pixel for pixel; the rest is the background; names in the label bands if any."""
-    sheet = np.empty((layout.height, layout.width, 4), np.uint8)
-    sheet[:] = background_u8(background)
+    # one RGBA pixel = one uint32: a fill and row copies of whole words are ~10x faster
+    # than numpy's byte-wise (h, w, 4) broadcasting on a 1536² sheet
+    words = np.empty((layout.height, layout.width), np.uint32)
+    words.fill(background_u8(background).view(np.uint32)[0])
     for tile, image in zip(layout.tiles, images, strict=True):
-        sheet[tile.y:tile.y + tile.height, tile.x:tile.x + tile.width] = image
+        words[tile.y:tile.y + tile.height, tile.x:tile.x + tile.width] = np.ascontiguousarray(image).view(np.uint32)[..., 0]
+    sheet = words.view(np.uint8).reshape(layout.height, layout.width, 4)
     if layout.label:
         sheet = _labels(sheet, layout, label_color(background))
     return sheet

@@ -125,6 +125,22 @@ def test_a_sample_mesh_from_the_service_can_be_chosen(seen: dict[str, Any]) -> N
     assert sample["mesh_info"].startswith("spot.obj: ") and sample["error_hidden"] is True
 
 
+def test_a_turntable_job_shows_its_progress_then_plays_as_an_animated_webp(seen: dict[str, Any]) -> None:
+    spin = step(seen, "views_turntable")
+    assert spin["error"] == "" and spin["picture"]["type"] == "image/webp", spin
+    assert (spin["picture"]["width"], spin["picture"]["height"]) == (320, 320)
+    counts = [int(t.split(" of ")[0]) for t in spin["seen"] if " of 36 views" in t]
+    assert counts and counts == sorted(counts) and counts[-1] == 36, spin["seen"]
+
+
+def test_the_three_view_tab_shows_the_drawing_and_the_sheet_downloads(seen: dict[str, Any]) -> None:
+    three = step(seen, "views_three")
+    assert three["error"] == "" and three["picture"]["type"] == "image/svg+xml", three
+    assert three["picture"]["kind"] == "three_view" and three["picture"]["width"] == 640
+    sheet = step(seen, "views_sheet")
+    assert sheet["name"] == "spot-sheet.png" and sheet["head"].startswith("\x89PNG")
+
+
 def test_the_narrow_layout_has_no_horizontal_scroll_and_nothing_logged(seen: dict[str, Any]) -> None:
     narrow = step(seen, "narrow")
     assert narrow["scrollWidth"] <= narrow["innerWidth"]

@@ -209,6 +209,31 @@ try {
     return { mesh_info: await page.textContent("#mesh-info"), error_hidden: await page.$eval("#mesh-error", (el) => el.hidden) };
   });
 
+  /** Click a "Many views" button; every progress text seen until the job ends. */
+  async function viewsJob(button) {
+    await page.evaluate(() => {
+      window.__seen = [];
+      const status = document.querySelector("#views-status");
+      new MutationObserver(() => window.__seen.push(status.textContent)).observe(status, { childList: true, characterData: true, subtree: true });
+    });
+    await page.click(button);
+    await page.waitForFunction(() => document.querySelector("#views-progress").hidden, null, WAIT);
+    const picture = await page.$eval("#views-image", async (img) => {
+      if (img.hidden || !img.src) return null;
+      const blob = await (await fetch(img.src)).blob();
+      return { type: blob.type, kind: img.dataset.kind, width: img.naturalWidth, height: img.naturalHeight };
+    });
+    return { seen: await page.evaluate(() => window.__seen), picture,
+             error: await page.$eval("#views-error", (el) => (el.hidden ? "" : el.textContent)) };
+  }
+  await step("views_turntable", async () => viewsJob("#views-turntable"));
+  await page.screenshot({ path: join(out, "turntable-1280x800.png") });
+  await step("views_three", async () => viewsJob("#views-three"));
+  await step("views_sheet", async () => {
+    const [download] = await Promise.all([page.waitForEvent("download", WAIT), page.click("#views-sheet")]);
+    return { name: download.suggestedFilename(), head: readFileSync(await download.path()).subarray(0, 8).toString("latin1") };
+  });
+
 } catch {
   // recorded in results.failed
 } finally {

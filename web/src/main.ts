@@ -12,6 +12,7 @@ import { applyPreset, buildRequest, withField } from "./request";
 import { asCurl, asJson, copy, save } from "./share";
 import type { MeshInfo, PresetName, Problem, RenderRequest, Sample } from "./types";
 import { View, type Mode, type Variant } from "./view";
+import { runJob, viewsRequest, type Kind } from "./views";
 
 function $<T extends HTMLElement = HTMLElement>(id: string): T {
   const node = document.getElementById(id);
@@ -29,7 +30,8 @@ const image = $<HTMLImageElement>("image");
 const stage = $("stage");
 const figure = $("view");
 const compare = $("compare");
-const buttons = ["download-png", "download-svg", "copy-curl"].map((id) => $<HTMLButtonElement>(id));
+const buttons = ["download-png", "download-svg", "copy-curl", "views-turntable", "views-sheet", "views-three"]
+  .map((id) => $<HTMLButtonElement>(id));
 
 let presets: Record<string, RenderRequest> = {};
 let mesh: { info: MeshInfo; file: File } | null = null;
@@ -256,6 +258,55 @@ $("copy-curl").addEventListener("click", () => {
   const request = currentRequest();
   if (request && mesh) void copyText("the curl commands", asCurl(request, { id: mesh.info.id, name: mesh.file.name }, location.origin));
 });
+
+// ---- many views: a turntable, a sheet, a three-view drawing, through async jobs -------
+
+let viewsJob: AbortController | null = null;
+
+async function views(kind: Kind): Promise<void> {
+  const request = currentRequest();
+  if (!request || !mesh) return;
+  viewsJob?.abort();
+  const job = (viewsJob = new AbortController());
+  const bar = $<HTMLProgressElement>("views-progress");
+  const picture = $<HTMLImageElement>("views-image");
+  showError($("views-error"), "");
+  bar.hidden = false;
+  bar.value = 0;
+  const body = viewsRequest(kind, request, Number(form.value("camera.elevation")));
+  try {
+    const outcome = await runJob(mesh.info.id, body, (done, total) => {
+      bar.max = total;
+      bar.value = done;
+      setText("views-status", `${done} of ${total} views rendered`);
+    }, job.signal);
+    if (outcome.error) {
+      showError($("views-error"), outcome.error.detail);
+      setText("views-status", "");
+      return;
+    }
+    const stem = mesh.file.name.replace(/\.[^.]+$/, "");
+    if (kind === "sheet") {
+      save(outcome.blob, `${stem}-sheet.png`);
+      setText("views-status", "Sheet downloaded.");
+      return;
+    }
+    if (picture.src) URL.revokeObjectURL(picture.src);
+    picture.src = URL.createObjectURL(outcome.blob);
+    picture.alt = kind === "turntable" ? `${mesh.file.name} turning around, 36 frames` : `${mesh.file.name}: front, top, right and isometric views`;
+    picture.dataset.kind = kind;
+    picture.hidden = false;
+    setText("views-status", kind === "turntable" ? "Turntable: an animated WebP, 36 frames." : "Three-view drawing (third angle).");
+  } catch (e) {
+    if (!job.signal.aborted) showError($("views-error"), `The job failed (${(e as Error).message}).`);
+  } finally {
+    if (viewsJob === job) bar.hidden = true;
+  }
+}
+
+$("views-turntable").addEventListener("click", () => void views("turntable"));
+$("views-sheet").addEventListener("click", () => void views("sheet"));
+$("views-three").addEventListener("click", () => void views("three_view"));
 
 // ---- start -----------------------------------------------------------------------------
 
