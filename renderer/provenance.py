@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from functools import cache
 from importlib import metadata
 from typing import Any
 
@@ -11,7 +12,10 @@ from renderer.camera import View
 from renderer.gl.context import GLInfo
 
 
+@cache
 def package_version() -> str:
+    """inkmesh's installed version (read once: importlib.metadata parses the METADATA file,
+    ~1.4 ms, which every view of a turntable paid)."""
     try:
         return metadata.version("inkmesh")
     except metadata.PackageNotFoundError:
