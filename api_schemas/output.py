@@ -17,7 +17,20 @@ ProjectionMethod = Literal["first_angle", "third_angle"]
 LAYOUT_OPTIONS: dict[str, tuple[Layout, ...]] = {
     "columns": ("sheet", "sprite"), "gap": ("sheet", "sprite"), "labels": ("sheet",),
     "fps": ("animation",), "loop": ("animation",), "projection_method": ("sheet",), "iso": ("sheet",),
+    "title_block": ("sheet",),
 }
+
+
+class TitleBlock(Strict):
+    """The band under a drawing sheet: title, the shared scale, and a date if given."""
+
+    title: Annotated[str, Field(min_length=1, max_length=80)] = Field(
+        description="The drawing's title, e.g. the mesh's name."
+    )
+    date: Annotated[str, Field(pattern=r"^[0-9]{4}-[0-9]{2}-[0-9]{2}$")] | None = Field(
+        None, description="ISO date (YYYY-MM-DD) printed in the block; none: no date (inkmesh "
+        "never stamps the current date, so one request keeps giving the same bytes)."
+    )
 
 
 class Output(Strict):
@@ -70,3 +83,7 @@ class Output(Strict):
         "right view to the right). The `three_view` preset sets it.",
     )
     iso: bool = Field(False, description="Drawing sheet: add an isometric view (`view-iso`) in the free corner.")
+    title_block: TitleBlock | None = Field(
+        None, description="Drawing sheet: a 28 px band under the views with the title, the scale "
+        "(pixels per mesh unit, the same in every view) and the date."
+    )

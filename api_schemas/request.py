@@ -75,8 +75,9 @@ class RenderRequest(Strict):
             raise ValueError(f"output.{', output.'.join(stray)} would be ignored under output.layout "
                              f"{layout!r}: " + "; ".join(
                                  f"{n} applies to layout {' or '.join(LAYOUT_OPTIONS[n])}" for n in stray))
-        if o.iso and o.projection_method is None:
-            raise ValueError("output.iso adds a view to a drawing sheet: set output.projection_method")
+        for name in ("iso", "title_block"):
+            if getattr(o, name) not in (None, False) and o.projection_method is None:
+                raise ValueError(f"output.{name} belongs to a drawing sheet: set output.projection_method")
         if self.views is not None:
             names = [v.name for v in self.views if v.name is not None]
             twice = sorted({n for n in names if names.count(n) > 1})

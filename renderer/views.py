@@ -23,6 +23,7 @@ from renderer.sheet.animation import MEDIA_TYPES, encode_animation
 from renderer.sheet.layout import (
     LABEL_HEIGHT,
     PROJECTION_CELLS,
+    TITLE_HEIGHT,
     SheetLayout,
     default_columns,
     grid_cells,
@@ -92,7 +93,8 @@ def sheet_layout(request: RenderRequest, names: list[str]) -> SheetLayout:
         cells = [PROJECTION_CELLS[o.projection_method][n] for n in names]
     else:
         cells = grid_cells(len(names), o.columns or default_columns(len(names), request.layout == "sprite"))
-    return lay_out(names, cells, o.width, o.height, gap=o.gap, label=LABEL_HEIGHT if o.labels else 0)
+    return lay_out(names, cells, o.width, o.height, gap=o.gap, label=LABEL_HEIGHT if o.labels else 0,
+                   footer=TITLE_HEIGHT if o.title_block is not None else 0)
 
 
 class ViewsResult:
@@ -130,8 +132,17 @@ class ViewsResult:
     def image(self) -> Image:
         """The raster sheet (or sprite strip): (H, W, 4) uint8 RGBA (composed once)."""
         if self._sheet is None:
-            self._sheet = compose(self.frames, self.layout, self.request.output.background)
+            self._sheet = compose(self.frames, self.layout, self.request.output.background,
+                                  title=self.title_block())
         return self._sheet
+
+    def title_block(self) -> str | None:
+        """The title block's text: title, scale (pixels per mesh unit), date; None without one."""
+        block = self.request.output.title_block
+        if block is None:
+            return None
+        scale = self.provenance["views"][0]["pixels_per_unit"]
+        return "   ".join([block.title, f"scale: 1 unit = {scale:.4g} px", *([block.date] if block.date else [])])
 
     def sprite(self) -> dict[str, Any]:
         """The sprite sidecar: the strip's size and each frame's rectangle and camera."""
@@ -160,5 +171,5 @@ class ViewsResult:
                 drawings.append(r.drawing)
             title = f"inkmesh {self.request.layout}: {', '.join(s.name for s in self.specs)}"
             return (write_sheet_svg(drawings, self.layout, title=title, metadata=text["inkmesh"],
-                                    background=o.background), "image/svg+xml")
+                                    background=o.background, title_block=self.title_block()), "image/svg+xml")
         return encode_png(self.image, text=text, level=level), "image/png"

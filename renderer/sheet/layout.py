@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from api_schemas.output import ProjectionMethod
 
 LABEL_HEIGHT = 20  # pixels of the band under a labelled tile
+TITLE_HEIGHT = 28  # pixels of a drawing sheet's title block, under everything
 
 # Drawing sheets: the cell of each view. Third-angle puts each view on the side it is seen
 # from (top above the front, right to its right); first-angle on the opposite side.
@@ -38,6 +39,7 @@ class SheetLayout:
     height: int
     tiles: tuple[Tile, ...]  # in view order
     label: int  # label band height under each tile, 0 = none
+    footer: int = 0  # title block height at the bottom, 0 = none
 
 
 def grid_cells(n: int, columns: int) -> list[tuple[int, int]]:
@@ -51,11 +53,12 @@ def default_columns(n: int, sprite: bool) -> int:
 
 
 def lay_out(names: list[str], cells: list[tuple[int, int]], width: int, height: int, *,
-            gap: int, label: int) -> SheetLayout:
-    """The tiles of views ``names`` at ``cells``, each ``width`` × ``height`` pixels."""
+            gap: int, label: int, footer: int = 0) -> SheetLayout:
+    """The tiles of views ``names`` at ``cells``, each ``width`` × ``height`` pixels, and a
+    ``footer`` band (the title block) under them all."""
     columns = max(c for c, _ in cells) + 1
     rows = max(r for _, r in cells) + 1
     pitch_x, pitch_y = width + gap, height + label + gap
     tiles = tuple(Tile(name, c * pitch_x, r * pitch_y, width, height)
                   for name, (c, r) in zip(names, cells, strict=True))
-    return SheetLayout(columns * pitch_x - gap, rows * pitch_y - gap, tiles, label)
+    return SheetLayout(columns * pitch_x - gap, rows * pitch_y - gap + footer, tiles, label, footer)

@@ -30,9 +30,10 @@ def label_color(background: str) -> str:
     return "#000000" if 0.2126 * r + 0.7152 * g + 0.0722 * b > 0.5 else "#ffffff"
 
 
-def compose(images: list[Image], layout: SheetLayout, background: str) -> Image:
+def compose(images: list[Image], layout: SheetLayout, background: str, *, title: str | None = None) -> Image:
     """(H, W, 4) uint8 sheet: ``images[i]`` (each (h, w, 4) uint8) at ``layout.tiles[i]``,
-    pixel for pixel; the rest is the background; names in the label bands if any."""
+    pixel for pixel; the rest is the background; names in the label bands if any, ``title``
+    in the title block (``layout.footer``) if any."""
     # one RGBA pixel = one uint32: a fill and row copies of whole words are ~10x faster
     # than numpy's byte-wise (h, w, 4) broadcasting on a 1536² sheet
     words = np.empty((layout.height, layout.width), np.uint32)
@@ -40,16 +41,20 @@ def compose(images: list[Image], layout: SheetLayout, background: str) -> Image:
     for tile, image in zip(layout.tiles, images, strict=True):
         words[tile.y:tile.y + tile.height, tile.x:tile.x + tile.width] = np.ascontiguousarray(image).view(np.uint32)[..., 0]
     sheet = words.view(np.uint8).reshape(layout.height, layout.width, 4)
-    if layout.label:
-        sheet = _labels(sheet, layout, label_color(background))
+    if layout.label or (layout.footer and title):
+        sheet = _labels(sheet, layout, label_color(background), title)
     return sheet
 
 
-def _labels(sheet: Image, layout: SheetLayout, color: str) -> Image:
+def _labels(sheet: Image, layout: SheetLayout, color: str, title: str | None) -> Image:
     picture = PILImage.fromarray(sheet, "RGBA")
     draw = ImageDraw.Draw(picture)
     font = ImageFont.load_default(size=_LABEL_SIZE)
-    for tile in layout.tiles:
+    for tile in layout.tiles if layout.label else ():
         middle = (tile.x + tile.width / 2, tile.y + tile.height + layout.label / 2)
         draw.text(middle, tile.name, fill=color, font=font, anchor="mm")
+    if layout.footer and title:
+        top = layout.height - layout.footer
+        draw.rectangle((0, top, layout.width - 1, layout.height - 1), outline=color, width=1)
+        draw.text((8, top + layout.footer / 2), title, fill=color, font=font, anchor="lm")
     return np.asarray(picture).copy()

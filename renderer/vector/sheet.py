@@ -12,7 +12,8 @@ from renderer.vector.svg import Drawing, background_rect, drawing_layers, paint,
 
 
 def write_sheet_svg(drawings: list[Drawing], layout: SheetLayout, *, title: str, metadata: str,
-                    background: str) -> bytes:
+                    background: str, title_block: str | None = None) -> bytes:
+    """The sheet; ``title_block``: the text of the band under the views (``layout.footer``)."""
     out = svg_head(layout.width, layout.height, title, metadata)
     if background != "transparent":
         out.append(background_rect(layout.width, layout.height, background))
@@ -26,5 +27,13 @@ def write_sheet_svg(drawings: list[Drawing], layout: SheetLayout, *, title: str,
                        f'{paint("fill", label_color(background))} font-family="sans-serif" font-size="12" '
                        f'text-anchor="middle" dominant-baseline="central">{escape(tile.name)}</text>\n')
         out.append("</g>\n")
+    if layout.footer and title_block:
+        top, ink = layout.height - layout.footer, paint("stroke", label_color(background))
+        out.append(f'<g id="title-block" inkscape:groupmode="layer" inkscape:label="title-block">\n'
+                   f'<rect x="0.5" y="{top + 0.5:g}" width="{layout.width - 1}" height="{layout.footer - 1}" '
+                   f'fill="none" {ink} stroke-width="1"/>\n'
+                   f'<text x="8" y="{top + layout.footer / 2:g}" {paint("fill", label_color(background))} '
+                   f'font-family="sans-serif" font-size="12" dominant-baseline="central">{escape(title_block)}</text>\n'
+                   "</g>\n")
     out.append("</svg>\n")
     return "".join(out).encode("utf-8")

@@ -45,6 +45,11 @@ SHEET = {"layout": "sheet"}
     ({"turntable": {}, "output": {"layout": "sheet", "projection_method": "third_angle"}},
      "turntable and output.projection_method each give the views"),
     ({"preset": "three_view", "camera": {"azimuth": 1}}, "camera would be ignored"),
+    ({"turntable": {}, "output": {"layout": "sheet", "title_block": {"title": "x"}}},
+     "output.title_block belongs to a drawing sheet"),
+    ({"preset": "three_view", "output": {"title_block": {"title": ""}}}, "at least 1 character"),
+    ({"preset": "three_view", "output": {"title_block": {"title": "x", "date": "15.12.2026"}}}, "should match pattern"),
+    ({"turntable": {}, "output": {"format": "webp", "title_block": {"title": "x"}}}, "output.title_block would be ignored"),
     ({"turntable": {}, "output": {"layout": "animation", "format": "webp", "fps": 0}}, "greater than or equal to 1"),
     ({"turntable": {}, "output": {"layout": "sheet", "gap": -1}}, "greater than or equal to 0"),
     ({"turntable": {}, "output": {"layout": "sheet", "projection_method": "second_angle"}}, "first_angle"),
@@ -58,6 +63,7 @@ def test_bad_view_requests_say_what_to_change(params: dict[str, Any], words: str
     {"turntable": {"frames": 36}, "output": {"layout": "animation", "format": "webp", "fps": 24, "loop": 1}},
     {"turntable": {}, "output": {"layout": "sprite", "columns": 6}},
     {"preset": "three_view", "output": {"iso": True, "format": "svg", "labels": True}},
+    {"preset": "three_view", "output": {"title_block": {"title": "spot", "date": "2026-12-15"}}},
 ])
 def test_a_dumped_multi_view_request_validates_again(params: dict[str, Any]) -> None:
     request = RenderRequest.model_validate(params)

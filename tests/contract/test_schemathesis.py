@@ -93,7 +93,7 @@ def _integers(params: dict[str, Any]) -> None:
             parent[key] = int(parent[key])
 
 
-_LAYOUT_OPTIONS = ("columns", "gap", "labels", "fps", "loop", "iso")
+_LAYOUT_OPTIONS = ("columns", "gap", "labels", "fps", "loop", "iso", "title_block")
 
 
 def _views(params: dict[str, Any]) -> None:
@@ -130,12 +130,14 @@ def _views(params: dict[str, Any]) -> None:
         output["layout"] = "animation"
     elif output.get("layout") not in ("sheet", "sprite") or (output["layout"] == "sprite" and output.get("format") == "svg"):
         output["layout"] = "sheet"
-    keep = {"animation": ("fps", "loop"), "sheet": ("columns", "gap", "labels", "iso"), "sprite": ("columns", "gap")}
+    keep = {"animation": ("fps", "loop"), "sheet": ("columns", "gap", "labels", "iso", "title_block"),
+            "sprite": ("columns", "gap")}
     for key in _LAYOUT_OPTIONS:
         if key not in keep[output["layout"]]:
             output.pop(key, None)
     if output.get("projection_method") is None and not drawing:
         output.pop("iso", None)
+        output.pop("title_block", None)
 
 
 def renderable(params: Any) -> Any:

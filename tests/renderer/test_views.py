@@ -220,3 +220,24 @@ def test_progress_is_reported_after_each_view(renderer: Renderer, suzanne: Prepa
     request = RenderRequest.model_validate({"turntable": {"frames": 3}, "output": {**SMALL, "layout": "sprite"}})
     renderer.render_views(suzanne, request, progress=lambda done, total: seen.append((done, total)))
     assert seen == [(1, 3), (2, 3), (3, 3)]
+
+
+def test_a_title_block_names_the_drawing_its_scale_and_date(renderer: Renderer) -> None:
+    prepared = renderer.load(cube_obj(), "cube.obj")
+    block = {"title": "cube.obj", "date": "2026-12-15"}
+    plain = views(renderer, prepared, {"preset": "three_view", "output": {"width": 64, "height": 64}})
+    titled = views(renderer, prepared, {"preset": "three_view", "output": {"width": 64, "height": 64,
+                                                                         "title_block": block}})
+    sheet = decode(titled.encode()[0])
+    assert sheet.shape[:2] == (128 + 28, 128)
+    np.testing.assert_array_equal(sheet[:128], decode(plain.encode()[0]))
+    assert (sheet[128:, :, :3] < 128).any(), "the block's frame and text are drawn"
+    text = titled.title_block()
+    scale = titled.provenance["views"][0]["pixels_per_unit"]
+    assert text is not None and text.startswith("cube.obj") and f"{scale:.4g} px" in text and text.endswith("2026-12-15")
+    svg = views(renderer, prepared, {"preset": "three_view", "output": {"width": 64, "height": 64, "format": "svg",
+                                                                      "title_block": block}}).encode()[0]
+    root = ElementTree.fromstring(svg)
+    group = root.find(f"{SVG}g[@id='title-block']")
+    assert group is not None and root.get("height") == "156"
+    assert [t.text for t in group.iter(f"{SVG}text")] == [text]

@@ -51,6 +51,7 @@ from .render_request_preset_type_0 import RenderRequestPresetType0
 from .specular import Specular
 from .texture_silhouette import TextureSilhouette
 from .textures import Textures
+from .title_block import TitleBlock
 from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
@@ -118,6 +119,7 @@ __all__ = (
     "Specular",
     "TextureSilhouette",
     "Textures",
+    "TitleBlock",
     "ToneCount",
     "ToonFill",
     "ToonFillRampFilter",

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, Self, TypeVar, cast
+from typing import TYPE_CHECKING, Any, Self, TypeVar, cast
 
 from attrs import define as _attrs_define
 
@@ -18,6 +18,10 @@ from ..models.output_projection_method_type_0 import (
 )
 from ..models.output_svg_fill import OutputSvgFill, check_output_svg_fill
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.title_block import TitleBlock
+
 
 T = TypeVar("T", bound="Output")
 
@@ -54,6 +58,8 @@ class Output:
             angle (top below the front, right view left of it) or third-angle projection (top above, right view to the
             right). The `three_view` preset sets it.
         iso (bool | Unset): Drawing sheet: add an isometric view (`view-iso`) in the free corner. Default: False.
+        title_block (None | TitleBlock | Unset): Drawing sheet: a 28 px band under the views with the title, the scale
+            (pixels per mesh unit, the same in every view) and the date.
     """
 
     format_: OutputFormat | Unset = "png"
@@ -70,8 +76,11 @@ class Output:
     loop: int | Unset = 0
     projection_method: None | OutputProjectionMethodType0 | Unset = UNSET
     iso: bool | Unset = False
+    title_block: None | TitleBlock | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.title_block import TitleBlock
+
         format_: str | Unset = UNSET
         if not isinstance(self.format_, Unset):
             format_ = self.format_
@@ -128,6 +137,14 @@ class Output:
 
         iso = self.iso
 
+        title_block: dict[str, Any] | None | Unset
+        if isinstance(self.title_block, Unset):
+            title_block = UNSET
+        elif isinstance(self.title_block, TitleBlock):
+            title_block = self.title_block.to_dict()
+        else:
+            title_block = self.title_block
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
@@ -159,11 +176,15 @@ class Output:
             field_dict["projection_method"] = projection_method
         if iso is not UNSET:
             field_dict["iso"] = iso
+        if title_block is not UNSET:
+            field_dict["title_block"] = title_block
 
         return field_dict
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.title_block import TitleBlock
+
         d = dict(src_dict)
         _format_ = d.pop("format", UNSET)
         format_: OutputFormat | Unset
@@ -260,6 +281,23 @@ class Output:
 
         iso = d.pop("iso", UNSET)
 
+        def _parse_title_block(data: object) -> None | TitleBlock | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                title_block_type_0 = TitleBlock.from_dict(data)
+
+                return title_block_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | TitleBlock | Unset, data)
+
+        title_block = _parse_title_block(d.pop("title_block", UNSET))
+
         output = cls(
             format_=format_,
             width=width,
@@ -275,6 +313,7 @@ class Output:
             loop=loop,
             projection_method=projection_method,
             iso=iso,
+            title_block=title_block,
         )
 
         return output

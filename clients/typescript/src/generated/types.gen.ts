@@ -847,6 +847,10 @@ export type Output = {
      * Drawing sheet: add an isometric view (`view-iso`) in the free corner.
      */
     iso?: boolean;
+    /**
+     * Drawing sheet: a 28 px band under the views with the title, the scale (pixels per mesh unit, the same in every view) and the date.
+     */
+    title_block?: TitleBlock | null;
 };
 
 /**
@@ -1017,6 +1021,26 @@ export type Textures = {
      * [width, height] of each, pixels.
      */
     sizes?: Array<Array<number>>;
+};
+
+/**
+ * TitleBlock
+ *
+ * The band under a drawing sheet: title, the shared scale, and a date if given.
+ */
+export type TitleBlock = {
+    /**
+     * Title
+     *
+     * The drawing's title, e.g. the mesh's name.
+     */
+    title: string;
+    /**
+     * Date
+     *
+     * ISO date (YYYY-MM-DD) printed in the block; none: no date (inkmesh never stamps the current date, so one request keeps giving the same bytes).
+     */
+    date?: string | null;
 };
 
 /**
