@@ -13,6 +13,7 @@ import httpx
 from liveserver import CUBE, LiveServer, assert_problem, assert_still_serves
 
 from api_schemas.request import RenderRequest
+from service.jobs.respond import wants_async
 from service.pool.deadline import deadline_s
 from service.pool.protocol import Job
 from service.settings import Settings
@@ -129,6 +130,11 @@ def test_the_deadline_grows_with_the_views(tight_server: LiveServer) -> None:
         r = post(c, params, headers={"X-Inkmesh-Fault": "frame_sleep:0.9"})
         assert r.status_code == 200, r.text  # one view's 3 s would have cut it off (a 504)
         assert_still_serves(c)
+
+
+def test_prefer_respond_async_is_found_among_other_preferences() -> None:
+    assert wants_async("respond-async") and wants_async("wait=10, Respond-Async") and wants_async("respond-async; x=1")
+    assert not wants_async(None) and not wants_async("") and not wants_async("return=minimal")
 
 
 def test_deadline_is_the_render_timeout_plus_the_frame_timeout_per_further_view() -> None:

@@ -7,7 +7,7 @@ import json
 
 import httpx
 import numpy as np
-from liveserver import CUBE, assert_problem, assert_still_serves
+from liveserver import CUBE, LiveServer, assert_problem, assert_still_serves
 from PIL import Image
 
 TILE = {"width": 40, "height": 30, "antialias": 1}
@@ -49,3 +49,12 @@ def test_bad_view_combinations_are_422_naming_the_fields(client: httpx.Client) -
     ):
         assert_problem(post(client, params), 422, words)
     assert_still_serves(client)
+
+
+def test_a_turntable_parses_its_mesh_once(client: httpx.Client, server: LiveServer) -> None:
+    parses = server.metric("inkmesh_mesh_parses_total")
+    mesh = CUBE + b"\n# a turntable of its own\n"
+    r = client.post("/v1/render", files={"mesh": ("cube.obj", mesh)},
+                    data={"params": json.dumps({"turntable": {"frames": 12}, "output": {**TILE, "layout": "sprite"}})})
+    assert r.status_code == 200, r.text
+    assert server.metric("inkmesh_mesh_parses_total") == parses + 1, "one parse for 12 views"
