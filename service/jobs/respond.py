@@ -7,7 +7,7 @@ from collections.abc import Callable
 from fastapi import Response
 from fastapi.responses import JSONResponse
 
-from service.http.responses import render_image
+from service.http.responses import etag_of, matches, render_image
 from service.jobs import JobRecord
 from service.jobs.runner import JobRunner
 from service.pool.pool import RenderPool
@@ -33,7 +33,8 @@ async def render_or_accept(pool: RenderPool, jobs: JobRunner, job: Job, *, prefe
                            if_none_match: str | None, max_age_s: int, instance: str,
                            load: Callable[[], bytes] | None = None) -> Response:
     """The image (:func:`render_image`), or with ``Prefer: respond-async`` a 202 and the job
-    that renders it in the background."""
-    if wants_async(prefer):
+    that renders it in the background; a 304 either way when ``If-None-Match`` names it."""
+    assert job.request is not None
+    if wants_async(prefer) and not matches(if_none_match, etag_of(job.mesh_id, job.request)):
         return accepted(await jobs.accept(job, load=load, instance=instance))
     return await render_image(pool, job, if_none_match=if_none_match, max_age_s=max_age_s, load=load)

@@ -46,6 +46,7 @@ def test_an_async_turntable_reports_growing_progress_and_returns_the_sync_bytes(
     location = r.headers["location"]
     assert location.startswith("/v1/jobs/") and r.headers["preference-applied"] == "respond-async"
     assert r.json()["state"] == "queued" and r.json()["progress"] == {"done": 0, "total": 10}
+    assert 3590 <= r.json()["expires_in_s"] <= 3600, "kept INKMESH_JOB_TTL_S (default 3600 s)"
     seen = poll(client, location, {"done", "failed"})
     done = [s["progress"]["done"] for s in seen]
     assert seen[-1]["state"] == "done" and done[-1] == 10
@@ -99,6 +100,12 @@ def test_a_failing_job_keeps_the_problem_it_would_have_answered(client: httpx.Cl
     assert final["state"] == "failed" and final["error"]["status"] == 400
     assert "index" in final["error"]["detail"] or "vertex" in final["error"]["detail"]
     assert_problem(client.get(final["id"].join(["/v1/jobs/", "/result"])), 409, "failed")
+
+
+def test_an_async_request_whose_etag_matches_is_a_304_without_a_job(client: httpx.Client) -> None:
+    etag = post(client, SPRITE).headers["etag"]
+    r = post(client, SPRITE, headers={**ASYNC, "If-None-Match": etag})
+    assert r.status_code == 304 and r.headers["etag"] == etag and "location" not in r.headers
 
 
 def test_unknown_and_malformed_job_ids(client: httpx.Client) -> None:
