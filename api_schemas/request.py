@@ -85,8 +85,9 @@ class RenderRequest(Strict):
             raise ValueError(f"output.{', output.'.join(stray)} would be ignored under output.layout "
                              f"{layout!r}: " + "; ".join(
                                  f"{n} applies to layout {' or '.join(LAYOUT_OPTIONS[n])}" for n in stray))
-        if o.iso and o.projection_method is None:
-            raise ValueError("output.iso adds a view to a drawing sheet: set output.projection_method")
+        for name in ("iso", "title_block"):
+            if getattr(o, name) not in (None, False) and o.projection_method is None:
+                raise ValueError(f"output.{name} belongs to a drawing sheet: set output.projection_method")
         if self.views is not None:
             names = [v.name for v in self.views if v.name is not None]
             twice = sorted({n for n in names if names.count(n) > 1})
@@ -109,6 +110,17 @@ class RenderRequest(Strict):
         if self.output.format in ("webp", "apng"):
             return "animation"
         return "sheet" if self._view_sources() else "single"
+
+    @property
+    def frames(self) -> int:
+        """How many views (frames) the request renders: 1 for one camera."""
+        if not self.multi_view:
+            return 1
+        if self.views is not None:
+            return len(self.views)
+        if self.turntable is not None:
+            return self.turntable.frames
+        return 4 if self.output.iso else 3
 
     @property
     def multi_view(self) -> bool:

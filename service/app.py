@@ -17,11 +17,13 @@ from service.http.middleware.body_limit import BodyLimit
 from service.http.middleware.rate_limit import RateLimits
 from service.http.middleware.request_id import RequestId
 from service.http.middleware.request_metrics import RequestMetrics
+from service.jobs import open_job_store
+from service.jobs.runner import JobRunner
 from service.keys import KeyRing
 from service.metrics import Metrics
 from service.pool.pool import RenderPool
 from service.ratelimit.limiter import Limiter
-from service.routes import health, meshes, presets, render, samples
+from service.routes import health, jobs, meshes, presets, render, samples
 from service.settings import Settings
 from service.store import open_store
 from service.version import package_version
@@ -50,14 +52,17 @@ def create_app(settings: Settings) -> FastAPI:
         pool = RenderPool(settings, metrics)
         app.state.pool = pool
         await pool.start()
+        app.state.jobs = JobRunner(open_job_store(settings), pool, settings)
         log.info("inkmesh: %d workers starting; mesh store %s", settings.workers,
                  settings.store_dir if settings.mesh_store == "disk" else "Redis")
         try:
             yield
         finally:
+            await app.state.jobs.close()
             if reload_on_sighup:
                 asyncio.get_running_loop().remove_signal_handler(signal.SIGHUP)
             await pool.close(settings.shutdown_grace_s)
+            app.state.jobs.store.close()
             app.state.store.close()
             await limiter.close()
             log.info("inkmesh: workers stopped")
@@ -67,7 +72,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.settings = settings
     app.state.metrics = metrics
     app.state.keys = keys
-    for module in (render, meshes, presets, health, samples):
+    for module in (render, meshes, jobs, presets, health, samples):
         app.include_router(module.router)
     webui.install(app, settings.web_dir)
     problems.install(app)

@@ -15,7 +15,8 @@ to that table)::
         ShaderError        500   a shader failed to load, include or compile
       ServiceError         500   service.errors (this module)
         Unauthorized       401   no API key, or not a valid one (INKMESH_API_KEYS_FILE)
-        NotFound           404   unknown mesh id, preset or sample
+        NotFound           404   unknown mesh id, preset, sample or job
+        JobNotDone         409   the result of a job that has not finished (or failed)
         RateLimited        429   over the caller's request budget or render cap
         NotAcceptable      406   Accept names no format inkmesh writes
         InvalidParams      422   params failed a check of this server (or malformed JSON)
@@ -57,6 +58,10 @@ class RateLimited(ServiceError):
         super().__init__(message)
         self.retry_after_s = retry_after_s
         self.headers = headers
+
+
+class JobNotDone(ServiceError):
+    """The result of an async job asked for before it is done (or of a failed job)."""
 
 
 class NotAcceptable(ServiceError):

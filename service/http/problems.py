@@ -32,6 +32,7 @@ from renderer.errors import (
 from renderer.mesh import supported_formats
 from service.errors import (
     InvalidParams,
+    JobNotDone,
     NotAcceptable,
     NotFound,
     RateLimited,
@@ -65,6 +66,7 @@ KINDS: tuple[tuple[type[Exception], Kind], ...] = (
     (Unauthorized, Kind(401, "unauthorized", "API key needed")),
     (NotFound, Kind(404, "not-found", "Not found")),
     (RateLimited, Kind(429, "rate-limited", "Too many requests")),
+    (JobNotDone, Kind(409, "job-not-done", "Job not done")),
     (NotAcceptable, Kind(406, "not-acceptable", "No acceptable output format")),
     (InvalidParams, Kind(422, "invalid-params", "Invalid parameters")),
     (Unavailable, Kind(503, "unavailable", "Service busy")),

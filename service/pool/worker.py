@@ -13,6 +13,7 @@ import os
 import resource
 import signal
 import time
+from collections.abc import Callable
 from multiprocessing.connection import Connection
 
 from api_schemas.lines import Crease
@@ -25,7 +26,18 @@ from renderer.prepared import PreparedMesh
 from renderer.vector.svg import Drawing
 from renderer.views import ViewsResult
 from service import logs
-from service.pool.protocol import Failed, Job, Ready, Rendered, Reply, StartFailed, Stats, WorkerConfig
+from service.pool.protocol import (
+    Cancel,
+    Failed,
+    Job,
+    Progress,
+    Ready,
+    Rendered,
+    Reply,
+    StartFailed,
+    Stats,
+    WorkerConfig,
+)
 from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
 
@@ -50,8 +62,32 @@ def main(conn: Connection, config: WorkerConfig) -> None:
             break
         if job is None:
             break
-        conn.send(worker.handle(job))
+        if isinstance(job, Cancel):  # came after its job had finished
+            continue
+        conn.send(worker.handle(job, progress=_reporter(conn, worker)))
+        if worker.stopping:
+            break
     worker.close()
+
+
+class Cancelled(InkmeshError):
+    """The job was cancelled between two of its views (its request went away)."""
+
+
+def _reporter(conn: Connection, worker: Worker) -> Callable[[int, int], None]:
+    """A progress callback: each view done is reported; a Cancel (or the pool's stop, None)
+    that arrived meanwhile stops the job before the next view."""
+
+    def report(done: int, total: int) -> None:
+        conn.send(Progress(done, total))
+        if conn.poll():
+            message = conn.recv()
+            if message is None:
+                worker.stopping = True
+            if message is None or isinstance(message, Cancel):
+                raise Cancelled(f"cancelled after {done} of {total} views")
+
+    return report
 
 
 class Worker:
@@ -62,17 +98,20 @@ class Worker:
             resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
         if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
+        self.stopping = False
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
                                  max_faces=config.max_faces, max_bytes=config.max_bytes,
                                  stencil_max_faces=config.stencil_max_faces)
         warm_up(self.renderer)
 
-    def handle(self, job: Job) -> Reply:
-        """The reply to ``job``, its log lines bound to the job's request id and mesh."""
+    def handle(self, job: Job, *, progress: Callable[[int, int], None] | None = None) -> Reply:
+        """The reply to ``job``, its log lines bound to the job's request id and mesh;
+        ``progress(done, total)`` after each view of a multi-view request (it may raise
+        :class:`Cancelled`)."""
         token = logs.current.set(logs.RequestContext(job.request_id or "-", mesh_id=job.mesh_id))
         started = time.perf_counter()
         try:
-            reply = self._handle(job)
+            reply = self._handle(job, progress)
         finally:
             logs.current.reset(token)
         outcome = f"failed: {reply.error}" if isinstance(reply, Failed) else "done"
@@ -80,7 +119,7 @@ class Worker:
                  extra={"request_id": job.request_id, "mesh_id": job.mesh_id})
         return reply
 
-    def _handle(self, job: Job) -> Reply:
+    def _handle(self, job: Job, progress: Callable[[int, int], None] | None) -> Reply:
         try:
             if job.fault and self.config.fault_injection:
                 inject(job.fault)
@@ -91,7 +130,7 @@ class Worker:
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
-            result = self.renderer.run(prepared, job.request)
+            result = self.renderer.run(prepared, job.request, progress=self._frames(job, progress))
             renders = result.renders if isinstance(result, ViewsResult) else [result]
             self._check_svg([r.drawing for r in renders if r.drawing is not None])
             body, media_type = result.encode(level=self.config.png_level)
@@ -122,6 +161,19 @@ class Worker:
                 "lines.crease.angle), a smaller output.width/height, a simpler mesh, or ask for "
                 "output.format png")
 
+    def _frames(self, job: Job, progress: Callable[[int, int], None] | None) -> Callable[[int, int], None] | None:
+        """``progress``, after the test-only ``frame_sleep:S`` fault's sleep per view."""
+        if not (job.fault and job.fault.startswith("frame_sleep:") and self.config.fault_injection):
+            return progress
+        pause = float(job.fault.split(":", 1)[1])
+
+        def slow(done: int, total: int) -> None:
+            time.sleep(pause)
+            if progress is not None:
+                progress(done, total)
+
+        return slow
+
     def _load(self, job: Job) -> PreparedMesh:
         if job.data is None:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
@@ -150,7 +202,8 @@ def mesh_stats(prepared: PreparedMesh) -> MeshStats:
 
 
 def inject(fault: str) -> None:
-    """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``."""
+    """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``
+    (``frame_sleep:S``, S seconds after each view, is :meth:`Worker._frames`'s)."""
     if fault == "crash":
         os.kill(os.getpid(), signal.SIGSEGV)
     elif fault == "hang":

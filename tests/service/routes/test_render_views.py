@@ -7,7 +7,7 @@ import json
 
 import httpx
 import numpy as np
-from liveserver import CUBE, assert_problem, assert_still_serves
+from liveserver import CUBE, LiveServer, assert_problem, assert_still_serves
 from PIL import Image
 
 TILE = {"width": 40, "height": 30, "antialias": 1}
@@ -44,8 +44,17 @@ def test_a_stored_mesh_renders_a_webp_turntable_and_a_sheet(client: httpx.Client
 def test_bad_view_combinations_are_422_naming_the_fields(client: httpx.Client) -> None:
     for params, words in (
         ({"views": [{}], "turntable": {}, "output": {"layout": "sheet"}}, "views and turntable each give the views"),
-        ({"turntable": {}}, "output.layout"),
+        ({"turntable": {"frames": 2}, "output": {"layout": "single"}}, "output.layout"),
         ({"turntable": {}, "output": {"layout": "animation"}}, "'webp' or 'apng'"),
     ):
         assert_problem(post(client, params), 422, words)
     assert_still_serves(client)
+
+
+def test_a_turntable_parses_its_mesh_once(client: httpx.Client, server: LiveServer) -> None:
+    parses = server.metric("inkmesh_mesh_parses_total")
+    mesh = CUBE + b"\n# a turntable of its own\n"
+    r = client.post("/v1/render", files={"mesh": ("cube.obj", mesh)},
+                    data={"params": json.dumps({"turntable": {"frames": 12}, "output": {**TILE, "layout": "sprite"}})})
+    assert r.status_code == 200, r.text
+    assert server.metric("inkmesh_mesh_parses_total") == parses + 1, "one parse for 12 views"

@@ -18,6 +18,10 @@ from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
+from .job_progress import JobProgress
+from .job_status import JobStatus
+from .job_status_error_type_0 import JobStatusErrorType0
+from .job_status_state import JobStatusState
 from .lambert_fill import LambertFill
 from .lambert_fill_source import LambertFillSource
 from .light import Light
@@ -55,6 +59,7 @@ from .smooth import Smooth
 from .specular import Specular
 from .texture_silhouette import TextureSilhouette
 from .textures import Textures
+from .title_block import TitleBlock
 from .tone_count import ToneCount
 from .toon_fill import ToonFill
 from .toon_fill_ramp_filter import ToonFillRampFilter
@@ -89,6 +94,10 @@ __all__ = (
     "Hidden",
     "HiddenMode",
     "ImageSpace",
+    "JobProgress",
+    "JobStatus",
+    "JobStatusErrorType0",
+    "JobStatusState",
     "LambertFill",
     "LambertFillSource",
     "Light",
@@ -126,6 +135,7 @@ __all__ = (
     "Specular",
     "TextureSilhouette",
     "Textures",
+    "TitleBlock",
     "ToneCount",
     "ToonFill",
     "ToonFillRampFilter",

@@ -430,6 +430,69 @@ export type ImageSpace = {
 };
 
 /**
+ * JobProgress
+ */
+export type JobProgress = {
+    /**
+     * Done
+     *
+     * Views (frames) rendered so far.
+     */
+    done: number;
+    /**
+     * Total
+     *
+     * Views (frames) the request renders.
+     */
+    total: number;
+};
+
+/**
+ * JobStatus
+ */
+export type JobStatus = {
+    /**
+     * Id
+     *
+     * The job's id (the last segment of its Location).
+     */
+    id: string;
+    /**
+     * State
+     *
+     * `queued` → `running` → `done` | `failed`; `cancelled` after DELETE.
+     */
+    state: 'queued' | 'running' | 'done' | 'failed' | 'cancelled';
+    progress: JobProgress;
+    /**
+     * Result
+     *
+     * `done`: the URL of the rendered bytes (GET it).
+     */
+    result?: string | null;
+    /**
+     * Media Type
+     *
+     * `done`: the result's content type.
+     */
+    media_type?: string | null;
+    /**
+     * Error
+     *
+     * `failed`: the problem+json the synchronous request would have answered (its `status` included).
+     */
+    error?: {
+        [key: string]: unknown;
+    } | null;
+    /**
+     * Expires In S
+     *
+     * Seconds until the job and its result are dropped.
+     */
+    expires_in_s: number;
+};
+
+/**
  * LambertFill
  *
  * color × max(n·l, 0) + color × ambient.
@@ -885,6 +948,10 @@ export type Output = {
      * Drawing sheet: add an isometric view (`view-iso`) in the free corner.
      */
     iso?: boolean;
+    /**
+     * Drawing sheet: a 28 px band under the views with the title, the scale (pixels per mesh unit, the same in every view) and the date.
+     */
+    title_block?: TitleBlock | null;
 };
 
 /**
@@ -1110,6 +1177,26 @@ export type Textures = {
      * [width, height] of each, pixels.
      */
     sizes?: Array<Array<number>>;
+};
+
+/**
+ * TitleBlock
+ *
+ * The band under a drawing sheet: title, the shared scale, and a date if given.
+ */
+export type TitleBlock = {
+    /**
+     * Title
+     *
+     * The drawing's title, e.g. the mesh's name.
+     */
+    title: string;
+    /**
+     * Date
+     *
+     * ISO date (YYYY-MM-DD) printed in the block; none: no date (inkmesh never stamps the current date, so one request keeps giving the same bytes).
+     */
+    date?: string | null;
 };
 
 /**
@@ -1656,6 +1743,14 @@ export type MeshUploadForm = {
 
 export type RenderData = {
     body: RenderForm;
+    headers?: {
+        /**
+         * Prefer
+         *
+         * `respond-async` (RFC 7240): answer 202 at once with a job (`Location: /v1/jobs/{id}`) instead of the image.
+         */
+        prefer?: string | null;
+    };
     path?: never;
     query?: never;
     url: '/v1/render';
@@ -1675,7 +1770,7 @@ export type RenderErrors = {
      */
     406: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1711,6 +1806,10 @@ export type RenderResponses = {
      * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
+    /**
+     * `Prefer: respond-async`: the render runs as a job; poll its `Location`, `/v1/jobs/{id}`.
+     */
+    202: JobStatus;
 };
 
 export type RenderResponse = RenderResponses[keyof RenderResponses];
@@ -1732,7 +1831,7 @@ export type UploadMeshErrors = {
      */
     401: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1796,7 +1895,7 @@ export type DeleteMeshErrors = {
      */
     401: Problem;
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1840,7 +1939,7 @@ export type GetMeshErrors = {
      */
     401: Problem;
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1869,6 +1968,14 @@ export type RenderMeshData = {
      * Params
      */
     body?: RenderRequest | null;
+    headers?: {
+        /**
+         * Prefer
+         *
+         * `respond-async` (RFC 7240): answer 202 at once with a job (`Location: /v1/jobs/{id}`) instead of the image.
+         */
+        prefer?: string | null;
+    };
     path: {
         /**
          * Mesh Id
@@ -1891,7 +1998,7 @@ export type RenderMeshErrors = {
      */
     401: Problem;
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**
@@ -1899,7 +2006,7 @@ export type RenderMeshErrors = {
      */
     406: Problem;
     /**
-     * Upload over INKMESH_MAX_UPLOAD_BYTES, or mesh over INKMESH_MAX_FACES (the detail gives the limit).
+     * Upload over INKMESH_MAX_UPLOAD_BYTES, mesh over INKMESH_MAX_FACES, or more output pixels (width × height × views) than INKMESH_MAX_REQUEST_PIXELS (the detail gives the limit).
      */
     413: Problem;
     /**
@@ -1931,9 +2038,161 @@ export type RenderMeshResponses = {
      * The rendered image (several views: a sheet, animation or sprite strip, as `output.layout` says).
      */
     200: Blob | File;
+    /**
+     * `Prefer: respond-async`: the render runs as a job; poll its `Location`, `/v1/jobs/{id}`.
+     */
+    202: JobStatus;
 };
 
 export type RenderMeshResponse = RenderMeshResponses[keyof RenderMeshResponses];
+
+export type CancelJobData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}';
+};
+
+export type CancelJobErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type CancelJobError = CancelJobErrors[keyof CancelJobErrors];
+
+export type CancelJobResponses = {
+    /**
+     * Successful Response
+     */
+    200: JobStatus;
+};
+
+export type CancelJobResponse = CancelJobResponses[keyof CancelJobResponses];
+
+export type GetJobData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}';
+};
+
+export type GetJobErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type GetJobError = GetJobErrors[keyof GetJobErrors];
+
+export type GetJobResponses = {
+    /**
+     * Successful Response
+     */
+    200: JobStatus;
+};
+
+export type GetJobResponse = GetJobResponses[keyof GetJobResponses];
+
+export type GetJobResultData = {
+    body?: never;
+    path: {
+        /**
+         * Job Id
+         *
+         * The id in the 202's Location.
+         */
+        job_id: string;
+    };
+    query?: never;
+    url: '/v1/jobs/{job_id}/result';
+};
+
+export type GetJobResultErrors = {
+    /**
+     * With API keys on (INKMESH_API_KEYS_FILE): no key, or not a valid one. Send `Authorization: Bearer <key>` or `X-API-Key: <key>`; the answer carries `WWW-Authenticate: Bearer`.
+     */
+    401: Problem;
+    /**
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
+     */
+    404: Problem;
+    /**
+     * The job has not finished (or failed): it has no result yet.
+     */
+    409: Problem;
+    /**
+     * Invalid params: `errors` gives each field path and reason (malformed JSON too; a camera whose eye is the point it looks at).
+     */
+    422: ValidationProblem;
+    /**
+     * Over the caller's request budget (INKMESH_RATE_PER_S, a key's `rate_per_s`) or render cap (`max_concurrent`); retry after `Retry-After` seconds.
+     */
+    429: RateLimitedProblem;
+    /**
+     * Queue full or shutting down; retry after the `Retry-After` header's seconds.
+     */
+    503: UnavailableProblem;
+};
+
+export type GetJobResultError = GetJobResultErrors[keyof GetJobResultErrors];
+
+export type GetJobResultResponses = {
+    /**
+     * The rendered bytes, as the synchronous call answers them.
+     */
+    200: Blob | File;
+};
+
+export type GetJobResultResponse = GetJobResultResponses[keyof GetJobResultResponses];
 
 export type ListPresetsData = {
     body?: never;
@@ -1986,7 +2245,7 @@ export type GetPresetErrors = {
      */
     401: Problem;
     /**
-     * No mesh with this id, or no preset with this name.
+     * No mesh with this id, no preset with this name, or no job with this id (or it expired).
      */
     404: Problem;
     /**

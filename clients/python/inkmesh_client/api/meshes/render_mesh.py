@@ -7,6 +7,7 @@ import httpx
 
 from ... import errors
 from ...client import AuthenticatedClient, Client
+from ...models.job_status import JobStatus
 from ...models.problem import Problem
 from ...models.rate_limited_problem import RateLimitedProblem
 from ...models.render_request import RenderRequest
@@ -19,8 +20,11 @@ def _get_kwargs(
     mesh_id: str,
     *,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+    if not isinstance(prefer, Unset):
+        headers["prefer"] = prefer
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -45,6 +49,7 @@ def _parse_response(
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | RateLimitedProblem
     | UnavailableProblem
@@ -55,6 +60,11 @@ def _parse_response(
         response_200 = File(payload=BytesIO(response.content))
 
         return response_200
+
+    if response.status_code == 202:
+        response_202 = JobStatus.from_dict(response.json())
+
+        return response_202
 
     if response.status_code == 304:
         response_304 = cast(Any, None)
@@ -119,7 +129,13 @@ def _parse_response(
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
 ) -> Response[
-    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+    Any
+    | File
+    | JobStatus
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
 ]:
     return Response(
         status_code=HTTPStatus(response.status_code),
@@ -134,16 +150,26 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> Response[
-    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+    Any
+    | File
+    | JobStatus
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
 ]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -151,12 +177,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         mesh_id=mesh_id,
         body=body,
+        prefer=prefer,
     )
 
     response = client.get_httpx_client().request(
@@ -171,9 +198,11 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | RateLimitedProblem
     | UnavailableProblem
@@ -183,10 +212,13 @@ def sync(
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -194,13 +226,14 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+        Any | File | JobStatus | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
     """
 
     return sync_detailed(
         mesh_id=mesh_id,
         client=client,
         body=body,
+        prefer=prefer,
     ).parsed
 
 
@@ -209,16 +242,26 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> Response[
-    Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+    Any
+    | File
+    | JobStatus
+    | Problem
+    | RateLimitedProblem
+    | UnavailableProblem
+    | ValidationProblem
 ]:
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -226,12 +269,13 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
+        Response[Any | File | JobStatus | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem]
     """
 
     kwargs = _get_kwargs(
         mesh_id=mesh_id,
         body=body,
+        prefer=prefer,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -244,9 +288,11 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     body: None | RenderRequest | Unset = UNSET,
+    prefer: None | str | Unset = UNSET,
 ) -> (
     Any
     | File
+    | JobStatus
     | Problem
     | RateLimitedProblem
     | UnavailableProblem
@@ -256,10 +302,13 @@ async def asyncio(
     """Render a stored mesh
 
      Render a mesh uploaded with POST /v1/meshes; the body is a RenderRequest (JSON),
-    absent for all defaults. The worker that already holds the mesh is preferred.
+    absent for all defaults. The worker that already holds the mesh is preferred. With
+    `Prefer: respond-async`: 202 and a job to poll.
 
     Args:
         mesh_id (str): The id POST /v1/meshes returned.
+        prefer (None | str | Unset): `respond-async` (RFC 7240): answer 202 at once with a job
+            (`Location: /v1/jobs/{id}`) instead of the image.
         body (None | RenderRequest | Unset):
 
     Raises:
@@ -267,7 +316,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Any | File | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
+        Any | File | JobStatus | Problem | RateLimitedProblem | UnavailableProblem | ValidationProblem
     """
 
     return (
@@ -275,5 +324,6 @@ async def asyncio(
             mesh_id=mesh_id,
             client=client,
             body=body,
+            prefer=prefer,
         )
     ).parsed
