@@ -11,6 +11,7 @@ from api_schemas.lines import (
     Halo,
     Hidden,
     ImageSpace,
+    Intersection,
     Lines,
     ObjectSpace,
     Offset,
@@ -33,7 +34,7 @@ from api_schemas.request import RenderRequest, preset_request
 
 __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
-    "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
+    "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "Intersection", "LambertFill", "Light",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
     "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Smooth", "Specular",
     "TextureSilhouette", "ToneCount", "ToonFill", "UnavailableProblem", "UnsupportedFormatProblem",

@@ -92,6 +92,13 @@ class MaterialBoundary(LineStyle):
     enabled: bool = False
 
 
+class Intersection(LineStyle):
+    """Where surfaces of the mesh cross: two parts, or a surface through itself (triangle–
+    triangle intersections, found once per mesh)."""
+
+    enabled: bool = False
+
+
 class Wireframe(LineStyle):
     enabled: bool = False
     width: Pixels = 1.0
@@ -142,6 +149,8 @@ class Lines(Strict):
     material_boundary: MaterialBoundary = Field(
         default_factory=MaterialBoundary,
         description="Where two materials or two parts of the asset meet, found once per mesh.")
+    intersection: Intersection = Field(
+        default_factory=Intersection, description="Where surfaces cross, found once per mesh.")
     wireframe: Wireframe = Field(default_factory=Wireframe, description="Every triangle edge.")
     hidden: Hidden = Field(default_factory=Hidden, description="What happens to lines behind the surface.")
     halo: Halo = Field(default_factory=Halo, description="Gaps cut in lines that pass behind nearer lines.")

@@ -19,7 +19,7 @@ from renderer.types import Edges, Points
 
 CONTOUR_PULL = 1.0  # mean edge lengths the smooth contour is moved toward the eye (contours.py)
 
-LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "silhouette"]
+LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "intersection", "silhouette"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,6 +60,8 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
     if lines.material_boundary.enabled:
         out.append(LineSet("material_boundary", lines.material_boundary, prepared.material_boundary,
                            ("material_boundary",)))
+    if lines.intersection.enabled:
+        out.append(LineSet.of("intersection", lines.intersection, prepared.intersections, ("intersection",)))
     if isinstance(silhouette, Smooth):
         contour = smooth_contour(prepared.mesh.vertices, features, prepared.sides, view,
                                  CONTOUR_PULL * prepared.edge_length)

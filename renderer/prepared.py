@@ -10,7 +10,9 @@ from numpy.typing import NDArray
 
 from renderer.contours import face_edges
 from renderer.features import MeshFeatures, compute_features, material_boundary_edges
+from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
+from renderer.segments import Segments
 from renderer.types import Edges, Points
 
 
@@ -42,6 +44,12 @@ class PreparedMesh:
         """(f, 3) int32: each face's edges as rows of ``features.edges`` (made on first use,
         by the smooth contours)."""
         return face_edges(self.mesh.faces, self.features.edges, len(self.mesh.vertices))
+
+    @cached_property
+    def intersections(self) -> Segments:
+        """Where the mesh's surfaces cross (made on first use, kept with the mesh)."""
+        f = self.features
+        return intersection_segments(self.mesh.vertices, self.mesh.faces, f.face_normals, f.edge_faces)
 
     @cached_property
     def edge_length(self) -> float:

@@ -24,6 +24,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
     **{f"silhouette-{m}": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
                            "lines": {"silhouette": {"method": m, "width": 3.0}}}
        for m in ("object_space", "smooth", "texture", "backface_lines", "backface_fill", "image_space")},
+    "lines-intersection": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
+                           "lines": {"intersection": {"enabled": True, "color": "#d01010", "width": 2.0}}},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

@@ -40,6 +40,8 @@ class GpuMesh:
         # a slider over crease angles must not pile up index buffers: 16 edge sets at most
         self._line_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = LRU(
             16, on_evict=_release_pair)
+        self._segment_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer, moderngl.Buffer]] = LRU(
+            4, on_evict=_release_all)
         self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
         self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
@@ -122,6 +124,12 @@ class GpuMesh:
         )
         return vao, vertices, index
 
+    def cached_segment_vao(self, program: moderngl.Program, key: tuple[object, ...], points: Points,
+                           edges: Edges) -> moderngl.VertexArray:
+        """Like :meth:`segment_vao` for segments that do not change with the view
+        (intersection lines): built once per (program, key), kept until release."""
+        return self._segment_cache.get_or_make((program.glo, *key), lambda: self.segment_vao(program, points, edges))[0]
+
     def cached_line_vao(self, program: moderngl.Program, key: tuple[object, ...], edges: Edges) -> moderngl.VertexArray:
         """Like :meth:`line_vao` for edge sets that do not change with the view (wireframe,
         creases at one angle, boundaries): built once per (program, key), kept until release."""
@@ -129,6 +137,7 @@ class GpuMesh:
 
     def release(self) -> None:
         self._line_cache.clear()
+        self._segment_cache.clear()
         if self._appearance is not None:
             self._appearance.release()
         for vao in (*self._surface_vaos.values(), *self._smooth_vaos.values()):
@@ -144,3 +153,8 @@ def _release_pair(pair: tuple[moderngl.VertexArray, moderngl.Buffer]) -> None:
     vao, index = pair
     vao.release()
     index.release()
+
+
+def _release_all(objects: tuple[moderngl.VertexArray, moderngl.Buffer, moderngl.Buffer]) -> None:
+    for obj in objects:
+        obj.release()

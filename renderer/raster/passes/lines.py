@@ -71,6 +71,9 @@ def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
     if len(edges) == 0:
         return
     program = set_line_uniforms(t, stroke)
+    if points is not None and cache_key is not None:
+        t.gpu.cached_segment_vao(program, cache_key, points, edges).render(moderngl.LINES)
+        return
     if points is not None:
         vao, *buffers = t.gpu.segment_vao(program, points, edges)
         vao.render(moderngl.LINES)

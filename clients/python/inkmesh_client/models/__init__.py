@@ -16,6 +16,7 @@ from .health import Health
 from .hidden import Hidden
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
+from .intersection import Intersection
 from .lambert_fill import LambertFill
 from .lambert_fill_source import LambertFillSource
 from .light import Light
@@ -75,6 +76,7 @@ __all__ = (
     "Hidden",
     "HiddenMode",
     "ImageSpace",
+    "Intersection",
     "LambertFill",
     "LambertFillSource",
     "Light",

@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from ..models.halo import Halo
     from ..models.hidden import Hidden
     from ..models.image_space import ImageSpace
+    from ..models.intersection import Intersection
     from ..models.material_boundary import MaterialBoundary
     from ..models.object_space import ObjectSpace
     from ..models.offset import Offset
@@ -36,6 +37,9 @@ class Lines:
         boundary (Boundary | Unset): Edges with a single face (holes, open borders).
         material_boundary (MaterialBoundary | Unset): Edges between faces of different materials or parts (Blender's
             "material borders").
+        intersection (Intersection | Unset): Where surfaces of the mesh cross: two parts, or a surface through itself
+            (triangle–
+            triangle intersections, found once per mesh).
         wireframe (Wireframe | Unset):
         hidden (Hidden | Unset):
         halo (Halo | Unset):
@@ -54,6 +58,7 @@ class Lines:
     crease: Crease | Unset = UNSET
     boundary: Boundary | Unset = UNSET
     material_boundary: MaterialBoundary | Unset = UNSET
+    intersection: Intersection | Unset = UNSET
     wireframe: Wireframe | Unset = UNSET
     hidden: Hidden | Unset = UNSET
     halo: Halo | Unset = UNSET
@@ -92,6 +97,10 @@ class Lines:
         if not isinstance(self.material_boundary, Unset):
             material_boundary = self.material_boundary.to_dict()
 
+        intersection: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.intersection, Unset):
+            intersection = self.intersection.to_dict()
+
         wireframe: dict[str, Any] | Unset = UNSET
         if not isinstance(self.wireframe, Unset):
             wireframe = self.wireframe.to_dict()
@@ -119,6 +128,8 @@ class Lines:
             field_dict["boundary"] = boundary
         if material_boundary is not UNSET:
             field_dict["material_boundary"] = material_boundary
+        if intersection is not UNSET:
+            field_dict["intersection"] = intersection
         if wireframe is not UNSET:
             field_dict["wireframe"] = wireframe
         if hidden is not UNSET:
@@ -139,6 +150,7 @@ class Lines:
         from ..models.halo import Halo
         from ..models.hidden import Hidden
         from ..models.image_space import ImageSpace
+        from ..models.intersection import Intersection
         from ..models.material_boundary import MaterialBoundary
         from ..models.object_space import ObjectSpace
         from ..models.offset import Offset
@@ -230,6 +242,13 @@ class Lines:
         else:
             material_boundary = MaterialBoundary.from_dict(_material_boundary)
 
+        _intersection = d.pop("intersection", UNSET)
+        intersection: Intersection | Unset
+        if isinstance(_intersection, Unset):
+            intersection = UNSET
+        else:
+            intersection = Intersection.from_dict(_intersection)
+
         _wireframe = d.pop("wireframe", UNSET)
         wireframe: Wireframe | Unset
         if isinstance(_wireframe, Unset):
@@ -263,6 +282,7 @@ class Lines:
             crease=crease,
             boundary=boundary,
             material_boundary=material_boundary,
+            intersection=intersection,
             wireframe=wireframe,
             hidden=hidden,
             halo=halo,

@@ -367,6 +367,31 @@ export type ImageSpace = {
 };
 
 /**
+ * Intersection
+ *
+ * Where surfaces of the mesh cross: two parts, or a surface through itself (triangle–
+ * triangle intersections, found once per mesh).
+ */
+export type Intersection = {
+    /**
+     * Enabled
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
+};
+
+/**
  * LambertFill
  *
  * color × max(n·l, 0) + color × ambient.
@@ -452,6 +477,10 @@ export type Lines = {
      * Where two materials or two parts of the asset meet, found once per mesh.
      */
     material_boundary?: MaterialBoundary;
+    /**
+     * Where surfaces cross, found once per mesh.
+     */
+    intersection?: Intersection;
     /**
      * Every triangle edge.
      */
