@@ -12,6 +12,7 @@ from api_schemas.lines import (
     Hidden,
     ImageSpace,
     Intersection,
+    LightContour,
     Lines,
     ObjectSpace,
     Offset,
@@ -34,7 +35,7 @@ from api_schemas.request import RenderRequest, preset_request
 
 __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
-    "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "Intersection", "LambertFill", "Light",
+    "FlatFill", "GoochFill", "Halo", "Health", "Hidden", "ImageSpace", "Intersection", "LambertFill", "Light", "LightContour",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
     "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Smooth", "Specular",
     "TextureSilhouette", "ToneCount", "ToonFill", "UnavailableProblem", "UnsupportedFormatProblem",

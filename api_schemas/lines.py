@@ -99,6 +99,13 @@ class Intersection(LineStyle):
     enabled: bool = False
 
 
+class LightContour(LineStyle):
+    """The shadow terminator: where n·l = 0, interpolated across faces from the smooth vertex
+    normals like the ``smooth`` silhouette, for the request's ``light``."""
+
+    enabled: bool = False
+
+
 class Wireframe(LineStyle):
     enabled: bool = False
     width: Pixels = 1.0
@@ -151,6 +158,8 @@ class Lines(Strict):
         description="Where two materials or two parts of the asset meet, found once per mesh.")
     intersection: Intersection = Field(
         default_factory=Intersection, description="Where surfaces cross, found once per mesh.")
+    light_contour: LightContour = Field(
+        default_factory=LightContour, description="The shadow terminator (n·l = 0) of the request's light.")
     wireframe: Wireframe = Field(default_factory=Wireframe, description="Every triangle edge.")
     hidden: Hidden = Field(default_factory=Hidden, description="What happens to lines behind the surface.")
     halo: Halo = Field(default_factory=Halo, description="Gaps cut in lines that pass behind nearer lines.")

@@ -97,3 +97,10 @@ def toward_eye(points: Points, view: View, distance: float) -> Points:
         toward = toward / np.maximum(np.linalg.norm(toward, axis=1, keepdims=True), 1e-30)
     moved: Points = (p + distance * toward).astype(np.float32)
     return moved
+
+
+def light_contour(vertices: Points, features: MeshFeatures, sides: NDArray[np.int32],
+                  light: NDArray[np.float64]) -> Segments:
+    """The interpolated terminator ``n · l = 0`` for the unit direction ``light`` (3,) toward
+    the light, in mesh coordinates. It lies on the surface, so it is not pulled."""
+    return zero_set(vertices, features, sides, features.vertex_normals.astype(np.float64) @ light)

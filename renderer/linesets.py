@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 
 from api_schemas.lines import Lines, LineStyle, Smooth
 from renderer.camera import View
-from renderer.contours import smooth_contour
+from renderer.contours import light_contour, smooth_contour
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
 from renderer.segments import Segments
@@ -19,7 +19,8 @@ from renderer.types import Edges, Points
 
 CONTOUR_PULL = 1.0  # mean edge lengths the smooth contour is moved toward the eye (contours.py)
 
-LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "intersection", "silhouette"]
+LineKind = Literal["wireframe", "crease", "boundary", "material_boundary", "intersection", "light_contour",
+                   "silhouette"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -38,10 +39,11 @@ class LineSet:
         return LineSet(kind, style, segments.edges, cache_key, segments.points, segments.faces)
 
 
-def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
+def line_sets(prepared: PreparedMesh, lines: Lines, view: View, light: NDArray[np.float32], *,
               silhouette: LineStyle | None) -> list[LineSet]:
     """The enabled edge-based line types, in drawing order (silhouettes last, on top).
 
+    ``light``: (3,) unit direction toward the light, view space (the light contour's).
     ``silhouette``: the style of the object-space silhouette edges, or None for none (the
     plan decides: the raster silhouette methods other than ``object_space`` are passes of
     their own, the vector drawing always takes the edges). Wireframe edges are listed
@@ -62,6 +64,10 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, *,
                            ("material_boundary",)))
     if lines.intersection.enabled:
         out.append(LineSet.of("intersection", lines.intersection, prepared.intersections, ("intersection",)))
+    if lines.light_contour.enabled:
+        world = view.view[:3, :3].T @ light.astype(np.float64)  # the view's rotation is orthonormal
+        terminator = light_contour(prepared.mesh.vertices, features, prepared.sides, world)
+        out.append(LineSet.of("light_contour", lines.light_contour, terminator))
     if isinstance(silhouette, Smooth):
         contour = smooth_contour(prepared.mesh.vertices, features, prepared.sides, view,
                                  CONTOUR_PULL * prepared.edge_length)

@@ -151,6 +151,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     raster techniques), in the method's width and color; ``smooth`` contours in both.
     """
     lines = request.lines
+    light = light_direction(request.light, view)
     silhouette = lines.silhouette
     edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace | Smooth))
     h = lines.hidden
@@ -161,7 +162,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     plans = tuple(
         LinePlan(s.kind, s.edges, Ink.of(s.style, scale), s.cache_key,
                  by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces)
-        for s in line_sets(prepared, lines, view, silhouette=silhouette if edge_silhouette else None)
+        for s in line_sets(prepared, lines, view, light, silhouette=silhouette if edge_silhouette else None)
     )
     method: SurfaceMethod = "fill"
     if surface_wire:
@@ -177,7 +178,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
         passes = SilhouettePass(silhouette, Ink.of(silhouette, scale), push * scale)
     return FramePlan(
-        view=view, light=light_direction(request.light, view), scale=scale,
+        view=view, light=light, scale=scale,
         clear=background_rgba(request.output.background), background=request.output.background,
         surface=surface, silhouette_pass=passes, line_offset=PolygonOffset.of(lines.offset),
         lines=plans, hidden=hidden, halo=halo_plan(lines.halo, scale),

@@ -26,6 +26,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
        for m in ("object_space", "smooth", "texture", "backface_lines", "backface_fill", "image_space")},
     "lines-intersection": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
                            "lines": {"intersection": {"enabled": True, "color": "#d01010", "width": 2.0}}},
+    "lines-light_contour": {"fill": {"mode": "toon"}, "light": {"direction": [1.0, 0.4, 0.1]},
+                            "lines": {"light_contour": {"enabled": True, "color": "#1040c0", "width": 2.0}}},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 from meshgen import cube_obj, open_box_obj
 
-from api_schemas.camera import Camera
+from api_schemas.camera import Camera, Light
 from api_schemas.lines import Lines
-from renderer.camera import make_view
+from renderer.camera import light_direction, make_view
 from renderer.linesets import line_sets
 from renderer.mesh import load_mesh
 from renderer.prepared import PreparedMesh
@@ -22,7 +22,7 @@ def prepared(data: bytes) -> PreparedMesh:
 def test_cube_edges_by_type_in_drawing_order() -> None:
     cube = prepared(cube_obj(2.0))
     view = make_view(Camera(azimuth=30, elevation=25), cube.center, cube.radius, 100, 100)
-    sets = line_sets(cube, ALL, view, silhouette=ALL.silhouette)
+    sets = line_sets(cube, ALL, view, light_direction(Light(), view), silhouette=ALL.silhouette)
     by_kind = {s.kind: s for s in sets}
     assert [s.kind for s in sets] == ["wireframe", "crease", "boundary", "silhouette"]
     assert len(by_kind["wireframe"].edges) == 18  # 12 cube edges + 6 quad diagonals
@@ -39,6 +39,6 @@ def test_cube_edges_by_type_in_drawing_order() -> None:
 def test_no_silhouette_style_no_silhouette_set_and_open_borders_are_boundaries() -> None:
     box = prepared(open_box_obj(2.0))
     view = make_view(Camera(), box.center, box.radius, 100, 100)
-    sets = line_sets(box, Lines(), view, silhouette=None)
+    sets = line_sets(box, Lines(), view, light_direction(Light(), view), silhouette=None)
     assert [s.kind for s in sets] == ["crease", "boundary"]
     assert len(sets[1].edges) == 4  # the missing face's rim

@@ -188,3 +188,34 @@ def test_smooth_contour_behind_a_nearer_surface_is_hidden(renderer, fmt) -> None
         yy, xx = np.nonzero(ink)
         r = np.hypot(xx + 0.5 - centre[0], yy + 0.5 - centre[1])
         assert (np.abs(r - r_near) < 2.5).mean() > 0.99  # black ink only on the near rim
+
+
+@pytest.mark.parametrize("light", [{"direction": [1.0, 0.3, 0.2], "space": "world"},
+                                   {"direction": [-0.45, 0.6, 1.0], "space": "view"}])
+def test_sphere_light_contour_is_the_great_circle_facing_away_from_the_light(renderer, light) -> None:  # type: ignore[no-untyped-def]
+    """n·l = 0 on a sphere: the great circle perpendicular to l, its visible half drawn."""
+    params = _request("object_space", "svg")
+    params["lines"] = {**NO_OTHER, "silhouette": {"enabled": False},
+                       "light_contour": {"enabled": True, "width": 1.5}}
+    params["light"] = light
+    result = renderer.render(renderer.load(uv_sphere_obj(48, 96), "obj"), RenderRequest.model_validate(params))
+    prov = result.provenance
+    l_dir = np.array(light["direction"]) / np.linalg.norm(light["direction"])
+    if light["space"] == "view":
+        l_dir = np.array(prov["view"])[:3, :3].T @ l_dir
+    a = np.cross(l_dir, [0.0, 0.0, 1.0])
+    a /= np.linalg.norm(a)
+    b = np.cross(l_dir, a)
+    t = np.linspace(0, 2 * np.pi, 4000, endpoint=False)[:, None]
+    circle = np.cos(t) * a + np.sin(t) * b
+    toward_eye = _eye(prov)[None, :] - circle
+    front = np.einsum("ij,ij->i", circle, toward_eye) > 0.05  # the circle's visible part, clear of the rim
+    truth = project(prov, circle, SIZE, SIZE)
+    drawn = np.vstack(layer_lines(layers(parse(result.svg()))["light_contour"]))
+    assert cKDTree(truth).query(drawn)[0].max() < 0.5
+    dense = np.vstack([np.linspace(p, q, 8) for p, q in zip(drawn[:-1], drawn[1:], strict=True)])
+    assert cKDTree(dense).query(truth[front])[0].max() < 1.0  # all of the visible half
+    png = dict(params, output={**params["output"], "format": "png"})
+    image = renderer.render(renderer.load(uv_sphere_obj(48, 96), "obj"), RenderRequest.model_validate(png)).image
+    ink = np.argwhere(dark(image, 128))[:, ::-1] + 0.5
+    assert cKDTree(truth).query(ink)[0].max() < 2.0  # the PNG draws it there too, and nothing else

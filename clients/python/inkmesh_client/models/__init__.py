@@ -20,6 +20,7 @@ from .intersection import Intersection
 from .lambert_fill import LambertFill
 from .lambert_fill_source import LambertFillSource
 from .light import Light
+from .light_contour import LightContour
 from .light_space import LightSpace
 from .lines import Lines
 from .list_presets_response_list_presets import ListPresetsResponseListPresets
@@ -80,6 +81,7 @@ __all__ = (
     "LambertFill",
     "LambertFillSource",
     "Light",
+    "LightContour",
     "LightSpace",
     "Lines",
     "ListPresetsResponseListPresets",

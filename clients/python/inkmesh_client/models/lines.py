@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from ..models.hidden import Hidden
     from ..models.image_space import ImageSpace
     from ..models.intersection import Intersection
+    from ..models.light_contour import LightContour
     from ..models.material_boundary import MaterialBoundary
     from ..models.object_space import ObjectSpace
     from ..models.offset import Offset
@@ -40,6 +41,9 @@ class Lines:
         intersection (Intersection | Unset): Where surfaces of the mesh cross: two parts, or a surface through itself
             (triangle–
             triangle intersections, found once per mesh).
+        light_contour (LightContour | Unset): The shadow terminator: where n·l = 0, interpolated across faces from the
+            smooth vertex
+            normals like the ``smooth`` silhouette, for the request's ``light``.
         wireframe (Wireframe | Unset):
         hidden (Hidden | Unset):
         halo (Halo | Unset):
@@ -59,6 +63,7 @@ class Lines:
     boundary: Boundary | Unset = UNSET
     material_boundary: MaterialBoundary | Unset = UNSET
     intersection: Intersection | Unset = UNSET
+    light_contour: LightContour | Unset = UNSET
     wireframe: Wireframe | Unset = UNSET
     hidden: Hidden | Unset = UNSET
     halo: Halo | Unset = UNSET
@@ -101,6 +106,10 @@ class Lines:
         if not isinstance(self.intersection, Unset):
             intersection = self.intersection.to_dict()
 
+        light_contour: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.light_contour, Unset):
+            light_contour = self.light_contour.to_dict()
+
         wireframe: dict[str, Any] | Unset = UNSET
         if not isinstance(self.wireframe, Unset):
             wireframe = self.wireframe.to_dict()
@@ -130,6 +139,8 @@ class Lines:
             field_dict["material_boundary"] = material_boundary
         if intersection is not UNSET:
             field_dict["intersection"] = intersection
+        if light_contour is not UNSET:
+            field_dict["light_contour"] = light_contour
         if wireframe is not UNSET:
             field_dict["wireframe"] = wireframe
         if hidden is not UNSET:
@@ -151,6 +162,7 @@ class Lines:
         from ..models.hidden import Hidden
         from ..models.image_space import ImageSpace
         from ..models.intersection import Intersection
+        from ..models.light_contour import LightContour
         from ..models.material_boundary import MaterialBoundary
         from ..models.object_space import ObjectSpace
         from ..models.offset import Offset
@@ -249,6 +261,13 @@ class Lines:
         else:
             intersection = Intersection.from_dict(_intersection)
 
+        _light_contour = d.pop("light_contour", UNSET)
+        light_contour: LightContour | Unset
+        if isinstance(_light_contour, Unset):
+            light_contour = UNSET
+        else:
+            light_contour = LightContour.from_dict(_light_contour)
+
         _wireframe = d.pop("wireframe", UNSET)
         wireframe: Wireframe | Unset
         if isinstance(_wireframe, Unset):
@@ -283,6 +302,7 @@ class Lines:
             boundary=boundary,
             material_boundary=material_boundary,
             intersection=intersection,
+            light_contour=light_contour,
             wireframe=wireframe,
             hidden=hidden,
             halo=halo,

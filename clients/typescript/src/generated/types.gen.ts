@@ -444,6 +444,31 @@ export type Light = {
 };
 
 /**
+ * LightContour
+ *
+ * The shadow terminator: where n·l = 0, interpolated across faces from the smooth vertex
+ * normals like the ``smooth`` silhouette, for the request's ``light``.
+ */
+export type LightContour = {
+    /**
+     * Enabled
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
+};
+
+/**
  * Lines
  */
 export type Lines = {
@@ -481,6 +506,10 @@ export type Lines = {
      * Where surfaces cross, found once per mesh.
      */
     intersection?: Intersection;
+    /**
+     * The shadow terminator (n·l = 0) of the request's light.
+     */
+    light_contour?: LightContour;
     /**
      * Every triangle edge.
      */
