@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, Self
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from api_schemas.base import Color, Degrees, Pixels, Strict
 
@@ -116,6 +116,18 @@ class Wireframe(LineStyle):
     )
 
 
+class HiddenLevel(Strict):
+    """The style of hidden lines at one occlusion level."""
+
+    mode: Literal["dashed", "faint"] = Field("dashed", description="`dashed` or `faint` (solid).")
+    color: Color = Field("#7f7f7f", description="Line color (CSS hex).")
+    width: Pixels = Field(1.0, description="Line width in output pixels.")
+    dash: Annotated[float, Field(gt=0, le=256)] = Field(6.0, description="Dash length in pixels.")
+
+
+MAX_LEVEL = 3  # occlusion levels told apart (four depth layers peeled)
+
+
 class Hidden(Strict):
     mode: Literal["off", "dashed", "faint", "show"] = Field(
         "off",
@@ -125,6 +137,22 @@ class Hidden(Strict):
     color: Color = Field("#7f7f7f", description="Hidden-line color (CSS hex).")
     width: Pixels = Field(1.0, description="Hidden-line width in output pixels.")
     dash: Annotated[float, Field(gt=0, le=256)] = Field(6.0, description="Dash length in pixels.")
+    levels: Annotated[int, Field(ge=1, le=MAX_LEVEL)] | None = Field(
+        None, description="Draw hidden lines only up to this many surfaces in front of them (1: just "
+        "behind the first surface); default: all. Needs mode `dashed` or `faint`.")
+    style_by_level: Annotated[list[HiddenLevel], Field(min_length=1, max_length=MAX_LEVEL)] | None = Field(
+        None, description="Styles for hidden lines behind 1, 2, … surfaces; deeper ones take the last "
+        "(up to `levels`). Needs mode `dashed` or `faint`.")
+
+    @model_validator(mode="after")
+    def _levels_need_drawn_hidden_lines(self) -> Self:
+        if (self.levels is not None or self.style_by_level is not None) and self.mode not in ("dashed", "faint"):
+            raise ValueError(f"hidden.levels and hidden.style_by_level select hidden lines to draw; "
+                             f"with mode '{self.mode}' none are drawn: use mode 'dashed' or 'faint'")
+        if self.levels is not None and self.style_by_level is not None and len(self.style_by_level) > self.levels:
+            raise ValueError(f"hidden.style_by_level has {len(self.style_by_level)} styles but hidden.levels "
+                             f"draws {self.levels}: drop the extra styles or raise levels")
+        return self
 
 
 class Halo(Strict):

@@ -16,6 +16,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
 from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.pass_cache import PassCache
+from renderer.gl.peel import DepthPeel
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.lru import LRU
@@ -183,14 +184,20 @@ class Renderer:
         out = request.output
         plan = plan_frame(prepared, request, view, vector=True)
         items = None
+        layers = None
         scale = visibility_scale(out.width, out.height)
         if plan.hidden.removed:
             size = (out.width * scale, out.height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.mesh.bounds, size, margin=2)
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
+            if plan.hidden.drawn and plan.hidden.levels:
+                peel = self.pass_cache.lru("depth_peel", 2, lambda p: p.release()).get_or_make(
+                    size, lambda: DepthPeel(self.ctx, *size))
+                peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
+                layers = peel.items()
         return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata,
-                             self._svg_fill(prepared, request))
+                             self._svg_fill(prepared, request), layers)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions

@@ -20,7 +20,17 @@ import numpy as np
 from numpy.typing import NDArray
 
 from api_schemas.fill import Fill, NoFill
-from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette, Smooth
+from api_schemas.lines import (
+    BackfaceFill,
+    Halo,
+    Hidden,
+    HiddenLevel,
+    LineStyle,
+    ObjectSpace,
+    Offset,
+    Silhouette,
+    Smooth,
+)
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
 from renderer.linesets import LineKind, line_sets
@@ -50,7 +60,7 @@ class Ink:
     rgba: RGBA
 
     @staticmethod
-    def of(style: LineStyle | Hidden, scale: int) -> Ink:
+    def of(style: LineStyle | Hidden | HiddenLevel, scale: int) -> Ink:
         return Ink(style.width * scale, style.color, rgba(style.color))
 
 
@@ -75,15 +85,32 @@ class LinePlan:
 
 
 @dataclass(frozen=True)
+class LevelPlan:
+    """Hidden lines behind ``lo`` to ``hi`` surfaces (occlusion levels), in ``ink`` with
+    ``dash`` (target pixels, 0 = solid)."""
+
+    lo: int
+    hi: int
+    ink: Ink
+    dash: float
+
+
+DEEPEST = 99  # ``LevelPlan.hi`` for "and every deeper level"
+
+
+@dataclass(frozen=True)
 class HiddenPlan:
     """``removed``: lines behind the surface are removed (every mode but ``show``);
     ``drawn``: they are drawn again in ``ink`` (``dashed``, ``faint``); ``dash``: dash
-    length in target pixels, 0 for solid (``faint``)."""
+    length in target pixels, 0 for solid (``faint``). ``levels``: drawn only at these
+    occlusion levels, each in its style (``hidden.levels``, ``style_by_level``); empty: every
+    hidden line in ``ink``."""
 
     removed: bool
     drawn: bool
     ink: Ink
     dash: float
+    levels: tuple[LevelPlan, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -156,7 +183,8 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace | Smooth))
     h = lines.hidden
     hidden = HiddenPlan(removed=h.mode != "show", drawn=h.mode in ("dashed", "faint"),
-                        ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0)
+                        ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0,
+                        levels=level_plans(h, scale))
     wire = lines.wireframe
     surface_wire = wire.enabled and wire.method != "polygon_offset" and hidden.removed
     plans = tuple(
@@ -219,6 +247,23 @@ def fill_offset(offset: Offset, lines: tuple[LinePlan, ...]) -> PolygonOffset:
     """
     reach = max((p.ink.width / 2 + 1 for p in lines), default=1.0)
     return PolygonOffset(offset.factor * reach, offset.units)
+
+
+def level_plans(hidden: Hidden, scale: int) -> tuple[LevelPlan, ...]:
+    """``hidden.levels`` and ``style_by_level`` as level ranges: level ``i`` in style ``i``,
+    the last style down to ``levels`` (or every level); ``levels`` alone: levels 1 to it in
+    the hidden style. Neither: ``()``, today's single hidden pass."""
+    deepest = DEEPEST if hidden.levels is None else hidden.levels
+    styles = hidden.style_by_level
+    if styles is None:
+        if hidden.levels is None:
+            return ()
+        return (LevelPlan(1, deepest, Ink.of(hidden, scale), hidden.dash * scale if hidden.mode == "dashed" else 0.0),)
+    return tuple(
+        LevelPlan(i + 1, i + 1 if i + 1 < len(styles) else deepest, Ink.of(s, scale),
+                  s.dash * scale if s.mode == "dashed" else 0.0)
+        for i, s in enumerate(styles)
+    )
 
 
 def halo_plan(halo: Halo, scale: int) -> HaloPlan | None:

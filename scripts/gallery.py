@@ -28,6 +28,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
                            "lines": {"intersection": {"enabled": True, "color": "#d01010", "width": 2.0}}},
     "lines-light_contour": {"fill": {"mode": "toon"}, "light": {"direction": [1.0, 0.4, 0.1]},
                             "lines": {"light_contour": {"enabled": True, "color": "#1040c0", "width": 2.0}}},
+    "hidden-levels": {"preset": "hidden_line", "lines": {"hidden": {"levels": 2, "style_by_level": [
+        {"mode": "dashed", "color": "#3060c0"}, {"mode": "faint", "color": "#b0b0b0"}]}}},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

@@ -114,6 +114,22 @@ def torus_obj(n_u: int = 128, n_v: int = 64, major: float = 1.0, minor: float = 
     return obj_bytes(vertices, polygons)
 
 
+# Three parallel plates in front of a target, seen face-on from +z: the target's bottom edge
+# (y = 0, z = 0, x in [-3, 3]) lies behind 0, 1, 2, 3 plates over x in
+# [-3, -2], [-2, 0], [0, 2], [2, 3] (plates at z = 1, 2, 3 reach from x = -2, 0, 2 to 3.5).
+PLATE_STARTS = (-2.0, 0.0, 2.0)
+
+
+def plates_obj() -> bytes:
+    """The target quad x in [-3, 3], y in [0, 1] at z = 0 and the three plates (single-sided
+    quads, y in [-2, 2]), all facing +z."""
+    quads = [[(-3.0, 0.0, 0.0), (3.0, 0.0, 0.0), (3.0, 1.0, 0.0), (-3.0, 1.0, 0.0)]]
+    quads += [[(x, -2.0, z), (3.5, -2.0, z), (3.5, 2.0, z), (x, 2.0, z)]
+              for z, x in zip((1.0, 2.0, 3.0), PLATE_STARTS, strict=True)]
+    vertices = np.array([p for q in quads for p in q])
+    return obj_bytes(vertices, [[4 * i, 4 * i + 1, 4 * i + 2, 4 * i + 3] for i in range(len(quads))])
+
+
 def export_bytes(geometry: trimesh.Trimesh | trimesh.Scene, file_type: str) -> bytes:
     """Export with trimesh to one self-contained file (glTF buffers embedded)."""
     if file_type == "gltf":

@@ -47,6 +47,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_asset_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _WIRE_TEXTURE)
        for mode in _LIT},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
+    "lines_level": ProgramSpec("lines.vert", "lines_level.frag", "lines.geom"),  # hidden lines by level
+    "peel": ProgramSpec("item.vert", "peel.frag"),  # depth layers with face ids (occlusion levels)
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).
     "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),

@@ -47,7 +47,9 @@ def blend_over(ctx: moderngl.Context) -> None:
 
 def apply(ctx: moderngl.Context, fbo: moderngl.Framebuffer, state: GLState) -> None:
     """Set ``state`` whole, with ``fbo`` bound."""
-    fbo.color_mask = (state.color_write,) * 4
+    mask = (state.color_write,) * 4
+    n = len(fbo.color_attachments)
+    fbo.color_mask = mask if n <= 1 else (mask,) * n  # type: ignore[assignment]  # one per attachment
     fbo.depth_mask = state.depth_write
     fbo.use()
     (ctx.enable if state.depth_test else ctx.disable)(moderngl.DEPTH_TEST)

@@ -5,7 +5,8 @@
    The ``stencil`` and ``texture`` wireframe methods replace this pass with their own.
 2. Silhouettes that are passes rather than edges (texture, back faces, image space).
 3. Halo depth: thick lines into the z-buffer only.
-4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test.
+4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
+   by occlusion level (depth peeling) when the plan selects levels.
 5. Visible lines, depth-tested: wireframe, creases, boundaries, object-space silhouettes.
 
 Each pass states its GL state (``renderer/gl/state.py``) and leaves the baseline behind.
@@ -17,6 +18,7 @@ from renderer.plan import FramePlan
 from renderer.prepared import PreparedMesh
 from renderer.raster.passes.fill import draw_fill
 from renderer.raster.passes.halo import draw_halo_depth
+from renderer.raster.passes.hidden_levels import draw_hidden_levels
 from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
@@ -36,6 +38,8 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
         draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset)
     if plan.halo is not None:
         draw_halo_depth(t, prepared.mesh.vertices, plan.lines, plan.halo, plan.line_offset, prepared.radius)
-    if plan.hidden.drawn:
+    if plan.hidden.drawn and plan.hidden.levels:
+        draw_hidden_levels(t, plan.lines, plan.hidden)
+    elif plan.hidden.drawn:
         draw_hidden(t, plan.lines, plan.hidden)
     draw_visible(t, plan.lines)

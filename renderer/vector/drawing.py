@@ -12,12 +12,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from renderer.plan import FramePlan, HaloPlan
+from renderer.plan import DEEPEST, FramePlan, HaloPlan
 from renderer.prepared import PreparedMesh
 from renderer.vector.fill import Region
 from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
 from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke
-from renderer.vector.visibility import Screen, all_visible, edge_faces_of, edge_runs
+from renderer.vector.visibility import Runs, Screen, all_visible, edge_faces_of, edge_runs, occlusion_levels
 
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
 SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)
@@ -39,45 +39,56 @@ class Fill:
 
 def build_drawing(
     prepared: PreparedMesh, plan: FramePlan, items: NDArray[np.uint32] | None, scale: int,
-    size: tuple[int, int], metadata: str, fill: Fill,
+    size: tuple[int, int], metadata: str, fill: Fill, layers: list[NDArray[np.uint32]] | None = None,
 ) -> Drawing:
     """The drawing of a vector ``plan`` (widths in output pixels) at ``size`` output pixels.
 
     ``items``: the item buffer at ``scale`` × ``size`` (``None`` when the plan removes no
-    hidden lines: nothing is hidden).
+    hidden lines: nothing is hidden). ``layers``: the peeled item layers at that size, when
+    the plan draws hidden lines by occlusion level.
     """
     features = prepared.features
     screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
-    layers: list[LineLayer] = []
+    drawn: list[LineLayer] = []
     hidden: list[Polylines] = []
+    by_level: list[list[Polylines]] = [[] for _ in plan.hidden.levels]
     for line in plan.lines:
         ends = screen if line.points is None else Screen.ends(line.points, plan.view)
-        if items is None:
+        faces = line.faces
+        if faces is None and items is not None:
+            faces = edge_faces_of(line.edges, features.edges, features.edge_faces)
+        if items is None or faces is None:
             runs = all_visible(ends, line.edges)
         else:
-            faces = line.faces
-            if faces is None:
-                faces = edge_faces_of(line.edges, features.edges, features.edge_faces)
             runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends)
         seen = chain_runs(runs.select(True), line.edges, ends.points, snap=SNAP)
         seen = simplify(seen, SIMPLIFY_TOLERANCE)
-        layers.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen))
-        if plan.hidden.drawn:
+        drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen))
+        if plan.hidden.drawn and plan.hidden.levels and faces is not None and layers is not None:
+            pieces, level = occlusion_levels(screen, line.edges, faces, runs.select(False), layers, scale, ends=ends)
+            for out, lp in zip(by_level, plan.hidden.levels, strict=True):
+                keep = (level >= lp.lo) & (level <= lp.hi)
+                picked = Runs(pieces.edge[keep], pieces.t0[keep], pieces.t1[keep], pieces.visible[keep])
+                out.append(simplify(chain_runs(picked, line.edges, ends.points, snap=SNAP), SIMPLIFY_TOLERANCE))
+        elif plan.hidden.drawn:
             behind = chain_runs(runs.select(False), line.edges, ends.points, snap=SNAP)
             hidden.append(simplify(behind, SIMPLIFY_TOLERANCE))
     if plan.halo is not None:
         color = HALO_COLOR_ON_TRANSPARENT if plan.background == "transparent" else plan.background
-        layers = [with_halo(layer, plan.halo, color) for layer in layers]
+        drawn = [with_halo(layer, plan.halo, color) for layer in drawn]
     if hidden:
         h = plan.hidden
-        layers.insert(0, LineLayer("hidden", Stroke(h.ink.color, h.ink.width, h.dash), Polylines.concat(hidden)))
+        drawn.insert(0, LineLayer("hidden", Stroke(h.ink.color, h.ink.width, h.dash), Polylines.concat(hidden)))
+    for i, (lp, parts) in enumerate(zip(plan.hidden.levels, by_level, strict=True)):
+        name = f"hidden-{lp.lo}" if lp.lo == lp.hi else f"hidden-{lp.lo}+" if lp.hi >= DEEPEST else f"hidden-{lp.lo}-{lp.hi}"
+        drawn.insert(i, LineLayer(name, Stroke(lp.ink.color, lp.ink.width, lp.dash), Polylines.concat(parts)))
     width, height = size
     return Drawing(
         width=width, height=height,
         title=f"inkmesh render {width}x{height}",
         metadata=metadata,
         background=None if plan.background == "transparent" else plan.background,
-        layers=layers, raster_fill=fill.raster, vector_fill=fill.vector,
+        layers=drawn, raster_fill=fill.raster, vector_fill=fill.vector,
     )
 
 

@@ -313,3 +313,55 @@ def all_visible(screen: Screen, edges: Edges) -> Runs:
     keep = np.flatnonzero(screen.in_front[edges[:, 0]] & screen.in_front[edges[:, 1]])
     ones = np.ones(len(keep))
     return Runs(keep.astype(np.int64), ones * 0.0, ones, np.ones(len(keep), bool))
+
+
+def occlusion_levels(
+    screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], runs: Runs, layers: list[NDArray[np.uint32]],
+    scale: int, *, step: float = 0.25, ends: Screen | None = None,
+) -> tuple[Runs, Ints]:
+    """Hidden ``runs`` split where their occlusion level changes, and each piece's level.
+
+    The runs' samples are taken again (as :func:`sample_states` does). A sample's level is
+    the number of peeled layers (``layers``: face id + 1 per buffer pixel, nearest first,
+    from :class:`renderer.gl.peel.DepthPeel`) whose face there is not one of the edge's own
+    and whose plane, at the sample's exact position, is nearer than the sample beyond the
+    plane's slope over one buffer pixel (:func:`_not_nearer`): the surfaces crossed by the
+    sample's ray on the way from the eye.
+
+    Returns
+    -------
+    runs : Runs, level : (r,) int64 (at most ``len(layers)``).
+    """
+    if len(runs.edge) == 0:
+        return runs, np.zeros(0, np.int64)
+    own = screen if ends is None else ends
+    p = own.points
+    a, b = p[edges[:, 0]], p[edges[:, 1]]
+    length = np.hypot(*(b - a)[:, :2].T)
+    cells = np.maximum(1, np.ceil(np.nan_to_num(length) / step)).astype(np.int64)[runs.edge]
+    first = np.rint(runs.t0 * cells).astype(np.int64)
+    count = np.maximum(np.rint(runs.t1 * cells).astype(np.int64) - first, 1)
+    run = np.repeat(np.arange(len(runs.edge)), count)
+    cell = first[run] + np.arange(len(run)) - np.repeat(np.cumsum(count) - count, count)
+    edge = runs.edge[run]
+    t = (cell + 0.5) / cells[run]
+    pos = a[edge] + (b - a)[edge] * t[:, None]
+    h, w = layers[0].shape
+    px = np.clip(np.floor(pos[:, 0] * scale).astype(np.int64), 0, w - 1)
+    py = np.clip(np.floor(pos[:, 1] * scale).astype(np.int64), 0, h - 1)
+    mine = edge_faces[edge]
+    slope = (np.abs(b[:, 2] - a[:, 2]) / np.maximum(length, 1e-9))[edge] / scale
+    level = np.zeros(len(run), np.int64)
+    for layer in layers:  # a few layers, each vectorised over every sample
+        face = layer[py, px].astype(np.int64) - 1
+        other = np.flatnonzero((face >= 0) & (face != mine[:, 0]) & (face != mine[:, 1]))
+        nearer = ~_not_nearer(screen, face[other], pos[other], 1.0 / scale, slope[other])
+        level[other] += nearer
+    change = np.ones(len(run), bool)
+    change[1:] = (run[1:] != run[:-1]) | (level[1:] != level[:-1])
+    starts = np.flatnonzero(change)
+    ends_ = np.append(starts[1:], len(run)) - 1
+    piece_cells = cells[run[starts]]
+    pieces = Runs(edge[starts], cell[starts] / piece_cells, (cell[ends_] + 1) / piece_cells,
+                  np.zeros(len(starts), bool))
+    return pieces, level[starts]

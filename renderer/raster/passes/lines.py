@@ -41,9 +41,10 @@ class LineStroke:
         return LineStroke(width=ink.width, color=ink.rgba, dash=dash)
 
 
-def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
-    """The line program with ``stroke`` and the view set; returns it."""
-    program = t.programs["lines"]
+def set_line_uniforms(t: PassTarget, stroke: LineStroke, program_name: str = "lines") -> moderngl.Program:
+    """The line program (``program_name``: ``lines`` or a variant on its stages) with
+    ``stroke`` and the view set; returns it."""
+    program = t.programs[program_name]
     write_matrix(program, "u_view", t.view.view)
     write_matrix(program, "u_proj", t.view.proj)
     uniform(program, "u_orthographic").value = t.view.orthographic
@@ -61,38 +62,39 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke) -> moderngl.Program:
 
 
 def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
-               cache_key: tuple[object, ...] | None = None, points: Points | None = None) -> None:
+               cache_key: tuple[object, ...] | None = None, points: Points | None = None,
+               program: str = "lines") -> None:
     """Draw ``edges`` (k, 2) over the mesh in the GL state the caller set (:func:`line_state`).
 
     ``cache_key`` names an edge set that does not change with the view, so its GPU index
     buffer is kept with the mesh. ``points``: (n, 3) float32 positions the edges index
-    (curves crossing faces); None: the mesh's vertices.
+    (curves crossing faces); None: the mesh's vertices. ``program``: the line program.
     """
     if len(edges) == 0:
         return
-    program = set_line_uniforms(t, stroke)
+    prog = set_line_uniforms(t, stroke, program)
     if points is not None and cache_key is not None:
-        t.gpu.cached_segment_vao(program, cache_key, points, edges).render(moderngl.LINES)
+        t.gpu.cached_segment_vao(prog, cache_key, points, edges).render(moderngl.LINES)
         return
     if points is not None:
-        vao, *buffers = t.gpu.segment_vao(program, points, edges)
+        vao, *buffers = t.gpu.segment_vao(prog, points, edges)
         vao.render(moderngl.LINES)
         vao.release()
         for buffer in buffers:
             buffer.release()
         return
     if cache_key is not None:
-        t.gpu.cached_line_vao(program, cache_key, edges).render(moderngl.LINES)
+        t.gpu.cached_line_vao(prog, cache_key, edges).render(moderngl.LINES)
         return
-    vao, index = t.gpu.line_vao(program, edges)
+    vao, index = t.gpu.line_vao(prog, edges)
     vao.render(moderngl.LINES)
     vao.release()
     index.release()
 
 
-def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke) -> None:
+def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke, *, program: str = "lines") -> None:
     """The edges of ``line`` in ``stroke``."""
-    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points)
+    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points, program=program)
 
 
 def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:

@@ -14,6 +14,8 @@ from .gooch_fill_source import GoochFillSource
 from .halo import Halo
 from .health import Health
 from .hidden import Hidden
+from .hidden_level import HiddenLevel
+from .hidden_level_mode import HiddenLevelMode
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
 from .intersection import Intersection
@@ -75,6 +77,8 @@ __all__ = (
     "Halo",
     "Health",
     "Hidden",
+    "HiddenLevel",
+    "HiddenLevelMode",
     "HiddenMode",
     "ImageSpace",
     "Intersection",

@@ -322,6 +322,50 @@ export type Hidden = {
      * Dash length in pixels.
      */
     dash?: number;
+    /**
+     * Levels
+     *
+     * Draw hidden lines only up to this many surfaces in front of them (1: just behind the first surface); default: all. Needs mode `dashed` or `faint`.
+     */
+    levels?: number | null;
+    /**
+     * Style By Level
+     *
+     * Styles for hidden lines behind 1, 2, … surfaces; deeper ones take the last (up to `levels`). Needs mode `dashed` or `faint`.
+     */
+    style_by_level?: Array<HiddenLevel> | null;
+};
+
+/**
+ * HiddenLevel
+ *
+ * The style of hidden lines at one occlusion level.
+ */
+export type HiddenLevel = {
+    /**
+     * Mode
+     *
+     * `dashed` or `faint` (solid).
+     */
+    mode?: 'dashed' | 'faint';
+    /**
+     * Color
+     *
+     * Line color (CSS hex).
+     */
+    color?: string;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Dash
+     *
+     * Dash length in pixels.
+     */
+    dash?: number;
 };
 
 /**
