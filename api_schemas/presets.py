@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat"]
+PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat", "blueprint"]
 
 # Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
 # the caller's subtree replaces the base's instead of merging into it (a backface_fill
@@ -61,6 +61,21 @@ PRESETS: dict[str, dict[str, Any]] = {
             "crease": {"angle": 35.0, "width": 1.5},
             "material_boundary": {"enabled": True, "width": 1.5},
             "hidden": {"mode": "dashed", "color": "#5a5a5a"},
+        },
+    },
+    # White on blue; hidden lines one and two surfaces deep dashed, fainter the deeper, none
+    # deeper still (occlusion levels).
+    "blueprint": {
+        "output": {"background": "#1d4f91"},
+        "fill": {"mode": "none"},
+        "lines": {
+            "silhouette": {"color": "#ffffff", "width": 2.0},
+            "crease": {"angle": 35.0, "color": "#ffffff", "width": 1.5},
+            "boundary": {"color": "#ffffff", "width": 1.5},
+            "hidden": {"mode": "dashed", "levels": 2, "style_by_level": [
+                {"mode": "dashed", "color": "#dce8ff", "width": 1.2, "dash": 6.0},
+                {"mode": "dashed", "color": "#8fb2e8", "width": 1.0, "dash": 3.0},
+            ]},
         },
     },
 }

@@ -13,6 +13,7 @@ from oracles import project
 from pydantic import ValidationError
 from svg_oracles import layer_lines, layers, parse, segments
 
+from api_schemas.presets import PRESETS
 from api_schemas.request import RenderRequest
 
 SIZE = 256
@@ -102,3 +103,18 @@ def test_levels_alone_keep_the_hidden_style_and_drop_deeper_lines(renderer) -> N
 def test_levels_need_drawn_hidden_lines_and_no_extra_styles(hidden: dict[str, Any]) -> None:
     with pytest.raises(ValidationError, match="hidden"):
         RenderRequest.model_validate({"lines": {"hidden": hidden}})
+
+
+def test_blueprint_preset_is_white_on_blue_with_two_dashed_levels(renderer) -> None:  # type: ignore[no-untyped-def]
+    """The preset's colors (its widths raised to 3 px so whole pixels take them)."""
+    styles = [{**s, "width": 3.0} for s in PRESETS["blueprint"]["lines"]["hidden"]["style_by_level"]]
+    base = _params("png")
+    result = _render(renderer, {"preset": "blueprint", "output": base["output"], "camera": base["camera"],
+                                "lines": {"boundary": {"width": 3.0}, "hidden": {"style_by_level": styles}}})
+    img = result.image[..., :3].astype(int)
+    assert tuple(img[2, 2]) == (0x1D, 0x4F, 0x91)  # the background
+    levels = {d: {tuple(int(v) for v in c) for x, y in _edge_px(result.provenance, *INTERVALS[d]).astype(int)
+                  for c in img[y - 1:y + 2, x]} for d in (0, 1, 2, 3)}
+    assert (255, 255, 255) in levels[0]  # visible: white
+    assert (0xDC, 0xE8, 0xFF) in levels[1] and (0x8F, 0xB2, 0xE8) in levels[2]  # the two levels' colors
+    assert levels[3] == {(0x1D, 0x4F, 0x91)}  # three plates deep: not drawn

@@ -1,10 +1,18 @@
 from typing import Literal
 
 RenderRequestPresetType0 = Literal[
-    "flat", "halo", "hidden_line", "lambert", "technical", "toon", "wireframe"
+    "blueprint",
+    "flat",
+    "halo",
+    "hidden_line",
+    "lambert",
+    "technical",
+    "toon",
+    "wireframe",
 ]
 
 RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
+    "blueprint",
     "flat",
     "halo",
     "hidden_line",

@@ -893,7 +893,7 @@ export type RenderRequest = {
      *
      * Named preset applied under the other fields (see GET /v1/presets).
      */
-    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | null;
+    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'blueprint' | null;
     /**
      * Format, size, background, antialiasing.
      */
