@@ -148,7 +148,8 @@ class Hidden(Strict):
     def _levels_need_drawn_hidden_lines(self) -> Self:
         if (self.levels is not None or self.style_by_level is not None) and self.mode not in ("dashed", "faint"):
             raise ValueError(f"hidden.levels and hidden.style_by_level select hidden lines to draw; "
-                             f"with mode '{self.mode}' none are drawn: use mode 'dashed' or 'faint'")
+                             f"with mode '{self.mode}' none are drawn: use mode 'dashed' or 'faint', or set "
+                             "levels and style_by_level to null (a preset such as blueprint sets them)")
         if self.levels is not None and self.style_by_level is not None and len(self.style_by_level) > self.levels:
             raise ValueError(f"hidden.style_by_level has {len(self.style_by_level)} styles but hidden.levels "
                              f"draws {self.levels}: drop the extra styles or raise levels")
