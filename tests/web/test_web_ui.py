@@ -102,15 +102,21 @@ def test_copy_as_json_and_curl_give_the_current_request(seen: dict[str, Any]) ->
 
 def test_the_comparison_renders_every_silhouette_method_labelled(seen: dict[str, Any]) -> None:
     figures = step(seen, "compare")
-    assert len(figures) == 5 and all(f["loaded"] for f in figures)
+    assert len(figures) == 6 and all(f["loaded"] for f in figures)
     captions = " ".join(f["caption"] for f in figures)
-    for label in ("object space", "texture", "back faces", "inverted hull", "image space"):
+    for label in ("object space", "smooth", "texture", "back faces", "inverted hull", "image space"):
         assert label in captions
 
 
 def test_the_comparison_renders_every_wireframe_method_labelled(seen: dict[str, Any]) -> None:
     figures = step(seen, "compare_wireframe")
     assert [f["caption"].split(" · ")[0] for f in figures] == ["polygon offset", "stencil (exact)", "line texture"]
+    assert all(f["loaded"] for f in figures)
+
+
+def test_the_object_space_vs_smooth_comparison_renders_both(seen: dict[str, Any]) -> None:
+    figures = step(seen, "compare_smooth")
+    assert [f["caption"].split(" · ")[0] for f in figures] == ["object space (edges)", "smooth (interpolated n·v)"]
     assert all(f["loaded"] for f in figures)
 
 

@@ -185,6 +185,14 @@ try {
   });
   await page.screenshot({ path: join(out, "compare-wireframes-1280x800.png") });
 
+  await step("compare_smooth", async () => {
+    const n = await renders("#compare");
+    await page.check('input[name="mode"][value="smooth"]');
+    await waitRender(n, "#compare");
+    return page.$$eval("#compare figure", (figs) => figs.map((f) => ({
+      caption: f.querySelector("figcaption").textContent, loaded: f.querySelector("img").naturalWidth > 0 })));
+  });
+
   await step("bad_upload", async () => {
     await page.check('input[name="mode"][value="single"]');
     await page.setInputFiles("#mesh-file", { name: "broken.obj", mimeType: "text/plain",

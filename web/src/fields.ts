@@ -16,6 +16,8 @@ export type Field = {
   unit?: string;
   /** select options: [value, label]; numeric selects carry numbers. */
   options?: [Value, string][];
+  /** The option that stands for null (the schema's "not set"), e.g. "all levels". */
+  none?: Value;
   /** Shown only while the field at `path` has one of `values`. */
   when?: { path: string; values: Value[] };
   /** Disabled while this checkbox field (a path) is off. */
@@ -30,6 +32,7 @@ const COLORED = { path: "fill.mode", values: ["flat", "lambert", "gooch"] };
 
 export const SILHOUETTE_METHODS: [string, string][] = [
   ["object_space", "object space (edges)"],
+  ["smooth", "smooth (interpolated n·v)"],
   ["texture", "texture (sphere map)"],
   ["backface_lines", "back faces as lines"],
   ["backface_fill", "inverted hull"],
@@ -87,7 +90,23 @@ export const SECTIONS: Section[] = [
       { id: "wire-width", label: "Wireframe width", path: "lines.wireframe.width", kind: "range", initial: 1, min: 0.5, max: 8, step: 0.5, unit: "px", requires: "lines.wireframe.enabled" },
       { id: "hidden-mode", label: "Hidden lines", path: "lines.hidden.mode", kind: "select", initial: "off",
         options: [["off", "removed"], ["dashed", "dashed"], ["faint", "faint"], ["show", "shown (x-ray)"]] },
+      { id: "hidden-levels", label: "Hidden lines down to", path: "lines.hidden.levels", kind: "select", initial: 0, none: 0,
+        when: { path: "lines.hidden.mode", values: ["dashed", "faint"] },
+        options: [[0, "every level"], [1, "1 surface deep"], [2, "2 surfaces deep"], [3, "3 surfaces deep"]],
+        help: "Occlusion levels: how many surfaces may lie in front of a hidden line." },
       { id: "halo-width", label: "Halo width", path: "lines.halo.width", kind: "range", initial: 0, min: 0, max: 16, step: 0.5, unit: "px", help: "Gap cut around nearer lines; 0 = off." },
+    ],
+  },
+  {
+    id: "more-lines", title: "Intersections and light contours", fields: [
+      { id: "intersection-on", label: "Draw intersections", path: "lines.intersection.enabled", kind: "checkbox", initial: false,
+        help: "Where surfaces of the mesh cross (two parts, or a surface through itself)." },
+      { id: "intersection-width", label: "Intersection width", path: "lines.intersection.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.intersection.enabled" },
+      { id: "intersection-color", label: "Intersection color", path: "lines.intersection.color", kind: "color", initial: "#000000", requires: "lines.intersection.enabled" },
+      { id: "light-contour-on", label: "Draw light contours", path: "lines.light_contour.enabled", kind: "checkbox", initial: false,
+        help: "The shadow terminator (n·l = 0) of the light." },
+      { id: "light-contour-width", label: "Light contour width", path: "lines.light_contour.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.light_contour.enabled" },
+      { id: "light-contour-color", label: "Light contour color", path: "lines.light_contour.color", kind: "color", initial: "#000000", requires: "lines.light_contour.enabled" },
     ],
   },
   {

@@ -94,9 +94,12 @@ function currentRequest(): RenderRequest | null {
 function variants(): Variant[] {
   const request = currentRequest();
   if (!request) return [];
-  if (view.mode === "silhouette") {
+  if (view.mode === "silhouette" || view.mode === "smooth") {
     const silhouette = { enabled: true, width: form.value("lines.silhouette.width"), color: form.value("lines.silhouette.color") };
-    return SILHOUETTE_METHODS.map(([method, label]) => ({
+    const methods = view.mode === "smooth"
+      ? SILHOUETTE_METHODS.filter(([method]) => method === "object_space" || method === "smooth")
+      : SILHOUETTE_METHODS;
+    return methods.map(([method, label]) => ({
       label, request: withField(request, "lines.silhouette", { ...silhouette, method }),
     }));
   }

@@ -47,13 +47,14 @@ export function buildRequest(form: Form, preset: PresetName, baseline: RenderReq
   for (const field of FIELDS) {
     if (field.path.startsWith("ui.") || !form.active(field)) continue;
     if (custom && field.path.startsWith("fill.tones.")) continue;
-    let value: Value | undefined = form.value(field.path);
+    let value: Value | null | undefined = form.value(field.path);
+    if (field.none !== undefined && value === field.none) value = null;
     if (typeof value === "number" && !Number.isFinite(value)) {
       return { path: field.path, message: `${field.label}: enter a number` };
     }
     if (field.kind === "number" && typeof value === "number") value = Math.round(value);
     const whole = replaced.some((root) => field.path.startsWith(root));
-    const base = get(baseline, field.path);
+    const base = get(baseline, field.path) ?? null;
     if (!whole && (value === base || sameColor(value, base))) continue;
     set(out, field.path, value);
   }
@@ -69,6 +70,7 @@ export function applyPreset(form: Form, request: RenderRequest): void {
   for (const field of FIELDS) {
     const value = get(request, field.path);
     if (typeof value === "string" || typeof value === "number" || typeof value === "boolean") form.set(field.path, value);
+    else if (value === null && field.none !== undefined) form.set(field.path, field.none);
   }
   const tones = get(request, "fill.tones");
   if (Array.isArray(tones)) form.setTones(tones as string[]);

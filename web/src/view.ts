@@ -4,7 +4,7 @@
 import { renderMesh } from "./api";
 import type { Problem, RenderRequest } from "./types";
 
-export type Mode = "single" | "silhouette" | "wireframe";
+export type Mode = "single" | "silhouette" | "smooth" | "wireframe";
 export type Variant = { label: string; request: RenderRequest };
 export type Rendered = { blob: Blob; request: RenderRequest; ms: number; renderer: string };
 
