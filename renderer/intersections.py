@@ -52,15 +52,17 @@ def intersection_segments(vertices: Points, faces: Faces, face_normals: NDArray[
     snaps them)."""
     if len(faces) < 2:
         return Segments.empty()
-    tri = vertices[faces]  # (f, 3, 3) float32
-    lo, hi = tri.min(axis=1), tri.max(axis=1)
+    c0, c1, c2 = (vertices[faces[:, k]] for k in range(3))  # corner arrays: reductions over a
+    lo = np.minimum(np.minimum(c0, c1), c2)  # length-3 middle axis are several times slower
+    hi = np.maximum(np.maximum(c0, c1), c2)
     size = float(np.max(hi.max(axis=0) - lo.min(axis=0)))
     if size <= 0:
         return Segments.empty()
-    extent = float(np.median((hi - lo).max(axis=1)))
+    box = hi - lo
+    extent = float(np.median(np.maximum(np.maximum(box[:, 0], box[:, 1]), box[:, 2])))
     cell = max(CELL_FACTOR * extent, size / MAX_CELLS_PER_AXIS, 1e-12)
     origin = lo.min(axis=0)
-    patch, n_patches = _patches(tri.mean(axis=1), origin, cell, edge_faces, len(faces))
+    patch, n_patches = _patches((c0 + c1 + c2) / 3, origin, cell, edge_faces, len(faces))
     order = np.argsort(patch, kind="stable")
     start = np.searchsorted(patch[order], np.arange(n_patches + 1))
     p_lo = np.minimum.reduceat(lo[order], start[:-1], axis=0)
@@ -160,8 +162,11 @@ def _near_pairs(patch: Ints, edge_faces: NDArray[np.int32]) -> Ints:
     step = coo_matrix((np.ones(len(q0) + n, np.float32), (np.r_[q0, np.arange(n)], np.r_[q1, np.arange(n)])),
                       shape=(n, n)).tocsr()
     step = ((step + step.T) > 0).astype(np.float32)
-    two = (step @ step).tocoo()
-    keys: Ints = np.unique(np.minimum(two.row, two.col).astype(np.int64) * n + np.maximum(two.row, two.col))
+    two = (step @ step).tocsr()  # symmetric, one entry per (row, col)
+    two.sort_indices()
+    two = two.tocoo()
+    upper = two.row <= two.col
+    keys: Ints = two.row[upper].astype(np.int64) * n + two.col[upper]  # row-major: already sorted
     return keys
 
 
