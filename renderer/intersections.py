@@ -85,7 +85,7 @@ def intersection_segments(vertices: Points, faces: Faces, face_normals: NDArray[
                       PLANE_EPS * size, LENGTH_EPS * size)
 
 
-def _patches(centroids: Points, origin: Floats, cell: float, edge_faces: NDArray[np.int32],
+def _patches(centroids: Floats | Points, origin: Floats, cell: float, edge_faces: NDArray[np.int32],
              n_faces: int) -> tuple[Ints, int]:
     """(f,) patch id per face: the connected pieces (across shared edges) of each cell."""
     c = np.floor((centroids - origin) / cell).astype(np.int64)
