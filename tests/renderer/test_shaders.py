@@ -21,7 +21,8 @@ def test_include_is_spliced_with_line_directives() -> None:
     source, files = preprocess("toon.frag", {"ANSWER": 42})
     lines = source.splitlines()
     assert lines[0].startswith("#version") and lines[1] == "#define ANSWER 42"
-    assert files == ["toon.frag", "include/lighting.glsl", "include/ramp.glsl", "include/wire_texture.glsl"]
+    assert files == ["toon.frag", "include/lighting.glsl", "include/ramp.glsl", "include/asset.glsl",
+                     "include/wire_texture.glsl"]
     assert "#line 1 1" in lines and "#line 1 2" in lines
     assert not any(line.lstrip().startswith("#include") for line in lines)
 
