@@ -9,10 +9,49 @@ from pydantic import Field, model_validator
 from api_schemas.base import Color, Degrees, Pixels, Strict
 
 
+class Taper(Strict):
+    """Width going to 0 toward a stroke's ends."""
+
+    start: Annotated[float, Field(ge=0, le=4096)] = Field(0.0, description="Pixels of length from the start.")
+    end: Annotated[float, Field(ge=0, le=4096)] = Field(0.0, description="Pixels of length to the end.")
+
+
+class DepthThickness(Strict):
+    """Width multipliers at the mesh's nearest and farthest points (linear in depth between)."""
+
+    near: Annotated[float, Field(ge=0, le=8)] = 1.0
+    far: Annotated[float, Field(ge=0, le=8)] = 1.0
+
+
+class Sketch(Strict):
+    """Freestyle-like spatial noise: each pass offset across the stroke by deterministic
+    low-frequency noise, the passes drawn over each other."""
+
+    amplitude: Annotated[float, Field(gt=0, le=64)] = Field(1.5, description="Largest offset in pixels.")
+    wavelength: Annotated[float, Field(gt=0, le=4096)] = Field(40.0, description="Pixels along the stroke per wave.")
+    passes: Annotated[int, Field(ge=1, le=8)] = 2
+    seed: Annotated[int, Field(ge=0, le=2**31 - 1)] = 0
+
+
+class StrokeStyle(Strict):
+    """How a line type's chained strokes are drawn along their length. Any style draws the
+    strokes from the vector drawing (visibility, chaining), for PNG rasterized from it."""
+
+    taper: Taper | None = None
+    thickness_by_depth: DepthThickness | None = None
+    dash: Annotated[list[Annotated[float, Field(gt=0, le=1024)]], Field(min_length=1, max_length=8)] | None = Field(
+        None, description="Dash pattern along each stroke in pixels: on, off, on, … (repeated).")
+    caps: Literal["round", "butt", "square"] = "round"
+    opacity: Annotated[float, Field(gt=0, le=1)] = 1.0
+    sketch: Sketch | None = None
+
+
 class LineStyle(Strict):
     enabled: bool = Field(True, description="Draw this line type.")
     width: Pixels = Field(1.5, description="Line width in output pixels.")
     color: Color = Field("#000000", description="Line color (CSS hex; #rrggbbaa for translucent).")
+    stroke: StrokeStyle | None = Field(
+        None, description="Stroke style along the chained strokes; none: the fast GPU lines.")
 
 
 class ObjectSpace(LineStyle):
@@ -193,3 +232,19 @@ class Lines(Strict):
     hidden: Hidden = Field(default_factory=Hidden, description="What happens to lines behind the surface.")
     halo: Halo = Field(default_factory=Halo, description="Gaps cut in lines that pass behind nearer lines.")
     offset: Offset = Field(default_factory=Offset, description="How far the fill is pushed behind the lines.")
+
+    @model_validator(mode="after")
+    def _strokes_are_drawn_from_edges(self) -> Self:
+        styled = [name for name in ("silhouette", "crease", "boundary", "material_boundary", "intersection",
+                                    "light_contour", "wireframe") if getattr(self, name).stroke is not None]
+        if not styled:
+            return self
+        if "silhouette" in styled and not isinstance(self.silhouette, ObjectSpace | Smooth):
+            raise ValueError(f"lines.silhouette.stroke styles the strokes of edge silhouettes; method "
+                             f"'{self.silhouette.method}' is a raster pass: use 'object_space' or 'smooth'")
+        if "wireframe" in styled and self.wireframe.method != "polygon_offset":
+            raise ValueError("lines.wireframe.stroke needs method 'polygon_offset' (the others draw in the fill pass)")
+        if self.halo.width > 0:
+            raise ValueError(f"lines.halo cuts lines in the depth buffer, which styled strokes ({', '.join(styled)}) "
+                             "are not drawn through: set halo.width to 0 or drop the stroke styles")
+        return self

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat", "blueprint"]
+PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat", "blueprint", "ink", "sketch"]
 
 # Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
 # the caller's subtree replaces the base's instead of merging into it (a backface_fill
@@ -61,6 +61,32 @@ PRESETS: dict[str, dict[str, Any]] = {
             "crease": {"angle": 35.0, "width": 1.5},
             "material_boundary": {"enabled": True, "width": 1.5},
             "hidden": {"mode": "dashed", "color": "#5a5a5a"},
+        },
+    },
+    # Pen and ink: smooth contours, tapered at both ends, thinner with distance.
+    "ink": {
+        "fill": {"mode": "flat", "color": "#ffffff"},
+        "lines": {
+            "silhouette": {"method": "smooth", "width": 3.0, "stroke": {
+                "taper": {"start": 24.0, "end": 24.0}, "thickness_by_depth": {"near": 1.4, "far": 0.5}}},
+            "crease": {"width": 1.5, "stroke": {
+                "taper": {"start": 12.0, "end": 12.0}, "thickness_by_depth": {"near": 1.3, "far": 0.5}}},
+            "boundary": {"width": 1.5, "stroke": {"taper": {"start": 12.0, "end": 12.0}}},
+        },
+    },
+    # Pencil: several noisy passes per stroke on paper, hidden lines faint.
+    "sketch": {
+        "output": {"background": "#fbf8f0"},
+        "fill": {"mode": "flat", "color": "#fbf8f0"},
+        "lines": {
+            "silhouette": {"width": 1.4, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.5, "wavelength": 50.0, "passes": 3, "seed": 1},
+                "taper": {"start": 10.0, "end": 10.0}, "opacity": 0.7}},
+            "crease": {"width": 1.0, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.2, "wavelength": 40.0, "passes": 2, "seed": 2}, "opacity": 0.6}},
+            "boundary": {"width": 1.0, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.2, "wavelength": 40.0, "passes": 2, "seed": 3}, "opacity": 0.6}},
+            "hidden": {"mode": "faint", "color": "#cfcabf", "width": 1.0},
         },
     },
     # White on blue; hidden lines one and two surfaces deep dashed, fainter the deeper, none

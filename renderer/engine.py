@@ -28,7 +28,7 @@ from renderer.raster.frame import draw_frame
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
-from renderer.vector.drawing import Fill, build_drawing, visibility_scale
+from renderer.vector.drawing import Fill, build_drawing, styled_triangles, visibility_scale
 from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
 from renderer.vector.svg import Drawing, write_svg
 
@@ -165,22 +165,29 @@ class Renderer:
         out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
         plan = plan_frame(prepared, request, view, scale=sampling.scale)
-        return self._raster(prepared, plan, (out.width, out.height), sampling)
+        strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] = []
+        if any(line.stroke is not None for line in plan.lines):
+            # styled strokes come from the vector drawing, so PNG and SVG agree
+            vector = plan_frame(prepared, request, view, vector=True)
+            strokes = styled_triangles(self._drawing(prepared, request, view, "", fill=False), vector, prepared)
+        return self._raster(prepared, plan, (out.width, out.height), sampling, strokes)
 
-    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> Image:
+    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
+                strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> Image:
         """Draw ``plan`` into a pooled target of ``size`` output pixels; read it back."""
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan)
+                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan, strokes or ())
         image = target.read()
         if plan.background == "transparent":
             image = unpremultiply(image)
         return image
 
-    def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
-        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill``."""
+    def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str, *,
+                 fill: bool = True) -> Drawing:
+        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill`` (``fill``)."""
         out = request.output
         plan = plan_frame(prepared, request, view, vector=True)
         items = None
@@ -197,7 +204,7 @@ class Renderer:
                 peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
                 layers = peel.items()
         return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata,
-                             self._svg_fill(prepared, request), layers)
+                             self._svg_fill(prepared, request) if fill else Fill(), layers)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions

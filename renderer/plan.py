@@ -30,6 +30,7 @@ from api_schemas.lines import (
     Offset,
     Silhouette,
     Smooth,
+    StrokeStyle,
 )
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
@@ -82,6 +83,7 @@ class LinePlan:
     by_lines: bool = True
     points: Points | None = None  # (n, 3) float32 the edges index; None: the mesh's vertices
     faces: NDArray[np.int32] | None = None  # (k, 2) each edge's own faces; None: the mesh edge's
+    stroke: StrokeStyle | None = None  # styled: drawn from the vector drawing (PNG and SVG)
 
 
 @dataclass(frozen=True)
@@ -189,7 +191,8 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     surface_wire = wire.enabled and wire.method != "polygon_offset" and hidden.removed
     plans = tuple(
         LinePlan(s.kind, s.edges, Ink.of(s.style, scale), s.cache_key,
-                 by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces)
+                 by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces,
+                 stroke=s.style.stroke)
         for s in line_sets(prepared, lines, view, light, silhouette=silhouette if edge_silhouette else None)
     )
     method: SurfaceMethod = "fill"

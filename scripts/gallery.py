@@ -30,6 +30,9 @@ VARIANTS: dict[str, dict[str, Any]] = {
                             "lines": {"light_contour": {"enabled": True, "color": "#1040c0", "width": 2.0}}},
     "hidden-levels": {"preset": "hidden_line", "lines": {"hidden": {"levels": 2, "style_by_level": [
         {"mode": "dashed", "color": "#3060c0"}, {"mode": "faint", "color": "#b0b0b0"}]}}},
+    "stroke-dash-depth": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"}, "lines": {
+        "silhouette": {"width": 3.0, "stroke": {"dash": [14.0, 6.0], "caps": "butt",
+                                                 "thickness_by_depth": {"near": 1.5, "far": 0.4}}}}},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

@@ -48,7 +48,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
        for mode in _LIT},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
     "lines_level": ProgramSpec("lines.vert", "lines_level.frag", "lines.geom"),  # hidden lines by level
-    "peel": ProgramSpec("item.vert", "peel.frag"),  # depth layers with face ids (occlusion levels)
+    "peel": ProgramSpec("item.vert", "peel.frag"),
+    "stroke": ProgramSpec("stroke.vert", "stroke.frag"),  # styled strokes from the vector drawing  # depth layers with face ids (occlusion levels)
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).
     "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),

@@ -8,11 +8,17 @@
 4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
    by occlusion level (depth peeling) when the plan selects levels.
 5. Visible lines, depth-tested: wireframe, creases, boundaries, object-space silhouettes.
+6. Styled strokes (``lines.<type>.stroke``): triangles from the vector drawing, no depth test.
 
 Each pass states its GL state (``renderer/gl/state.py``) and leaves the baseline behind.
 """
 
 from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
 
 from renderer.plan import FramePlan
 from renderer.prepared import PreparedMesh
@@ -23,11 +29,15 @@ from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
 from renderer.raster.passes.silhouette import draw_silhouette_pass
+from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.target import PassTarget
+from renderer.style import RGBA
 
 
-def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
-    """Draw ``plan`` into ``t`` (cleared first)."""
+def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan,
+               strokes: Sequence[tuple[NDArray[np.float64], RGBA]] = ()) -> None:
+    """Draw ``plan`` into ``t`` (cleared first); ``strokes``: the styled line types'
+    triangles from the vector drawing (output pixels), drawn last."""
     surface = plan.surface
     if surface.method == "stencil_wireframe":
         assert surface.wire is not None
@@ -43,3 +53,5 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
     elif plan.hidden.drawn:
         draw_hidden(t, plan.lines, plan.hidden)
     draw_visible(t, plan.lines)
+    if strokes:
+        draw_strokes(t, strokes)

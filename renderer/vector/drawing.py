@@ -12,13 +12,16 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from renderer.plan import DEEPEST, FramePlan, HaloPlan
+from renderer.plan import DEEPEST, FramePlan, HaloPlan, LinePlan
 from renderer.prepared import PreparedMesh
+from renderer.style import RGBA
 from renderer.vector.fill import Region
 from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
-from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke
+from renderer.vector.strokes import style_strokes
+from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke, Styled
 from renderer.vector.visibility import Runs, Screen, all_visible, edge_faces_of, edge_runs, occlusion_levels
 
+Floats = NDArray[np.float64]
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
 SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)
 MAX_VISIBILITY_SIDE = 8192  # item buffer pixels per side
@@ -63,7 +66,11 @@ def build_drawing(
             runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends)
         seen = chain_runs(runs.select(True), line.edges, ends.points, snap=SNAP)
         seen = simplify(seen, SIMPLIFY_TOLERANCE)
-        drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen))
+        styled = None
+        if line.stroke is not None:
+            o = style_strokes(seen, line.stroke, line.ink.width, depth_range(screen))
+            styled = Styled(o.outline, o.centre, o.constant, line.stroke.caps, line.stroke.opacity)
+        drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen, styled=styled))
         if plan.hidden.drawn and plan.hidden.levels and faces is not None and layers is not None:
             pieces, level = occlusion_levels(screen, line.edges, faces, runs.select(False), layers, scale, ends=ends)
             for out, lp in zip(by_level, plan.hidden.levels, strict=True):
@@ -90,6 +97,28 @@ def build_drawing(
         background=None if plan.background == "transparent" else plan.background,
         layers=drawn, raster_fill=fill.raster, vector_fill=fill.vector,
     )
+
+
+def depth_range(screen: Screen) -> tuple[float, float]:
+    """The mesh's nearest and farthest NDC depths (vertices in front of the eye)."""
+    z = screen.points[screen.in_front, 2]
+    return (float(z.min()), float(z.max())) if len(z) else (0.0, 1.0)
+
+
+def styled_triangles(drawing: Drawing, plan: FramePlan, prepared: PreparedMesh) -> list[tuple[Floats, RGBA]]:
+    """The styled layers of ``drawing`` as triangles (t, 3, 2) in output pixels with their
+    colors (opacity folded into alpha): what the PNG draws of them."""
+    out = []
+    strokes: dict[str, LinePlan] = {line.kind: line for line in plan.lines if line.stroke is not None}
+    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
+    for layer in drawing.layers:
+        line = strokes.get(layer.name)
+        if line is None or line.stroke is None:
+            continue
+        o = style_strokes(layer.lines, line.stroke, line.ink.width, depth_range(screen))
+        r, g, b, a = line.ink.rgba
+        out.append((o.triangles, (r, g, b, a * line.stroke.opacity)))
+    return out
 
 
 def with_halo(layer: LineLayer, plan: HaloPlan, color: str) -> LineLayer:

@@ -47,11 +47,24 @@ class Halo:
 
 
 @dataclass(frozen=True, eq=False)
+class Styled:
+    """A styled layer's strokes: filled ``outlines``, or for constant widths the centre
+    ``lines`` stroked with ``caps``; in ``opacity``."""
+
+    outlines: Polylines
+    lines: Polylines
+    constant: bool
+    caps: str
+    opacity: float
+
+
+@dataclass(frozen=True, eq=False)
 class LineLayer:
     name: str  # the <g> id and Inkscape label
     stroke: Stroke
     lines: Polylines
     halo: Halo | None = None
+    styled: Styled | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,6 +103,9 @@ def write_svg(d: Drawing) -> bytes:
             out.append(f'<path {paint} d="{" ".join(path_data(region.rings))}"/>\n')
         out.append("</g>\n")
     for layer in d.layers:
+        if layer.styled is not None:
+            out.extend(_styled_layer(layer.name, layer.stroke, layer.styled))
+            continue
         out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke)))
         out.extend(_layer_paths(layer))
         out.append("</g>\n")
@@ -109,6 +125,21 @@ def _stroke_attrs(s: Stroke) -> str:
     if s.dash > 0:
         attrs += f' stroke-dasharray="{_num(s.dash)} {_num(s.dash)}"'
     return attrs
+
+
+def _styled_layer(name: str, stroke: Stroke, styled: Styled) -> list[str]:
+    """Constant widths as strokes with the style's caps, variable widths as filled outlines
+    (dashes and sketch passes are separate paths either way)."""
+    hexes = hex8(stroke.color)  # the style's opacity times the color's alpha, per path
+    color = f"#{hexes[:6]}{round(int(hexes[6:], 16) * styled.opacity):02x}"
+    if styled.constant:
+        attrs = (f'fill="none" {_paint("stroke", color)} stroke-width="{_num(stroke.width)}" '
+                 f'stroke-linecap="{styled.caps}" stroke-linejoin="round"')
+        paths = path_data(styled.lines)
+    else:
+        attrs = f'stroke="none" {_paint("fill", color)} fill-rule="nonzero"'
+        paths = path_data(styled.outlines)
+    return [_layer_open(name, attrs), *(f'<path d="{d}"/>\n' for d in paths), "</g>\n"]
 
 
 def _layer_paths(layer: LineLayer) -> list[str]:

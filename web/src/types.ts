@@ -5,7 +5,7 @@ import type { FieldError, MeshInfo } from "inkmesh-client";
 
 export type { FieldError, MeshInfo };
 
-export type PresetName = "toon" | "hidden_line" | "halo" | "wireframe" | "technical" | "lambert" | "flat" | "blueprint";
+export type PresetName = "toon" | "hidden_line" | "halo" | "wireframe" | "technical" | "lambert" | "flat" | "blueprint" | "ink" | "sketch";
 
 /**
  * A RenderRequest as the page writes it: a preset plus the fields that differ from it. The

@@ -101,5 +101,5 @@ def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:
     """The lecture's step 2: the lines that pass the depth test ``<=``, each in its ink."""
     with t.state(line_state("<=")):
         for line in lines:
-            if line.by_lines:
+            if line.by_lines and line.stroke is None:  # styled strokes come from the vector drawing
                 draw_line(t, line, LineStroke.of(line.ink))

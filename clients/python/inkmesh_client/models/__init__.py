@@ -6,6 +6,7 @@ from .boundary import Boundary
 from .camera import Camera
 from .camera_projection import CameraProjection
 from .crease import Crease
+from .depth_thickness import DepthThickness
 from .field_error import FieldError
 from .flat_fill import FlatFill
 from .flat_fill_source import FlatFillSource
@@ -46,8 +47,12 @@ from .readiness_status import ReadinessStatus
 from .render_form import RenderForm
 from .render_request import RenderRequest
 from .render_request_preset_type_0 import RenderRequestPresetType0
+from .sketch import Sketch
 from .smooth import Smooth
 from .specular import Specular
+from .stroke_style import StrokeStyle
+from .stroke_style_caps import StrokeStyleCaps
+from .taper import Taper
 from .texture_silhouette import TextureSilhouette
 from .textures import Textures
 from .tone_count import ToneCount
@@ -69,6 +74,7 @@ __all__ = (
     "Camera",
     "CameraProjection",
     "Crease",
+    "DepthThickness",
     "FieldError",
     "FlatFill",
     "FlatFillSource",
@@ -109,8 +115,12 @@ __all__ = (
     "RenderForm",
     "RenderRequest",
     "RenderRequestPresetType0",
+    "Sketch",
     "Smooth",
     "Specular",
+    "StrokeStyle",
+    "StrokeStyleCaps",
+    "Taper",
     "TextureSilhouette",
     "Textures",
     "ToneCount",

@@ -2,6 +2,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from typing import (
+    TYPE_CHECKING,
     Any,
     Literal,
     Self,
@@ -12,6 +13,10 @@ from typing import (
 from attrs import define as _attrs_define
 
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.stroke_style import StrokeStyle
+
 
 T = TypeVar("T", bound="Smooth")
 
@@ -28,14 +33,18 @@ class Smooth:
             enabled (bool | Unset): Draw this line type. Default: True.
             width (float | Unset): Width in pixels of the output image. Default: 2.5.
             color (str | Unset): Line color (CSS hex; #rrggbbaa for translucent). Default: '#000000'.
+            stroke (None | StrokeStyle | Unset): Stroke style along the chained strokes; none: the fast GPU lines.
     """
 
     method: Literal["smooth"] = "smooth"
     enabled: bool | Unset = True
     width: float | Unset = 2.5
     color: str | Unset = "#000000"
+    stroke: None | StrokeStyle | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.stroke_style import StrokeStyle
+
         method = self.method
 
         enabled = self.enabled
@@ -43,6 +52,14 @@ class Smooth:
         width = self.width
 
         color = self.color
+
+        stroke: dict[str, Any] | None | Unset
+        if isinstance(self.stroke, Unset):
+            stroke = UNSET
+        elif isinstance(self.stroke, StrokeStyle):
+            stroke = self.stroke.to_dict()
+        else:
+            stroke = self.stroke
 
         field_dict: dict[str, Any] = {}
 
@@ -57,11 +74,15 @@ class Smooth:
             field_dict["width"] = width
         if color is not UNSET:
             field_dict["color"] = color
+        if stroke is not UNSET:
+            field_dict["stroke"] = stroke
 
         return field_dict
 
     @classmethod
     def from_dict(cls, src_dict: Mapping[str, Any]) -> Self:
+        from ..models.stroke_style import StrokeStyle
+
         d = dict(src_dict)
         method = cast(Literal["smooth"], d.pop("method"))
         if method != "smooth":
@@ -73,11 +94,29 @@ class Smooth:
 
         color = d.pop("color", UNSET)
 
+        def _parse_stroke(data: object) -> None | StrokeStyle | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                stroke_type_0 = StrokeStyle.from_dict(data)
+
+                return stroke_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | StrokeStyle | Unset, data)
+
+        stroke = _parse_stroke(d.pop("stroke", UNSET))
+
         smooth = cls(
             method=method,
             enabled=enabled,
             width=width,
             color=color,
+            stroke=stroke,
         )
 
         return smooth

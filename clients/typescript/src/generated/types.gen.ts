@@ -29,6 +29,10 @@ export type BackfaceFill = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'backface_fill';
@@ -65,6 +69,10 @@ export type BackfaceLines = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'backface_lines';
@@ -94,6 +102,10 @@ export type Boundary = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -187,11 +199,31 @@ export type Crease = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Angle
      *
      * Edges whose two face normals differ by more than this angle (0° = flat; Blender's 'crease angle' is 180° minus this).
      */
     angle?: number;
+};
+
+/**
+ * DepthThickness
+ *
+ * Width multipliers at the mesh's nearest and farthest points (linear in depth between).
+ */
+export type DepthThickness = {
+    /**
+     * Near
+     */
+    near?: number;
+    /**
+     * Far
+     */
+    far?: number;
 };
 
 /**
@@ -393,6 +425,10 @@ export type ImageSpace = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'image_space';
@@ -433,6 +469,10 @@ export type Intersection = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -510,6 +550,10 @@ export type LightContour = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -594,6 +638,10 @@ export type MaterialBoundary = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -775,6 +823,10 @@ export type ObjectSpace = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method?: 'object_space';
@@ -893,7 +945,7 @@ export type RenderRequest = {
      *
      * Named preset applied under the other fields (see GET /v1/presets).
      */
-    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'blueprint' | null;
+    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'blueprint' | 'ink' | 'sketch' | null;
     /**
      * Format, size, background, antialiasing.
      */
@@ -929,6 +981,35 @@ export type RenderRequest = {
 };
 
 /**
+ * Sketch
+ *
+ * Freestyle-like spatial noise: each pass offset across the stroke by deterministic
+ * low-frequency noise, the passes drawn over each other.
+ */
+export type Sketch = {
+    /**
+     * Amplitude
+     *
+     * Largest offset in pixels.
+     */
+    amplitude?: number;
+    /**
+     * Wavelength
+     *
+     * Pixels along the stroke per wave.
+     */
+    wavelength?: number;
+    /**
+     * Passes
+     */
+    passes?: number;
+    /**
+     * Seed
+     */
+    seed?: number;
+};
+
+/**
  * Smooth
  *
  * The zero set of n·v interpolated across each face from the smooth vertex normals
@@ -955,6 +1036,10 @@ export type Smooth = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      */
@@ -988,6 +1073,52 @@ export type Specular = {
 };
 
 /**
+ * StrokeStyle
+ *
+ * How a line type's chained strokes are drawn along their length. Any style draws the
+ * strokes from the vector drawing (visibility, chaining), for PNG rasterized from it.
+ */
+export type StrokeStyle = {
+    taper?: Taper | null;
+    thickness_by_depth?: DepthThickness | null;
+    /**
+     * Dash
+     *
+     * Dash pattern along each stroke in pixels: on, off, on, … (repeated).
+     */
+    dash?: Array<number> | null;
+    /**
+     * Caps
+     */
+    caps?: 'round' | 'butt' | 'square';
+    /**
+     * Opacity
+     */
+    opacity?: number;
+    sketch?: Sketch | null;
+};
+
+/**
+ * Taper
+ *
+ * Width going to 0 toward a stroke's ends.
+ */
+export type Taper = {
+    /**
+     * Start
+     *
+     * Pixels of length from the start.
+     */
+    start?: number;
+    /**
+     * End
+     *
+     * Pixels of length to the end.
+     */
+    end?: number;
+};
+
+/**
  * TextureSilhouette
  *
  * Sphere-map texture indexed by the view-space normal: dark where n·v → 0 (mipmapped).
@@ -1011,6 +1142,10 @@ export type TextureSilhouette = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      */
@@ -1112,6 +1247,10 @@ export type Wireframe = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      *
