@@ -4,7 +4,7 @@ row interleaved with the bare Lambert pass (ratios hold under background load).
     .venv/bin/python bench/lines_bench.py [--runs 9] [--size 1024]
 
 Targets (issue 14): smooth contours ≤ 1.6× bare (PNG); intersection lines, once cached, add
-≤ 5 % to a render.
+≤ 5 % to a render; a stroke-styled PNG ≤ 2.5× bare; a stroke-styled SVG ≤ 1.2× the unstyled.
 """
 
 from __future__ import annotations
@@ -24,12 +24,18 @@ ROWS: dict[str, dict[str, Any]] = {
     "toon + smooth silhouette": {"lines": {"silhouette": {"method": "smooth"}}},
     "toon + light contour": {"lines": {"light_contour": {"enabled": True}}},
     "toon + intersection (cached)": {"lines": {"intersection": {"enabled": True}}},
+    "toon + styled silhouette (taper, depth)": {"lines": {"silhouette": {"stroke": {
+        "taper": {"start": 24.0, "end": 24.0}, "thickness_by_depth": {"near": 1.4, "far": 0.5}}}}},
+    "ink preset": {"preset": "ink"},
+    "sketch preset": {"preset": "sketch"},
     "halo preset, object space": {"preset": "halo"},
     "halo preset, smooth": {"preset": "halo", "lines": {"silhouette": {"method": "smooth"}}},
 }
 SVG_ROWS: dict[str, dict[str, Any]] = {
     "SVG, object-space silhouette": {"output": {"format": "svg"}},
     "SVG, smooth silhouette": {"output": {"format": "svg"}, "lines": {"silhouette": {"method": "smooth"}}},
+    "SVG, styled silhouette (taper, depth)": {"output": {"format": "svg"}, "lines": {"silhouette": {"stroke": {
+        "taper": {"start": 24.0, "end": 24.0}, "thickness_by_depth": {"near": 1.4, "far": 0.5}}}}},
 }
 
 
@@ -69,8 +75,8 @@ def main() -> None:
         return lambda: renderer.render(prepared, r).svg()
 
     t = interleaved_ms({k: writer(r) for k, r in svg.items()}, args.runs)
-    a, b = t.values()
-    print(f"Smooth SVG / object-space SVG: {b / a:.2f}x.")
+    a, b, c = t.values()
+    print(f"Smooth SVG / object-space SVG: {b / a:.2f}x; styled SVG / unstyled SVG: {c / a:.2f}x.")
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@ from renderer.raster.frame import draw_frame
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
-from renderer.vector.drawing import Fill, build_drawing, styled_triangles, visibility_scale
+from renderer.vector.drawing import Fill, build_drawing, only_styled, styled_triangles, visibility_scale
 from renderer.vector.fill import VECTOR_SCALE, palette, piecewise_constant, tone_index, tone_regions
 from renderer.vector.svg import Drawing, write_svg
 
@@ -168,8 +168,8 @@ class Renderer:
         strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] = []
         if any(line.stroke is not None for line in plan.lines):
             # styled strokes come from the vector drawing, so PNG and SVG agree
-            vector = plan_frame(prepared, request, view, vector=True)
-            strokes = styled_triangles(self._drawing(prepared, request, view, "", fill=False), vector, prepared)
+            vector = only_styled(plan_frame(prepared, request, view, vector=True))
+            strokes = styled_triangles(self._trace(prepared, vector, view, out.width, out.height, "", Fill()), vector)
         return self._raster(prepared, plan, (out.width, out.height), sampling, strokes)
 
     def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
@@ -185,16 +185,20 @@ class Renderer:
             image = unpremultiply(image)
         return image
 
-    def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str, *,
-                 fill: bool = True) -> Drawing:
-        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill`` (``fill``)."""
+    def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
+        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill``."""
         out = request.output
         plan = plan_frame(prepared, request, view, vector=True)
+        return self._trace(prepared, plan, view, out.width, out.height, metadata, self._svg_fill(prepared, request))
+
+    def _trace(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int, height: int,
+               metadata: str, fill: Fill) -> Drawing:
+        """The drawing of the vector ``plan`` at ``width`` × ``height`` output pixels."""
         items = None
         layers = None
-        scale = visibility_scale(out.width, out.height)
+        scale = visibility_scale(width, height)
         if plan.hidden.removed:
-            size = (out.width * scale, out.height * scale)
+            size = (width * scale, height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.mesh.bounds, size, margin=2)
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
@@ -203,8 +207,7 @@ class Renderer:
                     size, lambda: DepthPeel(self.ctx, *size))
                 peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
                 layers = peel.items()
-        return build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata,
-                             self._svg_fill(prepared, request) if fill else Fill(), layers)
+        return build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:
         """The fill layer under the lines: an embedded PNG (``raster``) or its tone regions

@@ -7,12 +7,12 @@ object-space edges whatever the raster ``method``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
 
-from renderer.plan import DEEPEST, FramePlan, HaloPlan, LinePlan
+from renderer.plan import DEEPEST, FramePlan, HaloPlan
 from renderer.prepared import PreparedMesh
 from renderer.style import RGBA
 from renderer.vector.fill import Region
@@ -69,7 +69,7 @@ def build_drawing(
         styled = None
         if line.stroke is not None:
             o = style_strokes(seen, line.stroke, line.ink.width, depth_range(screen))
-            styled = Styled(o.outline, o.centre, o.constant, line.stroke.caps, line.stroke.opacity)
+            styled = Styled(o.outline, o.centre, o.constant, line.stroke.caps, line.stroke.opacity, o.triangles)
         drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen, styled=styled))
         if plan.hidden.drawn and plan.hidden.levels and faces is not None and layers is not None:
             pieces, level = occlusion_levels(screen, line.edges, faces, runs.select(False), layers, scale, ends=ends)
@@ -105,20 +105,23 @@ def depth_range(screen: Screen) -> tuple[float, float]:
     return (float(z.min()), float(z.max())) if len(z) else (0.0, 1.0)
 
 
-def styled_triangles(drawing: Drawing, plan: FramePlan, prepared: PreparedMesh) -> list[tuple[Floats, RGBA]]:
+def styled_triangles(drawing: Drawing, plan: FramePlan) -> list[tuple[Floats, RGBA]]:
     """The styled layers of ``drawing`` as triangles (t, 3, 2) in output pixels with their
     colors (opacity folded into alpha): what the PNG draws of them."""
+    inks = {line.kind: line.ink.rgba for line in plan.lines}
     out = []
-    strokes: dict[str, LinePlan] = {line.kind: line for line in plan.lines if line.stroke is not None}
-    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
     for layer in drawing.layers:
-        line = strokes.get(layer.name)
-        if line is None or line.stroke is None:
-            continue
-        o = style_strokes(layer.lines, line.stroke, line.ink.width, depth_range(screen))
-        r, g, b, a = line.ink.rgba
-        out.append((o.triangles, (r, g, b, a * line.stroke.opacity)))
+        if layer.styled is not None:
+            r, g, b, a = inks[layer.name]  # type: ignore[index]
+            out.append((layer.styled.triangles, (r, g, b, a * layer.styled.opacity)))
     return out
+
+
+def only_styled(plan: FramePlan) -> FramePlan:
+    """``plan`` with only its styled line types and no hidden lines: what the PNG takes from
+    the vector drawing."""
+    return replace(plan, lines=tuple(line for line in plan.lines if line.stroke is not None),
+                   hidden=replace(plan.hidden, drawn=False, levels=()), halo=None)
 
 
 def with_halo(layer: LineLayer, plan: HaloPlan, color: str) -> LineLayer:

@@ -49,13 +49,15 @@ class Halo:
 @dataclass(frozen=True, eq=False)
 class Styled:
     """A styled layer's strokes: filled ``outlines``, or for constant widths the centre
-    ``lines`` stroked with ``caps``; in ``opacity``."""
+    ``lines`` stroked with ``caps``; in ``opacity``. ``triangles`` (t, 3, 2): the same area,
+    which the PNG of the request draws (not written)."""
 
     outlines: Polylines
     lines: Polylines
     constant: bool
     caps: str
     opacity: float
+    triangles: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)
