@@ -65,6 +65,14 @@ def test_changing_the_crease_angle_renders_a_different_image(seen: dict[str, Any
     assert crease["request"]["lines"]["crease"]["angle"] == 20
 
 
+def test_a_stroke_style_is_sent_and_switched_off_again(seen: dict[str, Any]) -> None:
+    stroke = step(seen, "stroke")
+    assert stroke["before"] != stroke["after"]
+    sent = stroke["request"]["lines"]["silhouette"]["stroke"]
+    assert sent["taper"]["start"] == 30 and sent["dash"] == [8, 8]
+    assert "stroke" not in stroke["off"]["lines"].get("silhouette", {})
+
+
 def test_the_camera_orbits_with_the_arrow_keys_and_by_dragging(seen: dict[str, Any]) -> None:
     assert step(seen, "keyboard_orbit")["azimuth"] == "40"
     dragged = step(seen, "drag_orbit")

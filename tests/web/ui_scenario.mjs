@@ -98,6 +98,23 @@ try {
              request: JSON.parse(await page.textContent("#request-json")) };
   });
 
+  await step("stroke", async () => {
+    const before = await shown();
+    let n = await renders();
+    await page.check("#stroke-on");
+    await page.fill("#taper-start", "30");
+    await page.fill("#stroke-dash", "8");
+    await page.dispatchEvent("#stroke-dash", "change");
+    await waitRender(n);
+    const result = { before: before.sha256, after: (await shown()).sha256,
+                     request: JSON.parse(await page.textContent("#request-json")) };
+    n = await renders();
+    await page.uncheck("#stroke-on");
+    await waitRender(n);
+    result.off = JSON.parse(await page.textContent("#request-json"));
+    return result;
+  });
+
   await step("keyboard_orbit", async () => {
     const n = await renders();
     await page.focus("#stage");

@@ -18,6 +18,8 @@ export type Field = {
   options?: [Value, string][];
   /** The option that stands for null (the schema's "not set"), e.g. "all levels". */
   none?: Value;
+  /** Sent as the pattern [value, value] (a dash length for a dash array). */
+  pair?: boolean;
   /** Shown only while the field at `path` has one of `values`. */
   when?: { path: string; values: Value[] };
   /** Disabled while this checkbox field (a path) is off. */
@@ -95,6 +97,26 @@ export const SECTIONS: Section[] = [
         options: [[0, "every level"], [1, "1 surface deep"], [2, "2 surfaces deep"], [3, "3 surfaces deep"]],
         help: "Occlusion levels: how many surfaces may lie in front of a hidden line." },
       { id: "halo-width", label: "Halo width", path: "lines.halo.width", kind: "range", initial: 0, min: 0, max: 16, step: 0.5, unit: "px", help: "Gap cut around nearer lines; 0 = off." },
+    ],
+  },
+  {
+    id: "stroke", title: "Silhouette stroke style", fields: [
+      { id: "stroke-on", label: "Style the silhouette strokes", path: "ui.stroke", kind: "checkbox", initial: false,
+        help: "Drawn from the vector drawing along the chained strokes (object space or smooth silhouettes; no halo)." },
+      { id: "taper-start", label: "Taper at the start", path: "lines.silhouette.stroke.taper.start", kind: "range", initial: 0, min: 0, max: 100, step: 1, unit: "px", requires: "ui.stroke" },
+      { id: "taper-end", label: "Taper at the end", path: "lines.silhouette.stroke.taper.end", kind: "range", initial: 0, min: 0, max: 100, step: 1, unit: "px", requires: "ui.stroke" },
+      { id: "depth-near", label: "Width near", path: "lines.silhouette.stroke.thickness_by_depth.near", kind: "range", initial: 1, min: 0, max: 3, step: 0.05, unit: "×", requires: "ui.stroke" },
+      { id: "depth-far", label: "Width far", path: "lines.silhouette.stroke.thickness_by_depth.far", kind: "range", initial: 1, min: 0, max: 3, step: 0.05, unit: "×", requires: "ui.stroke" },
+      { id: "stroke-dash", label: "Dash length", path: "lines.silhouette.stroke.dash", kind: "number", initial: 0, min: 0, max: 256, step: 1, unit: "px", none: 0, pair: true, requires: "ui.stroke",
+        help: "Dash and gap along the stroke; 0 = solid." },
+      { id: "stroke-caps", label: "Caps", path: "lines.silhouette.stroke.caps", kind: "select", initial: "round", requires: "ui.stroke",
+        options: [["round", "round"], ["butt", "butt"], ["square", "square"]] },
+      { id: "stroke-opacity", label: "Opacity", path: "lines.silhouette.stroke.opacity", kind: "range", initial: 1, min: 0.05, max: 1, step: 0.05, requires: "ui.stroke" },
+      { id: "sketch-on", label: "Sketchy passes", path: "ui.sketch", kind: "checkbox", initial: false, requires: "ui.stroke" },
+      { id: "sketch-amplitude", label: "Sketch amplitude", path: "lines.silhouette.stroke.sketch.amplitude", kind: "range", initial: 1.5, min: 0.1, max: 8, step: 0.1, unit: "px", requires: "ui.sketch" },
+      { id: "sketch-wavelength", label: "Sketch wavelength", path: "lines.silhouette.stroke.sketch.wavelength", kind: "range", initial: 40, min: 5, max: 200, step: 1, unit: "px", requires: "ui.sketch" },
+      { id: "sketch-passes", label: "Sketch passes", path: "lines.silhouette.stroke.sketch.passes", kind: "number", initial: 2, min: 1, max: 8, step: 1, requires: "ui.sketch" },
+      { id: "sketch-seed", label: "Sketch seed", path: "lines.silhouette.stroke.sketch.seed", kind: "number", initial: 0, min: 0, max: 1000000, step: 1, requires: "ui.sketch" },
     ],
   },
   {

@@ -30,6 +30,8 @@ export function set(obj: Json, path: string, value: unknown): void {
   cur[keys[keys.length - 1]!] = value;
 }
 
+const STROKE = "lines.silhouette.stroke";
+
 const UNIONS: [string, string][] = [["fill", "mode"], ["lines.silhouette", "method"]];
 
 function sameColor(a: unknown, b: unknown): boolean {
@@ -44,11 +46,20 @@ export function buildRequest(form: Form, preset: PresetName, baseline: RenderReq
   const replaced = UNIONS.filter(([root, tag]) => form.value(`${root}.${tag}`) !== get(baseline, `${root}.${tag}`))
     .map(([root]) => root + ".");
   const custom = Boolean(form.value("ui.custom_tones"));
+  const stroke = Boolean(form.value("ui.stroke"));
+  const sketch = stroke && Boolean(form.value("ui.sketch"));
   for (const field of FIELDS) {
     if (field.path.startsWith("ui.") || !form.active(field)) continue;
+    if (!stroke && field.path.startsWith(`${STROKE}.`)) continue;
+    if (!sketch && field.path.startsWith(`${STROKE}.sketch.`)) continue;
     if (custom && field.path.startsWith("fill.tones.")) continue;
     let value: Value | null | undefined = form.value(field.path);
     if (field.none !== undefined && value === field.none) value = null;
+    if (field.pair && typeof value === "number") {
+      const pattern = [value, value];
+      if (JSON.stringify(pattern) !== JSON.stringify(get(baseline, field.path))) set(out, field.path, pattern);
+      continue;
+    }
     if (typeof value === "number" && !Number.isFinite(value)) {
       return { path: field.path, message: `${field.label}: enter a number` };
     }
@@ -59,6 +70,9 @@ export function buildRequest(form: Form, preset: PresetName, baseline: RenderReq
     set(out, field.path, value);
   }
   if (custom && String(form.value("fill.mode")) === "toon") set(out, "fill.tones", form.tones());
+  // switched off here but styled by the preset: say so, or the preset's style stays
+  if (!stroke && get(baseline, STROKE)) set(out, STROKE, null);
+  else if (stroke && !sketch && get(baseline, `${STROKE}.sketch`)) set(out, `${STROKE}.sketch`, null);
   if (form.value("ui.transparent") && get(baseline, "output.background") !== "transparent") {
     set(out, "output.background", "transparent");
   }
@@ -72,6 +86,10 @@ export function applyPreset(form: Form, request: RenderRequest): void {
     if (typeof value === "string" || typeof value === "number" || typeof value === "boolean") form.set(field.path, value);
     else if (value === null && field.none !== undefined) form.set(field.path, field.none);
   }
+  form.set("ui.stroke", Boolean(get(request, STROKE)));
+  form.set("ui.sketch", Boolean(get(request, `${STROKE}.sketch`)));
+  const dash = get(request, `${STROKE}.dash`);
+  if (Array.isArray(dash) && typeof dash[0] === "number") form.set(`${STROKE}.dash`, dash[0]);
   const tones = get(request, "fill.tones");
   if (Array.isArray(tones)) form.setTones(tones as string[]);
   else if (tones) form.setTones(null);
