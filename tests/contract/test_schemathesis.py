@@ -93,6 +93,52 @@ def _integers(params: dict[str, Any]) -> None:
             parent[key] = int(parent[key])
 
 
+LINE_TYPES = ("silhouette", "crease", "boundary", "material_boundary", "intersection", "light_contour", "wireframe")
+STYLED_PRESETS = ("ink", "sketch")  # presets whose lines carry stroke styles
+LEVEL_PRESETS = ("blueprint",)  # presets that set hidden.levels / style_by_level
+
+
+def _lines(params: dict[str, Any]) -> None:
+    """The line rules JSON Schema cannot state: ``hidden.levels``/``style_by_level`` need a
+    drawn hidden mode and no more styles than levels; stroke styles need edge silhouettes, the
+    polygon-offset wireframe and no halo (also when a preset brings the styles or levels)."""
+    lines = params.get("lines")
+    if not isinstance(lines, dict):
+        return
+    preset = params.get("preset")
+    hidden = lines.get("hidden")
+    if isinstance(hidden, dict):
+        levels, styles = hidden.get("levels"), hidden.get("style_by_level")
+        if isinstance(levels, float):
+            hidden["levels"] = levels = int(levels)
+        preset_levels = preset in LEVEL_PRESETS and ("levels" not in hidden or "style_by_level" not in hidden)
+        if (levels is not None or styles is not None or preset_levels) and hidden.get("mode") not in ("dashed", "faint"):
+            hidden["mode"] = "dashed"  # (absent: the default "off", or the preset's)
+        if isinstance(levels, int) and isinstance(styles, list) and len(styles) > levels:
+            hidden["style_by_level"] = styles[:levels]
+        if preset in LEVEL_PRESETS and isinstance(levels, int) and "style_by_level" not in hidden:
+            hidden["style_by_level"] = None
+    styled = preset in STYLED_PRESETS
+    for name in LINE_TYPES:
+        style = lines.get(name)
+        stroke = style.get("stroke") if isinstance(style, dict) else None
+        if isinstance(stroke, dict):
+            sketch = stroke.get("sketch")
+            if isinstance(sketch, dict):
+                for key in ("passes", "seed"):
+                    if isinstance(sketch.get(key), float):
+                        sketch[key] = int(sketch[key])
+            if name == "silhouette" and style.get("method", "object_space") not in ("object_space", "smooth"):
+                style["stroke"] = None
+            elif name == "wireframe" and style.get("method", "polygon_offset") != "polygon_offset":
+                style["stroke"] = None
+            else:
+                styled = True
+    halo = lines.get("halo")
+    if styled and isinstance(halo, dict) and halo.get("width"):
+        halo["width"] = 0.0
+
+
 def renderable(params: Any) -> Any:
     """A schema-valid RenderRequest the server must render: output capped at MAX_SIDE, and
     the two rules the schema cannot express (camera, non-zero light) respected."""
@@ -110,6 +156,7 @@ def renderable(params: Any) -> Any:
     if params.get("preset") is not None:
         _explicit_tags(params)
     _integers(params)
+    _lines(params)
     light = params.get("light")
     if isinstance(light, dict) and isinstance(light.get("direction"), list) and not any(light["direction"]):
         light.pop("direction")
