@@ -11,6 +11,8 @@ from api_schemas.lines import (
     Halo,
     Hidden,
     ImageSpace,
+    Intersection,
+    LightContour,
     Lines,
     ObjectSpace,
     Offset,
@@ -34,7 +36,8 @@ from api_schemas.views import Turntable, ViewCamera
 
 __all__ = [
     "BackfaceFill", "BackfaceLines", "Boundary", "Camera", "Crease", "FieldError", "Fill",
-    "FlatFill", "GoochFill", "Halo", "HatchFill", "Health", "Hidden", "ImageSpace", "LambertFill", "Light",
+    "FlatFill", "GoochFill", "Halo", "HatchFill", "Health", "Hidden", "ImageSpace", "Intersection", "LambertFill",
+    "Light", "LightContour",
     "Lines", "MeshInfo", "MeshStats", "NoFill", "ObjectSpace", "Offset", "Output", "PRESETS",
     "PresetName", "Problem", "Readiness", "RenderRequest", "Silhouette", "Smooth", "Specular",
     "TextureSilhouette", "ToneCount", "ToonFill", "Turntable", "UnavailableProblem", "UnsupportedFormatProblem",

@@ -9,7 +9,7 @@ from __future__ import annotations
 from typing import Any, Literal
 
 PresetName = Literal["toon", "hidden_line", "halo", "wireframe", "technical", "lambert", "flat", "engraving",
-                     "plotter", "three_view"]
+                     "plotter", "three_view", "blueprint", "ink", "sketch"]
 
 # Discriminated unions, by path, and their tag: when caller and base disagree on the tag,
 # the caller's subtree replaces the base's instead of merging into it (a backface_fill
@@ -88,6 +88,47 @@ PRESETS: dict[str, dict[str, Any]] = {
             "hidden": {"mode": "dashed", "width": 0.75},
         },
         "output": {"projection_method": "third_angle"},
+    },
+    # Pen and ink: smooth contours, tapered at both ends, thinner with distance.
+    "ink": {
+        "fill": {"mode": "flat", "color": "#ffffff"},
+        "lines": {
+            "silhouette": {"method": "smooth", "width": 3.0, "stroke": {
+                "taper": {"start": 24.0, "end": 24.0}, "thickness_by_depth": {"near": 1.4, "far": 0.5}}},
+            "crease": {"width": 1.5, "stroke": {
+                "taper": {"start": 12.0, "end": 12.0}, "thickness_by_depth": {"near": 1.3, "far": 0.5}}},
+            "boundary": {"width": 1.5, "stroke": {"taper": {"start": 12.0, "end": 12.0}}},
+        },
+    },
+    # Pencil: several noisy passes per stroke on paper, hidden lines faint.
+    "sketch": {
+        "output": {"background": "#fbf8f0"},
+        "fill": {"mode": "flat", "color": "#fbf8f0"},
+        "lines": {
+            "silhouette": {"width": 1.4, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.5, "wavelength": 50.0, "passes": 3, "seed": 1},
+                "taper": {"start": 10.0, "end": 10.0}, "opacity": 0.7}},
+            "crease": {"width": 1.0, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.2, "wavelength": 40.0, "passes": 2, "seed": 2}, "opacity": 0.6}},
+            "boundary": {"width": 1.0, "color": "#303030", "stroke": {
+                "sketch": {"amplitude": 1.2, "wavelength": 40.0, "passes": 2, "seed": 3}, "opacity": 0.6}},
+            "hidden": {"mode": "faint", "color": "#cfcabf", "width": 1.0},
+        },
+    },
+    # White on blue; hidden lines one and two surfaces deep dashed, fainter the deeper, none
+    # deeper still (occlusion levels).
+    "blueprint": {
+        "output": {"background": "#1d4f91"},
+        "fill": {"mode": "none"},
+        "lines": {
+            "silhouette": {"color": "#ffffff", "width": 2.0},
+            "crease": {"angle": 35.0, "color": "#ffffff", "width": 1.5},
+            "boundary": {"color": "#ffffff", "width": 1.5},
+            "hidden": {"mode": "dashed", "levels": 2, "style_by_level": [
+                {"mode": "dashed", "color": "#dce8ff", "width": 1.2, "dash": 6.0},
+                {"mode": "dashed", "color": "#8fb2e8", "width": 1.0, "dash": 3.0},
+            ]},
+        },
     },
 }
 

@@ -16,6 +16,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
 from renderer.gl.item_buffer import ItemTarget
 from renderer.gl.pass_cache import PassCache
+from renderer.gl.peel import DepthPeel
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.targets import FramebufferPool, RenderTarget, Sampling
 from renderer.lru import LRU
@@ -27,7 +28,7 @@ from renderer.raster.frame import draw_frame
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
-from renderer.vector.drawing import Fill, build_drawing, visibility_scale
+from renderer.vector.drawing import Fill, build_drawing, only_styled, styled_triangles, visibility_scale
 from renderer.vector.fill import (
     VECTOR_SCALE,
     material_color_index,
@@ -213,39 +214,59 @@ class Renderer:
         out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
         plan = plan_frame(prepared, request, view, scale=sampling.scale)
-        return self._raster(prepared, plan, (out.width, out.height), sampling)
+        strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] = []
+        if any(line.stroke is not None for line in plan.lines):
+            # styled strokes come from the vector drawing, so PNG and SVG agree
+            vector = only_styled(plan_frame(prepared, request, view, vector=True))
+            traced, _, _ = self._trace(prepared, vector, view, out.width, out.height, "", Fill())
+            strokes = styled_triangles(traced, vector)
+        return self._raster(prepared, plan, (out.width, out.height), sampling, strokes)
 
-    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> Image:
+    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
+                strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> Image:
         """Draw ``plan`` into a pooled target of ``size`` output pixels; read it back."""
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan)
+                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan, strokes or ())
         image = target.read()
         if plan.background == "transparent":
             image = unpremultiply(image)
         return image
 
     def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
-        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill``."""
+        """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill`` (a vector
+        hatch: its lines, the bottom pen); on the page of ``output.page``."""
         out = request.output
         plan = plan_frame(prepared, request, view, vector=True)
-        items = None
-        scale = visibility_scale(out.width, out.height)
-        if plan.hidden.removed:
-            size = (out.width * scale, out.height * scale)
-            target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
-            box = screen_box(view, prepared.mesh.bounds, size, margin=2)
-            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
         hatched = isinstance(request.fill, HatchFill) and out.svg_fill == "vector" and plan.surface.hatch is not None
         fill = Fill() if hatched else self._svg_fill(prepared, request)
-        drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, fill)
+        drawing, items, scale = self._trace(prepared, plan, view, out.width, out.height, metadata, fill)
         if hatched and isinstance(request.fill, HatchFill) and plan.surface.hatch is not None:
             drawn = {layer.name: layer.lines for layer in drawing.layers}
             layer = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale, drawn)
             drawing = replace(drawing, layers=[layer, *drawing.layers])  # the bottom pen
         return on_page(drawing, page_plan(out))
+
+    def _trace(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int, height: int,
+               metadata: str, fill: Fill) -> tuple[Drawing, np.ndarray | None, int]:
+        """The drawing of the vector ``plan`` at ``width`` × ``height`` output pixels, the item
+        buffer it was traced against (None: nothing hidden) and that buffer's scale."""
+        items = None
+        layers = None
+        scale = visibility_scale(width, height)
+        if plan.hidden.removed:
+            size = (width * scale, height * scale)
+            target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
+            box = screen_box(view, prepared.mesh.bounds, size, margin=2)
+            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
+            if plan.hidden.drawn and plan.hidden.levels:
+                peel = self.pass_cache.lru("depth_peel", 2, lambda p: p.release()).get_or_make(
+                    size, lambda: DepthPeel(self.ctx, *size))
+                peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
+                layers = peel.items()
+        return build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers), items, scale
 
     def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
                    items: np.ndarray | None, scale: int, drawn: dict[str, Polylines]) -> LineLayer:

@@ -20,7 +20,18 @@ import numpy as np
 from numpy.typing import NDArray
 
 from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
-from api_schemas.lines import BackfaceFill, Halo, Hidden, LineStyle, ObjectSpace, Offset, Silhouette, Smooth
+from api_schemas.lines import (
+    BackfaceFill,
+    Halo,
+    Hidden,
+    HiddenLevel,
+    LineStyle,
+    ObjectSpace,
+    Offset,
+    Silhouette,
+    Smooth,
+    StrokeStyle,
+)
 from api_schemas.output import UNITS_PER_INCH, Output, page_size
 from api_schemas.request import RenderRequest
 from renderer.camera import View, light_direction
@@ -51,7 +62,7 @@ class Ink:
     rgba: RGBA
 
     @staticmethod
-    def of(style: LineStyle | Hidden, scale: int) -> Ink:
+    def of(style: LineStyle | Hidden | HiddenLevel, scale: int) -> Ink:
         return Ink(style.width * scale, style.color, rgba(style.color))
 
 
@@ -73,18 +84,36 @@ class LinePlan:
     by_lines: bool = True
     points: Points | None = None  # (n, 3) float32 the edges index; None: the mesh's vertices
     faces: NDArray[np.int32] | None = None  # (k, 2) each edge's own faces; None: the mesh edge's
+    stroke: StrokeStyle | None = None  # styled: drawn from the vector drawing (PNG and SVG)
+
+
+@dataclass(frozen=True)
+class LevelPlan:
+    """Hidden lines behind ``lo`` to ``hi`` surfaces (occlusion levels), in ``ink`` with
+    ``dash`` (target pixels, 0 = solid)."""
+
+    lo: int
+    hi: int
+    ink: Ink
+    dash: float
+
+
+DEEPEST = 99  # ``LevelPlan.hi`` for "and every deeper level"
 
 
 @dataclass(frozen=True)
 class HiddenPlan:
     """``removed``: lines behind the surface are removed (every mode but ``show``);
     ``drawn``: they are drawn again in ``ink`` (``dashed``, ``faint``); ``dash``: dash
-    length in target pixels, 0 for solid (``faint``)."""
+    length in target pixels, 0 for solid (``faint``). ``levels``: drawn only at these
+    occlusion levels, each in its style (``hidden.levels``, ``style_by_level``); empty: every
+    hidden line in ``ink``."""
 
     removed: bool
     drawn: bool
     ink: Ink
     dash: float
+    levels: tuple[LevelPlan, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -196,17 +225,20 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
     raster techniques), in the method's width and color; ``smooth`` contours in both.
     """
     lines = request.lines
+    light = light_direction(request.light, view)
     silhouette = lines.silhouette
     edge_silhouette = silhouette.enabled and (vector or isinstance(silhouette, ObjectSpace | Smooth))
     h = lines.hidden
     hidden = HiddenPlan(removed=h.mode != "show", drawn=h.mode in ("dashed", "faint"),
-                        ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0)
+                        ink=Ink.of(h, scale), dash=h.dash * scale if h.mode == "dashed" else 0.0,
+                        levels=level_plans(h, scale))
     wire = lines.wireframe
     surface_wire = wire.enabled and wire.method != "polygon_offset" and hidden.removed
     plans = tuple(
         LinePlan(s.kind, s.edges, Ink.of(s.style, scale), s.cache_key,
-                 by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces)
-        for s in line_sets(prepared, lines, view, silhouette=silhouette if edge_silhouette else None)
+                 by_lines=not (s.kind == "wireframe" and surface_wire), points=s.points, faces=s.faces,
+                 stroke=s.style.stroke)
+        for s in line_sets(prepared, lines, view, light, silhouette=silhouette if edge_silhouette else None)
     )
     method: SurfaceMethod = "fill"
     if surface_wire:
@@ -223,7 +255,7 @@ def plan_frame(prepared: PreparedMesh, request: RenderRequest, view: View, *, sc
         push = silhouette.offset if isinstance(silhouette, BackfaceFill) and silhouette.offset else silhouette.width
         passes = SilhouettePass(silhouette, Ink.of(silhouette, scale), push * scale)
     return FramePlan(
-        view=view, light=light_direction(request.light, view), scale=scale,
+        view=view, light=light, scale=scale,
         clear=background_rgba(request.output.background), background=request.output.background,
         surface=surface, silhouette_pass=passes, line_offset=PolygonOffset.of(lines.offset),
         lines=plans, hidden=hidden, halo=halo_plan(lines.halo, scale),
@@ -276,6 +308,23 @@ def fill_offset(offset: Offset, lines: tuple[LinePlan, ...]) -> PolygonOffset:
     """
     reach = max((p.ink.width / 2 + 1 for p in lines), default=1.0)
     return PolygonOffset(offset.factor * reach, offset.units)
+
+
+def level_plans(hidden: Hidden, scale: int) -> tuple[LevelPlan, ...]:
+    """``hidden.levels`` and ``style_by_level`` as level ranges: level ``i`` in style ``i``,
+    the last style down to ``levels`` (or every level); ``levels`` alone: levels 1 to it in
+    the hidden style. Neither: ``()``, today's single hidden pass."""
+    deepest = DEEPEST if hidden.levels is None else hidden.levels
+    styles = hidden.style_by_level
+    if styles is None:
+        if hidden.levels is None:
+            return ()
+        return (LevelPlan(1, deepest, Ink.of(hidden, scale), hidden.dash * scale if hidden.mode == "dashed" else 0.0),)
+    return tuple(
+        LevelPlan(i + 1, i + 1 if i + 1 < len(styles) else deepest, Ink.of(s, scale),
+                  s.dash * scale if s.mode == "dashed" else 0.0)
+        for i, s in enumerate(styles)
+    )
 
 
 def halo_plan(halo: Halo, scale: int) -> HaloPlan | None:

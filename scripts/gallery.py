@@ -24,6 +24,15 @@ VARIANTS: dict[str, dict[str, Any]] = {
     **{f"silhouette-{m}": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
                            "lines": {"silhouette": {"method": m, "width": 3.0}}}
        for m in ("object_space", "smooth", "texture", "backface_lines", "backface_fill", "image_space")},
+    "lines-intersection": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"},
+                           "lines": {"intersection": {"enabled": True, "color": "#d01010", "width": 2.0}}},
+    "lines-light_contour": {"fill": {"mode": "toon"}, "light": {"direction": [1.0, 0.4, 0.1]},
+                            "lines": {"light_contour": {"enabled": True, "color": "#1040c0", "width": 2.0}}},
+    "hidden-levels": {"preset": "hidden_line", "lines": {"hidden": {"levels": 2, "style_by_level": [
+        {"mode": "dashed", "color": "#3060c0"}, {"mode": "faint", "color": "#b0b0b0"}]}}},
+    "stroke-dash-depth": {"preset": "flat", "fill": {"mode": "flat", "color": "#f0f0f0"}, "lines": {
+        "silhouette": {"width": 3.0, "stroke": {"dash": [14.0, 6.0], "caps": "butt",
+                                                 "thickness_by_depth": {"near": 1.5, "far": 0.4}}}}},
     "hidden-faint": {"preset": "hidden_line", "lines": {"hidden": {"mode": "faint"}}},
     "toon-linear": {"fill": {"mode": "toon", "ramp_filter": "linear"}},
     "transparent": {"output": {"background": "transparent"}},

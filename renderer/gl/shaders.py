@@ -52,6 +52,9 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_hatch_{space}_wire": ProgramSpec("hatch.vert", f"hatch_{space}.frag", defines=_WIRE_TEXTURE)
        for space in _HATCH},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
+    "lines_level": ProgramSpec("lines.vert", "lines_level.frag", "lines.geom"),  # hidden lines by level
+    "peel": ProgramSpec("item.vert", "peel.frag"),
+    "stroke": ProgramSpec("stroke.vert", "stroke.frag"),  # styled strokes from the vector drawing  # depth layers with face ids (occlusion levels)
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).
     "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),

@@ -47,11 +47,26 @@ class Halo:
 
 
 @dataclass(frozen=True, eq=False)
+class Styled:
+    """A styled layer's strokes: filled ``outlines``, or for constant widths the centre
+    ``lines`` stroked with ``caps``; in ``opacity``. ``triangles`` (t, 3, 2): the same area,
+    which the PNG of the request draws (not written)."""
+
+    outlines: Polylines
+    lines: Polylines
+    constant: bool
+    caps: str
+    opacity: float
+    triangles: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
 class LineLayer:
     name: str  # the <g> id and Inkscape label
     stroke: Stroke
     lines: Polylines
     halo: Halo | None = None
+    styled: Styled | None = None
 
 
 @dataclass(frozen=True)
@@ -132,6 +147,9 @@ def drawing_layers(d: Drawing, prefix: str = "") -> list[str]:
             out.append(f'<path {color} d="{" ".join(path_data(region.rings, places))}"/>\n')
         out.append("</g>\n")
     for layer in d.layers:
+        if layer.styled is not None:
+            out.extend(_styled_layer(layer.name, layer.stroke, layer.styled, places, prefix))
+            continue
         out.append(_layer_open(layer.name, _stroke_attrs(layer.stroke, places), prefix))
         out.extend(_layer_paths(layer, places))
         out.append("</g>\n")
@@ -150,6 +168,21 @@ def _stroke_attrs(s: Stroke, places: int = DECIMALS) -> str:
     if s.dash > 0:
         attrs += f' stroke-dasharray="{num(s.dash, places)} {num(s.dash, places)}"'
     return attrs
+
+
+def _styled_layer(name: str, stroke: Stroke, styled: Styled, places: int = DECIMALS, prefix: str = "") -> list[str]:
+    """Constant widths as strokes with the style's caps, variable widths as filled outlines
+    (dashes and sketch passes are separate paths either way)."""
+    hexes = hex8(stroke.color)  # the style's opacity times the color's alpha, per path
+    color = f"#{hexes[:6]}{round(int(hexes[6:], 16) * styled.opacity):02x}"
+    if styled.constant:
+        attrs = (f'fill="none" {paint("stroke", color)} stroke-width="{num(stroke.width, places)}" '
+                 f'stroke-linecap="{styled.caps}" stroke-linejoin="round"')
+        paths = path_data(styled.lines, places)
+    else:
+        attrs = f'stroke="none" {paint("fill", color)} fill-rule="nonzero"'
+        paths = path_data(styled.outlines, places)
+    return [_layer_open(name, attrs, prefix), *(f'<path d="{d}"/>\n' for d in paths), "</g>\n"]
 
 
 def _layer_paths(layer: LineLayer, places: int = DECIMALS) -> list[str]:

@@ -78,6 +78,14 @@ def test_changing_the_crease_angle_renders_a_different_image(seen: dict[str, Any
     assert crease["request"]["lines"]["crease"]["angle"] == 20
 
 
+def test_a_stroke_style_is_sent_and_switched_off_again(seen: dict[str, Any]) -> None:
+    stroke = step(seen, "stroke")
+    assert stroke["before"] != stroke["after"]
+    sent = stroke["request"]["lines"]["silhouette"]["stroke"]
+    assert sent["taper"]["start"] == 30 and sent["dash"] == [8, 8]
+    assert "stroke" not in stroke["off"]["lines"].get("silhouette", {})
+
+
 def test_the_camera_orbits_with_the_arrow_keys_and_by_dragging(seen: dict[str, Any]) -> None:
     assert step(seen, "keyboard_orbit")["azimuth"] == "40"
     dragged = step(seen, "drag_orbit")
@@ -115,15 +123,21 @@ def test_copy_as_json_and_curl_give_the_current_request(seen: dict[str, Any]) ->
 
 def test_the_comparison_renders_every_silhouette_method_labelled(seen: dict[str, Any]) -> None:
     figures = step(seen, "compare")
-    assert len(figures) == 5 and all(f["loaded"] for f in figures)
+    assert len(figures) == 6 and all(f["loaded"] for f in figures)
     captions = " ".join(f["caption"] for f in figures)
-    for label in ("object space", "texture", "back faces", "inverted hull", "image space"):
+    for label in ("object space", "smooth", "texture", "back faces", "inverted hull", "image space"):
         assert label in captions
 
 
 def test_the_comparison_renders_every_wireframe_method_labelled(seen: dict[str, Any]) -> None:
     figures = step(seen, "compare_wireframe")
     assert [f["caption"].split(" · ")[0] for f in figures] == ["polygon offset", "stencil (exact)", "line texture"]
+    assert all(f["loaded"] for f in figures)
+
+
+def test_the_object_space_vs_smooth_comparison_renders_both(seen: dict[str, Any]) -> None:
+    figures = step(seen, "compare_smooth")
+    assert [f["caption"].split(" · ")[0] for f in figures] == ["object space (edges)", "smooth (interpolated n·v)"]
     assert all(f["loaded"] for f in figures)
 
 

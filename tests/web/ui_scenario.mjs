@@ -115,6 +115,23 @@ try {
              request: JSON.parse(await page.textContent("#request-json")) };
   });
 
+  await step("stroke", async () => {
+    const before = await shown();
+    let n = await renders();
+    await page.check("#stroke-on");
+    await page.fill("#taper-start", "30");
+    await page.fill("#stroke-dash", "8");
+    await page.dispatchEvent("#stroke-dash", "change");
+    await waitRender(n);
+    const result = { before: before.sha256, after: (await shown()).sha256,
+                     request: JSON.parse(await page.textContent("#request-json")) };
+    n = await renders();
+    await page.uncheck("#stroke-on");
+    await waitRender(n);
+    result.off = JSON.parse(await page.textContent("#request-json"));
+    return result;
+  });
+
   await step("keyboard_orbit", async () => {
     const n = await renders();
     await page.focus("#stage");
@@ -201,6 +218,14 @@ try {
       caption: f.querySelector("figcaption").textContent, loaded: f.querySelector("img").naturalWidth > 0 })));
   });
   await page.screenshot({ path: join(out, "compare-wireframes-1280x800.png") });
+
+  await step("compare_smooth", async () => {
+    const n = await renders("#compare");
+    await page.check('input[name="mode"][value="smooth"]');
+    await waitRender(n, "#compare");
+    return page.$$eval("#compare figure", (figs) => figs.map((f) => ({
+      caption: f.querySelector("figcaption").textContent, loaded: f.querySelector("img").naturalWidth > 0 })));
+  });
 
   await step("bad_upload", async () => {
     await page.check('input[name="mode"][value="single"]');

@@ -16,6 +16,10 @@ export type Field = {
   unit?: string;
   /** select options: [value, label]; numeric selects carry numbers. */
   options?: [Value, string][];
+  /** The option that stands for null (the schema's "not set"), e.g. "all levels". */
+  none?: Value;
+  /** Sent as the pattern [value, value] (a dash length for a dash array). */
+  pair?: boolean;
   /** Shown only while the field at `path` has one of `values`. */
   when?: { path: string; values: Value[] };
   /** Disabled while this checkbox field (a path) is off. */
@@ -34,6 +38,7 @@ const SVG = { path: "output.format", values: ["svg"] };
 
 export const SILHOUETTE_METHODS: [string, string][] = [
   ["object_space", "object space (edges)"],
+  ["smooth", "smooth (interpolated n·v)"],
   ["texture", "texture (sphere map)"],
   ["backface_lines", "back faces as lines"],
   ["backface_fill", "inverted hull"],
@@ -106,7 +111,43 @@ export const SECTIONS: Section[] = [
       { id: "wire-width", label: "Wireframe width", path: "lines.wireframe.width", kind: "range", initial: 1, min: 0.5, max: 8, step: 0.5, unit: "px", requires: "lines.wireframe.enabled" },
       { id: "hidden-mode", label: "Hidden lines", path: "lines.hidden.mode", kind: "select", initial: "off",
         options: [["off", "removed"], ["dashed", "dashed"], ["faint", "faint"], ["show", "shown (x-ray)"]] },
+      { id: "hidden-levels", label: "Hidden lines down to", path: "lines.hidden.levels", kind: "select", initial: 0, none: 0,
+        when: { path: "lines.hidden.mode", values: ["dashed", "faint"] },
+        options: [[0, "every level"], [1, "1 surface deep"], [2, "2 surfaces deep"], [3, "3 surfaces deep"]],
+        help: "Occlusion levels: how many surfaces may lie in front of a hidden line." },
       { id: "halo-width", label: "Halo width", path: "lines.halo.width", kind: "range", initial: 0, min: 0, max: 16, step: 0.5, unit: "px", help: "Gap cut around nearer lines; 0 = off." },
+    ],
+  },
+  {
+    id: "stroke", title: "Silhouette stroke style", fields: [
+      { id: "stroke-on", label: "Style the silhouette strokes", path: "ui.stroke", kind: "checkbox", initial: false,
+        help: "Drawn from the vector drawing along the chained strokes (object space or smooth silhouettes; no halo)." },
+      { id: "taper-start", label: "Taper at the start", path: "lines.silhouette.stroke.taper.start", kind: "range", initial: 0, min: 0, max: 100, step: 1, unit: "px", requires: "ui.stroke" },
+      { id: "taper-end", label: "Taper at the end", path: "lines.silhouette.stroke.taper.end", kind: "range", initial: 0, min: 0, max: 100, step: 1, unit: "px", requires: "ui.stroke" },
+      { id: "depth-near", label: "Width near", path: "lines.silhouette.stroke.thickness_by_depth.near", kind: "range", initial: 1, min: 0, max: 3, step: 0.05, unit: "×", requires: "ui.stroke" },
+      { id: "depth-far", label: "Width far", path: "lines.silhouette.stroke.thickness_by_depth.far", kind: "range", initial: 1, min: 0, max: 3, step: 0.05, unit: "×", requires: "ui.stroke" },
+      { id: "stroke-dash", label: "Dash length", path: "lines.silhouette.stroke.dash", kind: "number", initial: 0, min: 0, max: 256, step: 1, unit: "px", none: 0, pair: true, requires: "ui.stroke",
+        help: "Dash and gap along the stroke; 0 = solid." },
+      { id: "stroke-caps", label: "Caps", path: "lines.silhouette.stroke.caps", kind: "select", initial: "round", requires: "ui.stroke",
+        options: [["round", "round"], ["butt", "butt"], ["square", "square"]] },
+      { id: "stroke-opacity", label: "Opacity", path: "lines.silhouette.stroke.opacity", kind: "range", initial: 1, min: 0.05, max: 1, step: 0.05, requires: "ui.stroke" },
+      { id: "sketch-on", label: "Sketchy passes", path: "ui.sketch", kind: "checkbox", initial: false, requires: "ui.stroke" },
+      { id: "sketch-amplitude", label: "Sketch amplitude", path: "lines.silhouette.stroke.sketch.amplitude", kind: "range", initial: 1.5, min: 0.1, max: 8, step: 0.1, unit: "px", requires: "ui.sketch" },
+      { id: "sketch-wavelength", label: "Sketch wavelength", path: "lines.silhouette.stroke.sketch.wavelength", kind: "range", initial: 40, min: 5, max: 200, step: 1, unit: "px", requires: "ui.sketch" },
+      { id: "sketch-passes", label: "Sketch passes", path: "lines.silhouette.stroke.sketch.passes", kind: "number", initial: 2, min: 1, max: 8, step: 1, requires: "ui.sketch" },
+      { id: "sketch-seed", label: "Sketch seed", path: "lines.silhouette.stroke.sketch.seed", kind: "number", initial: 0, min: 0, max: 1000000, step: 1, requires: "ui.sketch" },
+    ],
+  },
+  {
+    id: "more-lines", title: "Intersections and light contours", fields: [
+      { id: "intersection-on", label: "Draw intersections", path: "lines.intersection.enabled", kind: "checkbox", initial: false,
+        help: "Where surfaces of the mesh cross (two parts, or a surface through itself)." },
+      { id: "intersection-width", label: "Intersection width", path: "lines.intersection.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.intersection.enabled" },
+      { id: "intersection-color", label: "Intersection color", path: "lines.intersection.color", kind: "color", initial: "#000000", requires: "lines.intersection.enabled" },
+      { id: "light-contour-on", label: "Draw light contours", path: "lines.light_contour.enabled", kind: "checkbox", initial: false,
+        help: "The shadow terminator (n·l = 0) of the light." },
+      { id: "light-contour-width", label: "Light contour width", path: "lines.light_contour.width", kind: "range", initial: 1.5, min: 0.5, max: 16, step: 0.5, unit: "px", requires: "lines.light_contour.enabled" },
+      { id: "light-contour-color", label: "Light contour color", path: "lines.light_contour.color", kind: "color", initial: "#000000", requires: "lines.light_contour.enabled" },
     ],
   },
   {

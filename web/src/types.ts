@@ -5,7 +5,8 @@ import type { FieldError, MeshInfo } from "inkmesh-client";
 
 export type { FieldError, MeshInfo };
 
-export type PresetName = "toon" | "hidden_line" | "halo" | "wireframe" | "technical" | "lambert" | "flat" | "three_view";
+export type PresetName = "toon" | "hidden_line" | "halo" | "wireframe" | "technical" | "lambert" | "flat" | "engraving"
+  | "plotter" | "three_view" | "blueprint" | "ink" | "sketch";
 
 /**
  * A RenderRequest as the page writes it: a preset plus the fields that differ from it. The

@@ -6,6 +6,7 @@ from .boundary import Boundary
 from .camera import Camera
 from .camera_projection import CameraProjection
 from .crease import Crease
+from .depth_thickness import DepthThickness
 from .field_error import FieldError
 from .flat_fill import FlatFill
 from .flat_fill_source import FlatFillSource
@@ -16,8 +17,11 @@ from .hatch_fill import HatchFill
 from .hatch_fill_space import HatchFillSpace
 from .health import Health
 from .hidden import Hidden
+from .hidden_level import HiddenLevel
+from .hidden_level_mode import HiddenLevelMode
 from .hidden_mode import HiddenMode
 from .image_space import ImageSpace
+from .intersection import Intersection
 from .job_progress import JobProgress
 from .job_status import JobStatus
 from .job_status_error_type_0 import JobStatusErrorType0
@@ -25,6 +29,7 @@ from .job_status_state import JobStatusState
 from .lambert_fill import LambertFill
 from .lambert_fill_source import LambertFillSource
 from .light import Light
+from .light_contour import LightContour
 from .light_space import LightSpace
 from .lines import Lines
 from .list_presets_response_list_presets import ListPresetsResponseListPresets
@@ -55,8 +60,12 @@ from .readiness_status import ReadinessStatus
 from .render_form import RenderForm
 from .render_request import RenderRequest
 from .render_request_preset_type_0 import RenderRequestPresetType0
+from .sketch import Sketch
 from .smooth import Smooth
 from .specular import Specular
+from .stroke_style import StrokeStyle
+from .stroke_style_caps import StrokeStyleCaps
+from .taper import Taper
 from .texture_silhouette import TextureSilhouette
 from .textures import Textures
 from .title_block import TitleBlock
@@ -82,6 +91,7 @@ __all__ = (
     "Camera",
     "CameraProjection",
     "Crease",
+    "DepthThickness",
     "FieldError",
     "FlatFill",
     "FlatFillSource",
@@ -92,8 +102,11 @@ __all__ = (
     "HatchFillSpace",
     "Health",
     "Hidden",
+    "HiddenLevel",
+    "HiddenLevelMode",
     "HiddenMode",
     "ImageSpace",
+    "Intersection",
     "JobProgress",
     "JobStatus",
     "JobStatusErrorType0",
@@ -101,6 +114,7 @@ __all__ = (
     "LambertFill",
     "LambertFillSource",
     "Light",
+    "LightContour",
     "LightSpace",
     "Lines",
     "ListPresetsResponseListPresets",
@@ -131,8 +145,12 @@ __all__ = (
     "RenderForm",
     "RenderRequest",
     "RenderRequestPresetType0",
+    "Sketch",
     "Smooth",
     "Specular",
+    "StrokeStyle",
+    "StrokeStyleCaps",
+    "Taper",
     "TextureSilhouette",
     "Textures",
     "TitleBlock",

@@ -1,12 +1,15 @@
 from typing import Literal
 
 RenderRequestPresetType0 = Literal[
+    "blueprint",
     "engraving",
     "flat",
     "halo",
     "hidden_line",
+    "ink",
     "lambert",
     "plotter",
+    "sketch",
     "technical",
     "three_view",
     "toon",
@@ -14,12 +17,15 @@ RenderRequestPresetType0 = Literal[
 ]
 
 RENDER_REQUEST_PRESET_TYPE_0_VALUES: set[RenderRequestPresetType0] = {
+    "blueprint",
     "engraving",
     "flat",
     "halo",
     "hidden_line",
+    "ink",
     "lambert",
     "plotter",
+    "sketch",
     "technical",
     "three_view",
     "toon",

@@ -29,6 +29,10 @@ export type BackfaceFill = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'backface_fill';
@@ -65,6 +69,10 @@ export type BackfaceLines = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'backface_lines';
@@ -94,6 +102,10 @@ export type Boundary = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -187,11 +199,31 @@ export type Crease = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Angle
      *
      * Edges whose two face normals differ by more than this angle (0° = flat; Blender's 'crease angle' is 180° minus this).
      */
     angle?: number;
+};
+
+/**
+ * DepthThickness
+ *
+ * Width multipliers at the mesh's nearest and farthest points (linear in depth between).
+ */
+export type DepthThickness = {
+    /**
+     * Near
+     */
+    near?: number;
+    /**
+     * Far
+     */
+    far?: number;
 };
 
 /**
@@ -385,6 +417,50 @@ export type Hidden = {
      * Dash length in pixels.
      */
     dash?: number;
+    /**
+     * Levels
+     *
+     * Draw hidden lines only up to this many surfaces in front of them (1: just behind the first surface); default: all. Needs mode `dashed` or `faint`.
+     */
+    levels?: number | null;
+    /**
+     * Style By Level
+     *
+     * Styles for hidden lines behind 1, 2, … surfaces; deeper ones take the last (up to `levels`). Needs mode `dashed` or `faint`.
+     */
+    style_by_level?: Array<HiddenLevel> | null;
+};
+
+/**
+ * HiddenLevel
+ *
+ * The style of hidden lines at one occlusion level.
+ */
+export type HiddenLevel = {
+    /**
+     * Mode
+     *
+     * `dashed` or `faint` (solid).
+     */
+    mode?: 'dashed' | 'faint';
+    /**
+     * Color
+     *
+     * Line color (CSS hex).
+     */
+    color?: string;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Dash
+     *
+     * Dash length in pixels.
+     */
+    dash?: number;
 };
 
 /**
@@ -412,6 +488,10 @@ export type ImageSpace = {
      */
     color?: string;
     /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+    /**
      * Method
      */
     method: 'image_space';
@@ -427,6 +507,35 @@ export type ImageSpace = {
      * Normal change between neighbours.
      */
     normal_threshold?: number;
+};
+
+/**
+ * Intersection
+ *
+ * Where surfaces of the mesh cross: two parts, or a surface through itself (triangle–
+ * triangle intersections, found once per mesh).
+ */
+export type Intersection = {
+    /**
+     * Enabled
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -551,6 +660,35 @@ export type Light = {
 };
 
 /**
+ * LightContour
+ *
+ * The shadow terminator: where n·l = 0, interpolated across faces from the smooth vertex
+ * normals like the ``smooth`` silhouette, for the request's ``light``.
+ */
+export type LightContour = {
+    /**
+     * Enabled
+     */
+    enabled?: boolean;
+    /**
+     * Width
+     *
+     * Line width in output pixels.
+     */
+    width?: number;
+    /**
+     * Color
+     *
+     * Line color (CSS hex; #rrggbbaa for translucent).
+     */
+    color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
+};
+
+/**
  * Lines
  */
 export type Lines = {
@@ -584,6 +722,14 @@ export type Lines = {
      * Where two materials or two parts of the asset meet, found once per mesh.
      */
     material_boundary?: MaterialBoundary;
+    /**
+     * Where surfaces cross, found once per mesh.
+     */
+    intersection?: Intersection;
+    /**
+     * The shadow terminator (n·l = 0) of the request's light.
+     */
+    light_contour?: LightContour;
     /**
      * Every triangle edge.
      */
@@ -624,6 +770,10 @@ export type MaterialBoundary = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
 };
 
 /**
@@ -810,6 +960,10 @@ export type ObjectSpace = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      */
@@ -1025,7 +1179,7 @@ export type RenderRequest = {
      *
      * Named preset applied under the other fields (see GET /v1/presets).
      */
-    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'engraving' | 'plotter' | 'three_view' | null;
+    preset?: 'toon' | 'hidden_line' | 'halo' | 'wireframe' | 'technical' | 'lambert' | 'flat' | 'engraving' | 'plotter' | 'three_view' | 'blueprint' | 'ink' | 'sketch' | null;
     /**
      * Format, size, background, antialiasing.
      */
@@ -1073,6 +1227,35 @@ export type RenderRequest = {
 };
 
 /**
+ * Sketch
+ *
+ * Freestyle-like spatial noise: each pass offset across the stroke by deterministic
+ * low-frequency noise, the passes drawn over each other.
+ */
+export type Sketch = {
+    /**
+     * Amplitude
+     *
+     * Largest offset in pixels.
+     */
+    amplitude?: number;
+    /**
+     * Wavelength
+     *
+     * Pixels along the stroke per wave.
+     */
+    wavelength?: number;
+    /**
+     * Passes
+     */
+    passes?: number;
+    /**
+     * Seed
+     */
+    seed?: number;
+};
+
+/**
  * Smooth
  *
  * The zero set of n·v interpolated across each face from the smooth vertex normals
@@ -1099,6 +1282,10 @@ export type Smooth = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      */
@@ -1132,6 +1319,52 @@ export type Specular = {
 };
 
 /**
+ * StrokeStyle
+ *
+ * How a line type's chained strokes are drawn along their length. Any style draws the
+ * strokes from the vector drawing (visibility, chaining), for PNG rasterized from it.
+ */
+export type StrokeStyle = {
+    taper?: Taper | null;
+    thickness_by_depth?: DepthThickness | null;
+    /**
+     * Dash
+     *
+     * Dash pattern along each stroke in pixels: on, off, on, … (repeated).
+     */
+    dash?: Array<number> | null;
+    /**
+     * Caps
+     */
+    caps?: 'round' | 'butt' | 'square';
+    /**
+     * Opacity
+     */
+    opacity?: number;
+    sketch?: Sketch | null;
+};
+
+/**
+ * Taper
+ *
+ * Width going to 0 toward a stroke's ends.
+ */
+export type Taper = {
+    /**
+     * Start
+     *
+     * Pixels of length from the start.
+     */
+    start?: number;
+    /**
+     * End
+     *
+     * Pixels of length to the end.
+     */
+    end?: number;
+};
+
+/**
  * TextureSilhouette
  *
  * Sphere-map texture indexed by the view-space normal: dark where n·v → 0 (mipmapped).
@@ -1155,6 +1388,10 @@ export type TextureSilhouette = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      */
@@ -1383,6 +1620,10 @@ export type Wireframe = {
      * Line color (CSS hex; #rrggbbaa for translucent).
      */
     color?: string;
+    /**
+     * Stroke style along the chained strokes; none: the fast GPU lines.
+     */
+    stroke?: StrokeStyle | null;
     /**
      * Method
      *
