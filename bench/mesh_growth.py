@@ -13,6 +13,7 @@ the rounds interleave trees and meshes so background load hits each alike. Per r
 mesh: the cached mesh is forgotten, then
 
   first load   ``Renderer.load`` of the bytes (parse + validate + merge + features)
+  load CPU     the process CPU time of that load: what a busy box inflates least
   first toon   the first toon PNG after the load (GPU upload, anything computed lazily)
   toon PNG     the toon preset again, ``.png()`` included (default antialias 4)
   hidden SVG   the hidden_line preset as SVG
@@ -36,7 +37,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 NOISE = 0.15  # × the mean edge length, radial, uniform in [-NOISE, NOISE]
-COLUMNS = ("first load", "first toon", "toon PNG", "hidden SVG")
+COLUMNS = ("first load", "load CPU", "first toon", "toon PNG", "hidden SVG")
 
 
 def noisy_sphere(level: int, cache: Path) -> Path:
@@ -75,9 +76,10 @@ def child() -> None:
         data = path.read_bytes()
         renderer.forget(content_hash(data, "ply"))
         times: dict[str, Any] = {}
-        t = time.perf_counter()
+        t, cpu = time.perf_counter(), time.process_time()
         prepared = renderer.load(data, path.name)
         times["first load"] = time.perf_counter() - t
+        times["load CPU"] = time.process_time() - cpu
         calls = {"first toon": (toon, "png"), "toon PNG": (toon, "png"), "hidden SVG": (svg, "svg")}
         for key, (req, fmt) in calls.items():
             t = time.perf_counter()

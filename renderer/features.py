@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 from scipy.sparse import coo_matrix, identity  # type: ignore[import-untyped]
 
 from renderer.mesh import Mesh
+from renderer.triangles import edge_cross
 from renderer.types import Edges, Faces, Mask, Normals
 
 SMOOTH_ANGLE_DEG = 60.0  # shading normals split at creases sharper than this
@@ -128,8 +129,7 @@ def diffuse_normals(features: MeshFeatures, faces: Faces, iterations: int) -> No
 def compute_features(mesh: Mesh) -> MeshFeatures:
     """Edges, faces per edge, dihedral angles and normals of ``mesh``. Vectorised, no loops."""
     faces, n_vertices = mesh.faces, len(mesh.vertices)
-    tri = mesh.vertices[faces].astype(np.float64)  # (f, 3 corners, 3)
-    cross = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # |cross| = 2 * area
+    cross = edge_cross(mesh.vertices, faces)  # |cross| = 2 * area
     twice_area = np.linalg.norm(cross, axis=1)
     face_normals = cross / np.where(twice_area > 0, twice_area, 1.0)[:, None]
     edges, edge_faces, counts = _edges(faces, n_vertices)
@@ -141,12 +141,12 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
     cos = np.einsum("ij,ij->i", face_normals[ef[:, 0]], face_normals[ef[:, 1]])
     dihedral[two] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
 
-    starts, valence, incident = _vertex_faces(faces, n_vertices)
+    starts, valence, incident = _vertex_corners(faces, n_vertices)
     # where the faces cancel (a doubled sheet) use the vertex's first face; unused vertices: +z
-    first = face_normals[incident[np.minimum(starts, len(incident) - 1)]]
+    first = face_normals[incident[np.minimum(starts, len(incident) - 1)] // 3]
     first_face = np.where(valence[:, None] > 0, first, (0.0, 0.0, 1.0))
     vertex_normals = _unit(_sum_per_vertex(faces, cross, n_vertices), fallback=first_face)
-    corner = _corner_normals(faces, cross, face_normals, starts, valence, incident)
+    corner = _corner_normals(faces, cross, twice_area, face_normals, starts, valence, incident)
     return MeshFeatures(
         edges=_frozen(edges),
         edge_faces=_frozen(edge_faces),
@@ -155,36 +155,51 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
         face_areas=_frozen((0.5 * twice_area).astype(np.float32)),
         dihedral_deg=_frozen(dihedral),
         vertex_normals=_frozen(vertex_normals.astype(np.float32)),
-        corner_normals=_frozen(corner.astype(np.float32).reshape(-1, 3, 3)),
+        corner_normals=_frozen(corner.reshape(-1, 3, 3)),
     )
 
 
 def _edges(
     faces: Faces, n_vertices: int
 ) -> tuple[Edges, NDArray[np.int32], NDArray[np.int32]]:
-    """Unique edges, their first two faces and face counts, from one stable sort."""
+    """Unique edges, their first two faces and face counts, from one sort of half-edge keys.
+
+    The sort need not be stable (an unstable one is several times faster): the two lowest
+    faces of each edge are its two lowest half-edge ids (half-edge ``3i + k`` is on face
+    ``i``), found with two ``minimum.reduceat`` passes.
+    """
     a, b = faces.ravel(), faces[:, [1, 2, 0]].ravel()  # half-edges a->b; face i: 3i..3i+2
     lo, hi = np.minimum(a, b).astype(np.int64), np.maximum(a, b).astype(np.int64)
     key = lo * n_vertices + hi  # integer order of keys = lexicographic order of (v0, v1)
-    order = np.argsort(key, kind="stable")  # stable: faces on an edge stay in id order
+    order = np.argsort(key)
     sorted_key = key[order]
     first = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
     counts = np.diff(np.r_[first, len(key)]).astype(np.int32)
-    face_of = (order // 3).astype(np.int32)
-    second = np.where(counts >= 2, face_of[np.minimum(first + 1, len(key) - 1)], -1)
-    edge_faces = np.stack([face_of[first], second], axis=1).astype(np.int32)
+    lowest = np.minimum.reduceat(order, first)  # the lowest half-edge of each edge
+    # the second lowest: the highest of two; one face: -1; more (rare): the lowest once the
+    # lowest is masked, over the half-edges of those edges only
+    second = np.where(counts == 2, np.maximum.reduceat(order, first) // 3, -1)
+    busy = np.flatnonzero(counts > 2)
+    if len(busy):
+        size = counts[busy]
+        at = np.repeat(first[busy] - (np.cumsum(size) - size), size) + np.arange(int(size.sum()))
+        members = order[at]
+        rest = np.where(members == np.repeat(lowest[busy], size), np.iinfo(order.dtype).max, members)
+        second[busy] = np.minimum.reduceat(rest, np.cumsum(size) - size) // 3
+    edge_faces = np.stack([lowest // 3, second], axis=1).astype(np.int32)
     unique = sorted_key[first]
     edges = np.stack([unique // n_vertices, unique % n_vertices], axis=1).astype(np.int32)
     return edges, edge_faces, counts
 
 
-def _vertex_faces(
+def _vertex_corners(
     faces: Faces, n_vertices: int
 ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
-    """CSR vertex -> faces: the faces on v are ``incident[starts[v]:starts[v] + valence[v]]``."""
+    """CSR vertex -> corners: the corners on v are ``incident[starts[v]:starts[v] +
+    valence[v]]`` (corner ``3i + k`` is on face ``i``), in corner order."""
     flat = faces.ravel()
     # sorting unique keys (vertex, corner position) = a stable sort by vertex, but ~4x faster
-    incident = np.argsort(flat.astype(np.int64) * len(flat) + np.arange(len(flat))) // 3
+    incident = np.argsort(flat.astype(np.int64) * len(flat) + np.arange(len(flat)))
     valence = np.bincount(flat, minlength=n_vertices)
     starts = np.cumsum(valence) - valence
     return starts, valence, incident
@@ -194,34 +209,64 @@ def _sum_per_vertex(
     faces: Faces, cross: NDArray[np.float64], n_vertices: int
 ) -> NDArray[np.float64]:
     """(n, 3): sum of the area-weighted normals (cross products) of the faces on each vertex."""
-    flat, weights = faces.ravel(), np.repeat(cross, 3, axis=0)
-    columns = [np.bincount(flat, weights[:, k], minlength=n_vertices) for k in range(3)]
+    flat = faces.ravel()
+    # corner order, as np.repeat(cross, 3, axis=0) gives it, one contiguous column at a time
+    columns = [np.bincount(flat, np.repeat(cross[:, k], 3), minlength=n_vertices) for k in range(3)]
     return np.stack(columns, axis=1)
 
 
 def _corner_normals(
     faces: Faces,
     cross: NDArray[np.float64],
+    twice_area: NDArray[np.float64],
     face_normals: NDArray[np.float64],
     starts: NDArray[np.int64],
     valence: NDArray[np.int64],
     incident: NDArray[np.int64],
-) -> NDArray[np.float64]:
-    """(3f, 3) unit: per corner, the sum of ``cross`` over the faces around its vertex whose
-    normal is within SMOOTH_ANGLE_DEG of the corner's face normal (its own face included).
+) -> NDArray[np.float32]:
+    """(3f, 3) float32 unit: per corner, the sum of ``cross`` over the faces around its vertex
+    whose normal is within SMOOTH_ANGLE_DEG of the corner's face normal (its own included).
 
-    Every (corner, incident face) pair is expanded with ``np.repeat``, masked by the angle
-    test and summed per corner with ``np.add.reduceat``; blocks of corners bound the memory.
-    Columns are kept apart ((3, f) float32): 1-D gathers are several times faster.
+    Fast path: at a vertex whose faces all lie within ``SMOOTH_ANGLE_DEG / 2`` (less a
+    margin far above rounding) of the sum of their ``cross``, any two faces are within
+    SMOOTH_ANGLE_DEG, so every corner there takes all of them: one sum per vertex, added in
+    the order the pair path adds (the same bits). Elsewhere every (corner, incident face)
+    pair is expanded with ``np.repeat``, masked by the angle test and summed per corner with
+    ``np.add.reduceat``; blocks of corners bound the memory. Columns are kept apart ((3, f)
+    float32): 1-D gathers are several times faster.
     """
+    n_faces = len(faces)
     cos_limit = np.float32(np.cos(np.radians(SMOOTH_ANGLE_DEG)))
     normals_t = np.ascontiguousarray(face_normals.T, dtype=np.float32)  # (3, f)
-    cross_t = np.zeros((3, len(faces) + 1), dtype=np.float32)  # last column 0: masked pairs
+    cross_t = np.zeros((3, n_faces + 1), dtype=np.float32)  # last column 0: masked pairs
     cross_t[:, :-1] = cross.T
     corner_vertex = faces.ravel()
-    corner_face = np.repeat(np.arange(len(faces)), 3)
-    out = face_normals[corner_face]  # flat shading: the fallback at huge-valence vertices
-    smooth = np.flatnonzero(valence[corner_vertex] <= MAX_SMOOTH_VALENCE)
+    incident_face = incident // 3
+    used = np.flatnonzero(valence > 0)
+    # the sum over all faces at each vertex, added in the order the pair path adds them (the
+    # same bits): what every corner of an easy vertex takes
+    pair_cross = [np.take(row, incident_face) for row in cross_t]
+    per_vertex = np.zeros((len(valence), 3))
+    if len(used):
+        for k, column in enumerate(pair_cross):
+            per_vertex[used, k] = np.add.reduceat(column, starts[used])
+    smooth_unit = _unit(per_vertex, fallback=np.array([0.0, 0.0, 1.0])).astype(np.float32)
+    # the least cos(face normal, that sum) over each vertex's faces, in CSR order
+    cos_vertex = np.zeros(len(incident), dtype=np.float32)
+    for k, column in enumerate(pair_cross):
+        cos_vertex += column * np.repeat(smooth_unit[:, k], valence)
+    cos_vertex /= np.maximum(np.take(twice_area.astype(np.float32), incident_face),
+                             np.float32(1e-30))
+    least = np.full(len(valence), -1.0, dtype=np.float32)
+    least[used] = np.minimum.reduceat(cos_vertex, starts[used])
+    easy = (least >= np.cos(np.radians(SMOOTH_ANGLE_DEG / 2 - 1.0))) & (valence <= MAX_SMOOTH_VALENCE)
+    out = smooth_unit[corner_vertex]  # corners at other vertices are overwritten below
+    flat = valence[corner_vertex] > MAX_SMOOTH_VALENCE  # huge fans: shaded flat
+    if flat.any():
+        out[flat] = normals_t.T[np.flatnonzero(flat) // 3]
+    easy_corners = easy[corner_vertex]
+    corner_face = np.repeat(np.arange(n_faces), 3)
+    smooth = np.flatnonzero(~flat & ~easy_corners)
     ends = np.cumsum(valence[corner_vertex[smooth]])
     cuts = np.searchsorted(ends, np.arange(_PAIR_BLOCK, ends[-1] if len(ends) else 0, _PAIR_BLOCK))
     for corners in np.split(smooth, cuts):  # a few blocks of corners, never one per face
@@ -230,13 +275,13 @@ def _corner_normals(
         deg = valence[corner_vertex[corners]]
         offset = np.cumsum(deg) - deg  # where each corner's pairs start
         rank = np.arange(int(deg.sum())) - np.repeat(offset, deg)
-        pair_face = incident[np.repeat(starts[corner_vertex[corners]], deg) + rank]
+        pair_face = incident_face[np.repeat(starts[corner_vertex[corners]], deg) + rank]
         own_face = np.repeat(corner_face[corners], deg)
         # cos = n_own . n_pair, one 1-D gather per component (much faster than 2-D gathers)
         cos = np.zeros(len(pair_face), dtype=np.float32)
         for row in normals_t:  # x, y, z
             cos += np.take(row, own_face) * np.take(row, pair_face)
-        chosen = np.where(cos >= cos_limit, pair_face, len(faces))  # masked pairs add zero
+        chosen = np.where(cos >= cos_limit, pair_face, n_faces)  # masked pairs add zero
         summed = np.stack([np.add.reduceat(np.take(row, chosen), offset) for row in cross_t], 1)
         out[corners] = _unit(summed.astype(np.float64), fallback=face_normals[corner_face[corners]])
     return out

@@ -37,6 +37,7 @@ from renderer.assets.scene import (
 from renderer.assets.trimesh_look import PlainLook
 from renderer.assets.upload import Upload, open_upload
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
+from renderer.triangles import edge_cross
 from renderer.types import Faces, Mask, Points
 
 # normalised name -> (trimesh file_type, name for messages); 3MF needs trimesh's lxml extra
@@ -324,13 +325,10 @@ def _merge_and_clean(
             "the scene's transforms or converting to float32"
         )
     # exact merge: rows of float32 bit patterns are equal iff positions are equal
-    unique, inverse = trimesh.grouping.unique_rows(  # type: ignore[no-untyped-call]
-        v32.view(np.int32), keep_order=True
-    )
-    v32, faces = v32[unique], np.asarray(inverse, dtype=np.int64)[faces]
+    unique, inverse = merge_rows(v32.view(np.int32))
+    v32, faces = v32[unique], inverse[faces]
     # twice the area: |(b - a) x (c - a)|, compared to the mesh's scale
-    tri = v32[faces].astype(np.float64)
-    twice_area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    twice_area = np.linalg.norm(edge_cross(v32, faces), axis=1)
     extent = float(np.ptp(v32, axis=0).max())
     keep = twice_area > _AREA_RTOL * extent**2
     if not keep.any():
@@ -340,6 +338,36 @@ def _merge_and_clean(
     used[faces.ravel()] = True
     remap = np.cumsum(used) - 1
     return np.ascontiguousarray(v32[used]), remap[faces].astype(np.int32), keep
+
+
+def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Exact duplicates among the rows of (n, 3) int32 ``rows``, as
+    ``trimesh.grouping.unique_rows(rows, keep_order=True)`` gives them: (k,) the index of
+    each distinct row's first occurrence, ascending, and (n,) each row's position in it.
+
+    One unstable (SIMD) sort of a 64-bit hash of each row instead of a sort of 12-byte
+    records: equal rows hash alike, so they end up in one run of equal hashes. Should two
+    different rows ever share a hash, the runs are no longer groups and the record sort
+    decides.
+    """
+    if len(rows) == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    u = rows.astype(np.int64) & 0xFFFFFFFF  # the bit patterns as unsigned 32-bit values
+    h = ((u[:, 0] << 32) | u[:, 1]) ^ (u[:, 2] * np.int64(-7046029254386353131))  # wraps: fine
+    order = np.argsort(h)
+    sorted_rows, sorted_h = rows[order], h[order]
+    new_row = np.r_[True, (sorted_rows[1:] != sorted_rows[:-1]).any(axis=1)]
+    if (new_row[1:] & (sorted_h[1:] == sorted_h[:-1])).any():  # a collision (never seen)
+        unique, inverse = trimesh.grouping.unique_rows(rows, keep_order=True)  # type: ignore[no-untyped-call]
+        return np.asarray(unique, dtype=np.int64), np.asarray(inverse, dtype=np.int64)
+    starts = np.flatnonzero(new_row)
+    first = np.minimum.reduceat(order, starts)  # each group's first occurrence
+    rank = np.argsort(first)  # groups in order of first occurrence
+    position = np.empty_like(rank)
+    position[rank] = np.arange(len(rank))
+    inverse = np.empty(len(rows), dtype=np.int64)
+    inverse[order] = position[np.cumsum(new_row) - 1]
+    return first[rank].astype(np.int64), inverse
 
 
 def _vertices(count: int) -> str:

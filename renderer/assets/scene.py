@@ -102,8 +102,10 @@ def bake(scene: trimesh.Scene, look: Look) -> Baked:
         geometry = scene.geometry[name]
         if not isinstance(geometry, trimesh.Trimesh):
             continue
-        placed = geometry.copy(include_visual=False)
-        placed.apply_transform(transform)  # may reverse each face's corners (mirroring)
+        placed = geometry
+        if not trimesh.util.allclose(transform, np.eye(4), 1e-8):  # what apply_transform skips
+            placed = geometry.copy(include_visual=False)
+            placed.apply_transform(transform)  # may reverse each face's corners (mirroring)
         corners = np.asarray(placed.faces, dtype=np.int64)
         vertices.append(np.asarray(placed.vertices, dtype=np.float64))
         faces.append(corners + offset)
@@ -129,7 +131,7 @@ def bake(scene: trimesh.Scene, look: Look) -> Baked:
         materials=tuple(found),
         parts=tuple(parts),
     )
-    return Baked(np.vstack(vertices), np.vstack(faces), appearance, tuple(warnings))
+    return Baked(_join(vertices), _join(faces), appearance, tuple(warnings))
 
 
 def _corner_looks(
@@ -172,6 +174,11 @@ def _unit_rgba(colors: NDArray[np.generic]) -> NDArray[np.float32]:
         unit = np.concatenate([unit, np.ones((len(unit), 1), np.float32)], axis=1)
     rgba: NDArray[np.float32] = unit[:, :4]
     return rgba
+
+
+def _join(blocks: list[NDArray[_G]]) -> NDArray[_G]:
+    """``np.vstack(blocks)``, without the copy of a single block (a scan: hundreds of MB)."""
+    return blocks[0] if len(blocks) == 1 else np.vstack(blocks)
 
 
 def _stack(
