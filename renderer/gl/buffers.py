@@ -30,9 +30,7 @@ class GpuMesh:
         self.ctx = ctx
         self._look = look  # the mesh whose appearance (colors, UVs, materials) may be drawn
         self._appearance: GpuAppearance | None = None
-        corners = vertices[faces].reshape(-1, 3)
-        soup = np.hstack([corners, corner_normals.reshape(-1, 3)]).astype(np.float32)
-        self.surface = ctx.buffer(np.ascontiguousarray(soup).tobytes())
+        self.surface = ctx.buffer(_soup(vertices, faces, corner_normals))
         self.points = ctx.buffer(np.ascontiguousarray(vertices, dtype=np.float32).tobytes())
         self.face_count = len(faces)
         self.faces = faces
@@ -64,9 +62,7 @@ class GpuMesh:
             return self.surface
 
         def make() -> moderngl.Buffer:
-            corners = self.vertices[self.faces].reshape(-1, 3)
-            soup = np.hstack([corners, corner_normals().reshape(-1, 3)]).astype(np.float32)
-            return self.ctx.buffer(np.ascontiguousarray(soup).tobytes())
+            return self.ctx.buffer(_soup(self.vertices, self.faces, corner_normals()))
 
         return self._smoothed.get_or_make(level, make)
 
@@ -151,6 +147,15 @@ class GpuMesh:
                 buffer.release()
         self.surface.release()
         self.points.release()
+
+
+def _soup(vertices: Points, faces: Faces, corner_normals: np.ndarray) -> np.ndarray:
+    """(3f, 6) float32: each corner's position and shading normal, filled in place (no
+    stacked float64 temporaries, no bytes copy before the upload)."""
+    soup = np.empty((3 * len(faces), 6), dtype=np.float32)
+    soup[:, :3] = vertices[faces.ravel()]
+    soup[:, 3:] = corner_normals.reshape(-1, 3)
+    return soup
 
 
 def _release_pair(pair: tuple[moderngl.VertexArray, moderngl.Buffer]) -> None:
