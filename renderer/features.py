@@ -95,11 +95,17 @@ def material_boundary_edges(features: MeshFeatures, face_material: NDArray[np.in
     -------
     (k, 2) int32, rows sorted, in the order of ``features.edges``.
     """
+    if _constant(face_material) and _constant(face_part):  # one material, one part: none
+        return features.edges[:0]
     ef = features.edge_faces
     f0, f1 = ef[:, 0], np.maximum(ef[:, 1], 0)  # a missing second face is masked out below
     differ = (face_material[f0] != face_material[f1]) | (face_part[f0] != face_part[f1])
     edges: Edges = features.edges[features.manifold & differ]
     return edges
+
+
+def _constant(values: NDArray[np.int32]) -> bool:
+    return len(values) == 0 or bool(values.min() == values.max())
 
 
 def diffuse_normals(features: MeshFeatures, faces: Faces, iterations: int) -> Normals:

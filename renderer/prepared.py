@@ -39,12 +39,24 @@ class PreparedMesh:
     @staticmethod
     def build(mesh: Mesh) -> PreparedMesh:
         center, radius = mesh.bounding_sphere()
-        centroids = mesh.vertices[mesh.faces].mean(axis=1).astype(np.float32)
+        centroids = face_centroids(mesh)
         features = compute_features(mesh)
         mask = features.edge_face_count == 2
         manifold = (features.edges[mask], features.edge_faces[mask])
         boundary = material_boundary_edges(features, mesh.face_material, mesh.face_part)
         return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh))
+
+
+def face_centroids(mesh: Mesh) -> Points:
+    """(f, 3) float32 ``(a + b + c) / 3`` per face: the bits of ``vertices[faces].mean(axis=1)``
+    (float32 sums in corner order, then / 3) from contiguous columns, without the (f, 3, 3)
+    gather."""
+    out = np.empty((len(mesh.faces), 3), dtype=np.float32)
+    corners = [np.ascontiguousarray(mesh.faces[:, k]) for k in range(3)]
+    for i in range(3):
+        column = np.ascontiguousarray(mesh.vertices[:, i])
+        out[:, i] = (np.take(column, corners[0]) + np.take(column, corners[1]) + np.take(column, corners[2])) / 3
+    return out
 
 
 def has_colors(mesh: Mesh) -> bool:
