@@ -20,6 +20,9 @@ from renderer.types import Edges, Faces, Mask, Normals
 SMOOTH_ANGLE_DEG = 60.0  # shading normals split at creases sharper than this
 MAX_SMOOTH_VALENCE = 1024  # corners at busier vertices (huge fans) are shaded flat
 _PAIR_BLOCK = 1 << 22  # corner/face pairs per block while smoothing: bounds memory
+# a vertex whose faces all lie within half the smooth angle (less 1 deg, far above rounding)
+# of their summed normal smooths every corner alike: one sum per vertex, no pairs
+_EASY_COS = float(np.cos(np.radians(SMOOTH_ANGLE_DEG / 2 - 1.0)))
 _T = TypeVar("_T", bound=np.generic)
 
 
@@ -265,7 +268,7 @@ def _corner_normals(
                              np.float32(1e-30))
     least = np.full(len(valence), -1.0, dtype=np.float32)
     least[used] = np.minimum.reduceat(cos_vertex, starts[used])
-    easy = (least >= np.cos(np.radians(SMOOTH_ANGLE_DEG / 2 - 1.0))) & (valence <= MAX_SMOOTH_VALENCE)
+    easy = (least >= _EASY_COS) & (valence <= MAX_SMOOTH_VALENCE)
     out = smooth_unit[corner_vertex]  # corners at other vertices are overwritten below
     flat = valence[corner_vertex] > MAX_SMOOTH_VALENCE  # huge fans: shaded flat
     if flat.any():

@@ -167,3 +167,47 @@ def test_fandisk_crease_count_never_grows_with_the_angle(meshes_dir: Path) -> No
     counts = [len(crease_edges(feats, angle)) for angle in range(0, 181, 5)]
     assert counts == sorted(counts, reverse=True) and counts[0] > counts[-1] == 0
     assert counts[0] <= int(feats.manifold.sum())
+
+
+def random_soup(n_vertices: int, n_faces: int, seed: int) -> Mesh:
+    """Faces over few vertices: non-manifold edges, busy vertices, both windings."""
+    rng = np.random.default_rng(seed)
+    vertices = rng.normal(size=(n_vertices, 3)).astype(np.float32)
+    faces = np.array([rng.choice(n_vertices, 3, replace=False) for _ in range(n_faces)], dtype=np.int32)
+    return Mesh(vertices=vertices, faces=faces, content_hash="soup", source_format="obj")
+
+
+@pytest.mark.parametrize("n_vertices", [5, 40, 400])
+def test_edge_faces_are_the_two_lowest_faces_on_each_edge(n_vertices: int) -> None:
+    mesh = random_soup(n_vertices, 600, seed=n_vertices)
+    feats = compute_features(mesh)
+    on_edge: dict[tuple[int, int], list[int]] = {}
+    for face, tri in enumerate(mesh.faces.tolist()):  # brute force, in face order
+        for a, b in ((tri[0], tri[1]), (tri[1], tri[2]), (tri[2], tri[0])):
+            on_edge.setdefault((min(a, b), max(a, b)), []).append(face)
+    assert [tuple(e) for e in feats.edges.tolist()] == sorted(on_edge)
+    expected = [(faces + [-1])[:2] for _, faces in sorted(on_edge.items())]
+    assert feats.edge_faces.tolist() == expected
+    assert feats.edge_face_count.tolist() == [len(f) for _, f in sorted(on_edge.items())]
+
+
+@pytest.mark.parametrize("n_vertices", [5, 40, 400])
+def test_corner_normals_follow_their_definition(n_vertices: int) -> None:
+    mesh = random_soup(n_vertices, 600, seed=n_vertices)
+    feats = compute_features(mesh)
+    cross = np.cross(*(mesh.vertices[mesh.faces[:, k]] - mesh.vertices[mesh.faces[:, 0]] for k in (1, 2)))
+    unit = cross / np.linalg.norm(cross, axis=1, keepdims=True)
+    limit = np.cos(np.radians(features_module.SMOOTH_ANGLE_DEG))
+    for face, tri in enumerate(mesh.faces):
+        for k, v in enumerate(tri):
+            around = np.flatnonzero((mesh.faces == v).any(axis=1))
+            chosen = around[unit[around] @ unit[face] >= limit]
+            total = cross[chosen].sum(axis=0)
+            np.testing.assert_allclose(feats.corner_normals[face, k], total / np.linalg.norm(total), atol=1e-5)
+
+
+def test_per_vertex_smoothing_gives_the_pair_paths_bits(monkeypatch: pytest.MonkeyPatch) -> None:
+    mesh = load_mesh(uv_sphere_obj(12, 24), "obj")  # smooth: every vertex takes the fast path
+    fast = compute_features(mesh).corner_normals
+    monkeypatch.setattr(features_module, "_EASY_COS", 2.0)  # no vertex is easy: pairs only
+    assert compute_features(mesh).corner_normals.tobytes() == fast.tobytes()

@@ -20,7 +20,7 @@ from meshgen import (
 )
 
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.mesh import _check_archive, detect_format, load_mesh, supported_formats
+from renderer.mesh import _check_archive, detect_format, load_mesh, merge_rows, supported_formats
 
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
 PLY_HEADER = (
@@ -187,3 +187,27 @@ def test_archive_expanding_past_the_limit_is_refused() -> None:
 def test_obj_text_with_a_polygon_of_any_size_is_fanned() -> None:
     hexagon = np.c_[np.cos(np.arange(6) * np.pi / 3), np.sin(np.arange(6) * np.pi / 3), np.zeros(6)]
     assert load_mesh(obj_bytes(hexagon, [list(range(6))]), "obj").faces.shape == (4, 3)
+
+
+def test_merge_rows_gives_trimeshs_unique_rows_in_first_occurrence_order() -> None:
+    rows = np.random.default_rng(3).integers(-2, 3, size=(5000, 3)).astype(np.int32)
+    unique, inverse = merge_rows(rows)
+    expected_unique, expected_inverse = trimesh.grouping.unique_rows(rows, keep_order=True)
+    assert np.array_equal(unique, expected_unique) and np.array_equal(inverse, expected_inverse)
+    assert merge_rows(rows[:0])[0].shape == (0,)
+
+
+def test_merge_rows_keeps_rows_apart_whose_hashes_collide() -> None:
+    # merge_rows hashes (x << 32 | y) ^ (z * K): these two rows differ and hash alike
+    k = -7046029254386353131 & (2**64 - 1)
+    x, y = 12345, 67890
+    other = ((x << 32) | y) ^ k
+    a = (x, y, 0)
+    b = (_int32(other >> 32), _int32(other & 0xFFFFFFFF), 1)
+    unique, inverse = merge_rows(np.array([a, b, a, b, a], dtype=np.int32))
+    assert unique.tolist() == [0, 1] and inverse.tolist() == [0, 1, 0, 1, 0]
+
+
+def _int32(u: int) -> int:
+    """An unsigned 32-bit value as the int32 of the same bits."""
+    return u - 2**32 if u >= 2**31 else u
