@@ -147,7 +147,7 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
     dihedral = np.full(len(edges), np.nan, dtype=np.float32)
     two = counts == 2
     ef = edge_faces[two]
-    cos = np.einsum("ij,ij->i", face_normals[ef[:, 0]], face_normals[ef[:, 1]])
+    cos = np.einsum("ij,ij->i", np.take(face_normals, ef[:, 0], axis=0), np.take(face_normals, ef[:, 1], axis=0))
     dihedral[two] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
 
     starts, valence, incident = _vertex_corners(faces, n_vertices)
@@ -269,13 +269,14 @@ def _corner_normals(
     least = np.full(len(valence), -1.0, dtype=np.float32)
     least[used] = np.minimum.reduceat(cos_vertex, starts[used])
     easy = (least >= _EASY_COS) & (valence <= MAX_SMOOTH_VALENCE)
-    out = smooth_unit[corner_vertex]  # corners at other vertices are overwritten below
+    out = np.take(smooth_unit, corner_vertex, axis=0)  # other corners: overwritten below
     flat = valence[corner_vertex] > MAX_SMOOTH_VALENCE  # huge fans: shaded flat
     if flat.any():
         out[flat] = normals_t.T[np.flatnonzero(flat) // 3]
-    easy_corners = easy[corner_vertex]
+    smooth = np.flatnonzero(~(flat | easy[corner_vertex]))
+    if not len(smooth):  # a smooth scan: every vertex was easy
+        return out
     corner_face = np.repeat(np.arange(n_faces), 3)
-    smooth = np.flatnonzero(~flat & ~easy_corners)
     ends = np.cumsum(valence[corner_vertex[smooth]])
     cuts = np.searchsorted(ends, np.arange(_PAIR_BLOCK, ends[-1] if len(ends) else 0, _PAIR_BLOCK))
     for corners in np.split(smooth, cuts):  # a few blocks of corners, never one per face

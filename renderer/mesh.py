@@ -326,7 +326,7 @@ def _merge_and_clean(
         )
     # exact merge: rows of float32 bit patterns are equal iff positions are equal
     unique, inverse = merge_rows(v32.view(np.int32))
-    v32, faces = v32[unique], inverse[faces]
+    v32, faces = np.take(v32, unique, axis=0), np.take(inverse, faces)
     # twice the area: |(b - a) x (c - a)|, compared to the mesh's scale
     twice_area = np.linalg.norm(edge_cross(v32, faces), axis=1)
     extent = float(np.ptp(v32, axis=0).max())
@@ -337,7 +337,7 @@ def _merge_and_clean(
     used = np.zeros(len(v32), dtype=bool)
     used[faces.ravel()] = True
     remap = np.cumsum(used) - 1
-    return np.ascontiguousarray(v32[used]), remap[faces].astype(np.int32), keep
+    return np.ascontiguousarray(v32[used]), np.take(remap, faces).astype(np.int32), keep
 
 
 def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
@@ -355,7 +355,7 @@ def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.i
     u = rows.astype(np.int64) & 0xFFFFFFFF  # the bit patterns as unsigned 32-bit values
     h = ((u[:, 0] << 32) | u[:, 1]) ^ (u[:, 2] * np.int64(-7046029254386353131))  # wraps: fine
     order = np.argsort(h)
-    sorted_rows, sorted_h = rows[order], h[order]
+    sorted_rows, sorted_h = np.take(rows, order, axis=0), h[order]
     new_row = np.r_[True, (sorted_rows[1:] != sorted_rows[:-1]).any(axis=1)]
     if (new_row[1:] & (sorted_h[1:] == sorted_h[:-1])).any():  # a collision (never seen)
         unique, inverse = trimesh.grouping.unique_rows(rows, keep_order=True)  # type: ignore[no-untyped-call]

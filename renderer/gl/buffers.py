@@ -153,7 +153,7 @@ def _soup(vertices: Points, faces: Faces, corner_normals: np.ndarray) -> np.ndar
     """(3f, 6) float32: each corner's position and shading normal, filled in place (no
     stacked float64 temporaries, no bytes copy before the upload)."""
     soup = np.empty((3 * len(faces), 6), dtype=np.float32)
-    soup[:, :3] = vertices[faces.ravel()]
+    soup[:, :3] = np.take(vertices, faces.ravel(), axis=0)  # 2-3x faster than fancy indexing
     soup[:, 3:] = corner_normals.reshape(-1, 3)
     return soup
 
