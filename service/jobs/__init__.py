@@ -27,6 +27,7 @@ class JobRecord:
     media_type: str | None = None
     headers: dict[str, str] = field(default_factory=dict)  # of the result (a sprite's frames)
     error: dict[str, Any] | None = None  # the problem+json body of a failed job
+    space: str | None = None  # the API key that started it (its name): only that key sees it
 
     @property
     def finished(self) -> bool:

@@ -31,10 +31,10 @@ def accepted(record: JobRecord) -> Response:
 
 async def render_or_accept(pool: RenderPool, jobs: JobRunner, job: Job, *, prefer: str | None,
                            if_none_match: str | None, max_age_s: int, instance: str,
-                           load: Callable[[], bytes] | None = None) -> Response:
+                           load: Callable[[], bytes] | None = None, space: str | None = None) -> Response:
     """The image (:func:`render_image`), or with ``Prefer: respond-async`` a 202 and the job
     that renders it in the background; a 304 either way when ``If-None-Match`` names it."""
     assert job.request is not None
     if wants_async(prefer) and not matches(if_none_match, etag_of(job.mesh_id, job.request)):
-        return accepted(await jobs.accept(job, load=load, instance=instance))
+        return accepted(await jobs.accept(job, load=load, instance=instance, space=space))
     return await render_image(pool, job, if_none_match=if_none_match, max_age_s=max_age_s, load=load)

@@ -37,11 +37,13 @@ class JobRunner:
         self.settings = settings
         self._tasks: dict[str, asyncio.Task[None]] = {}
 
-    async def accept(self, job: Job, *, load: Callable[[], bytes] | None, instance: str) -> JobRecord:
-        """Record ``job`` (kind ``render``) as queued and start it; its record."""
+    async def accept(self, job: Job, *, load: Callable[[], bytes] | None, instance: str,
+                     space: str | None = None) -> JobRecord:
+        """Record ``job`` (kind ``render``) as queued and start it; its record. ``space``: the
+        key name that asked (None without keys); the job is that key's alone."""
         assert job.request is not None
         record = JobRecord(id=uuid.uuid4().hex, state="queued", done=0, total=job.request.frames,
-                           expires=time.time() + self.settings.job_ttl_s)
+                           expires=time.time() + self.settings.job_ttl_s, space=space)
         await run_in_threadpool(self.store.put, record)
         task = asyncio.create_task(self._run(record, job, load, instance), name=f"inkmesh-job-{record.id}")
         self._tasks[record.id] = task

@@ -122,4 +122,4 @@ async def render_mesh(
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
     return await render_or_accept(pool, jobs, Job("render", mesh_id, info.format, None, request, fault, info.model),
                                   prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
-                                  instance=http.url.path, load=lambda: store.read(mesh_id, space=space))
+                                  instance=http.url.path, load=lambda: store.read(mesh_id, space=space), space=space)

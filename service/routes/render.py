@@ -6,7 +6,16 @@ from typing import Annotated
 
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile
 
-from service.deps import AcceptHeader, FaultDep, IfNoneMatchHeader, JobsDep, PoolDep, PreferHeader, SettingsDep
+from service.deps import (
+    AcceptHeader,
+    FaultDep,
+    IfNoneMatchHeader,
+    JobsDep,
+    PoolDep,
+    PreferHeader,
+    SettingsDep,
+    SpaceDep,
+)
 from service.http import openapi
 from service.http.params import finalize, parse_params
 from service.http.upload import FORMAT_PART, MESH_PART, MODEL_PART, read_upload
@@ -25,6 +34,7 @@ async def render(
     jobs: JobsDep,
     settings: SettingsDep,
     fault: FaultDep,
+    space: SpaceDep,
     params: Annotated[str | None, Form(description="RenderRequest as JSON (optional: defaults "
                                        "apply; a `preset` is merged under the other fields).")] = None,
     format: Annotated[str | None, Form(description=FORMAT_PART)] = None,
@@ -41,4 +51,4 @@ async def render(
     return await render_or_accept(pool, jobs, Job("render", upload.mesh_id, upload.fmt, upload.data, request, fault,
                                                   upload.model),
                                   prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
-                                  instance=http.url.path)
+                                  instance=http.url.path, space=space)

@@ -74,6 +74,26 @@ def test_another_keys_mesh_is_404_on_get_render_and_delete(keyed_server: LiveSer
         assert_still_serves(bob)
 
 
+def test_another_keys_async_job_is_404_on_status_result_and_cancel(keyed_server: LiveServer) -> None:
+    import json
+    import time
+
+    spin = {"turntable": {"frames": 2}, "output": {"width": 32, "height": 32, "layout": "sprite"}}
+    with keyed(keyed_server, "alice") as alice, keyed(keyed_server, "bob") as bob:
+        r = alice.post("/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(spin)},
+                       headers={"Prefer": "respond-async"})
+        assert r.status_code == 202, r.text
+        location = r.headers["location"]
+        end = time.monotonic() + 60
+        while (status := alice.get(location).json())["state"] not in ("done", "failed") and time.monotonic() < end:
+            time.sleep(0.05)
+        assert status["state"] == "done", status
+        for other in (bob.get(location), bob.get(status["result"]), bob.delete(location)):
+            assert_problem(other, 404, "no job with id")
+        assert alice.get(status["result"]).status_code == 200  # still alice's, not cancelled by bob
+        assert alice.get(location).json()["state"] == "done"
+
+
 def test_the_same_bytes_uploaded_by_two_keys_are_two_entries(keyed_server: LiveServer) -> None:
     mesh = CUBE + b"# shared bytes\n"
     with keyed(keyed_server, "alice") as alice, keyed(keyed_server, "bob") as bob:
