@@ -102,8 +102,8 @@ class GpuAppearance:
         """``material``'s uniforms and texture on ``program``."""
         uniform(program, "u_base_texture").value = _TEXTURE_UNIT
         uniform(program, "u_base_color").value = material.base_color
-        cutoff = material.alpha_cutoff if material.alpha_mode is AlphaMode.MASK else -1.0
-        uniform(program, "u_alpha_cutoff").value = cutoff
+        if "u_alpha_cutoff" in program:  # the MASK program
+            uniform(program, "u_alpha_cutoff").value = material.alpha_cutoff if material.alpha_mode is AlphaMode.MASK else -1.0
         if "u_unlit" in program:  # flat is unlit anyway: the compiler drops it
             uniform(program, "u_unlit").value = material.unlit
         uniform(program, "u_textured").value = material.texture is not None
@@ -111,12 +111,19 @@ class GpuAppearance:
             self._texture(material.texture).use(location=_TEXTURE_UNIT)
             write_matrix(program, "u_uv_transform", material.texture.uv_transform)
 
-    def draw(self, program: moderngl.Program, level: int, corner_normals: Callable[[], np.ndarray]) -> None:
-        """Every material's faces with its uniforms and texture (the caller set the rest)."""
-        vao = self.vao(program, level, corner_normals)
+    @property
+    def masked(self) -> bool:
+        """Some material has alphaMode MASK (it needs the program that discards)."""
+        return any(r.material.alpha_mode is AlphaMode.MASK for r in self.ranges)
+
+    def draw(self, program: moderngl.Program, level: int, corner_normals: Callable[[], np.ndarray], *,
+             masked: moderngl.Program | None = None) -> None:
+        """Every material's faces with its uniforms and texture (the caller set the rest);
+        MASK materials with ``masked``, the program that discards below the cutoff."""
         for r in self.ranges:
-            self.bind(program, r.material)
-            vao.render(moderngl.TRIANGLES, vertices=r.count, first=r.first)
+            use = masked if masked is not None and r.material.alpha_mode is AlphaMode.MASK else program
+            self.bind(use, r.material)
+            self.vao(use, level, corner_normals).render(moderngl.TRIANGLES, vertices=r.count, first=r.first)
 
     def _texture(self, texture: Texture) -> moderngl.Texture:
         gl = self._textures.get(id(texture))

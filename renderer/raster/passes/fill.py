@@ -22,13 +22,15 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
 
 
 def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
-                 asset: bool = False, hatch: HatchPlan | None = None) -> moderngl.Program:
-    """The program of ``fill``; a hatch fill's comes from its plan (screen or object space)."""
+                 asset: bool = False, mask: bool = False, hatch: HatchPlan | None = None) -> moderngl.Program:
+    """The program of ``fill``; a hatch fill's comes from its plan (screen or object space).
+    ``mask``: the asset program that discards below a MASK material's alpha cutoff."""
     if isinstance(fill, HatchFill):
         if hatch is None:
             raise ValueError("a hatch fill is drawn from its HatchPlan")
         return programs[hatch_program_name(hatch) + ("_wire" if wire else "")]
-    return programs[_PROGRAM[type(fill)] + ("_asset" if asset else "") + ("_wire" if wire else "")]
+    variant = ("_asset" if asset else "") + ("_mask" if asset and mask else "")
+    return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "")]
 
 
 def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) -> moderngl.Buffer:
@@ -52,7 +54,14 @@ def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light
                     polygon_offset=(surface.offset.factor, surface.offset.units))
     with t.state(state):
         if surface.asset:
-            t.gpu.appearance().draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing))
+            look = t.gpu.appearance()
+            masked = None
+            if look.masked:  # MASK materials only: the discard costs the early depth test
+                masked = fill_program(t.programs, fill, wire=wire is not None, asset=True, mask=True)
+                release += set_fill_uniforms(t.ctx, masked, t.view, fill, light, asset=True)
+                if wire is not None:
+                    release += bind_wire_texture(t.ctx, masked, wire)
+            look.draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing), masked=masked)
         else:
             t.gpu.surface_vao(program, surface_buffer(t, prepared, surface)).render(moderngl.TRIANGLES)
     for obj in release:

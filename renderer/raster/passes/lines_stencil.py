@@ -37,7 +37,9 @@ def draw_stencil_wireframe(t: PassTarget, prepared: PreparedMesh, surface: Surfa
     ctx, fbo, gpu = t.ctx, t.fbo, t.gpu
     fill = surface.fill
     offset = (surface.offset.factor, surface.offset.units)
-    program = fill_program(t.programs, fill, asset=surface.asset, hatch=surface.hatch)
+    # one program for every face: the discarding one when some material is MASK
+    mask = surface.asset and gpu.appearance().masked
+    program = fill_program(t.programs, fill, asset=surface.asset, mask=mask, hatch=surface.hatch)
     release = set_fill_uniforms(ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     # with asset colors the faces go material by material (the look's sorted soup), each
     # material's uniforms bound where its range starts
