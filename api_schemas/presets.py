@@ -91,7 +91,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     },
     # Pen and ink: smooth contours, tapered at both ends, thinner with distance.
     "ink": {
-        "fill": {"mode": "flat", "color": "#ffffff"},
+        "fill": {"mode": "flat", "color": "#ffffff", "source": "uniform"},  # paper, whatever the asset's colors
         "lines": {
             "silhouette": {"method": "smooth", "width": 3.0, "stroke": {
                 "taper": {"start": 24.0, "end": 24.0}, "thickness_by_depth": {"near": 1.4, "far": 0.5}}},
@@ -103,7 +103,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # Pencil: several noisy passes per stroke on paper, hidden lines faint.
     "sketch": {
         "output": {"background": "#fbf8f0"},
-        "fill": {"mode": "flat", "color": "#fbf8f0"},
+        "fill": {"mode": "flat", "color": "#fbf8f0", "source": "uniform"},  # paper, whatever the asset's colors
         "lines": {
             "silhouette": {"width": 1.4, "color": "#303030", "stroke": {
                 "sketch": {"amplitude": 1.5, "wavelength": 50.0, "passes": 3, "seed": 1},

@@ -12,31 +12,19 @@ from __future__ import annotations
 
 import argparse
 import functools
-import statistics
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Mapping
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+ROOT = Path(__file__).resolve().parents[1]
+# the repository first (its renderer package, not tests/renderer), then tests/ for assetgen
+sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
 from assetgen import grid_glb  # noqa: E402
+from render_bench import interleaved_ms  # noqa: E402
 
 from renderer.mesh import load_mesh  # noqa: E402
-
-
-def interleaved_ms(fns: Mapping[str, Callable[[], object]], runs: int) -> dict[str, float]:
-    """Medians of ``fns`` run in turn after one warm-up each, in milliseconds."""
-    for fn in fns.values():
-        fn()
-    times: dict[str, list[float]] = {k: [] for k in fns}
-    for _ in range(runs):
-        for key, fn in fns.items():
-            start = time.perf_counter()
-            fn()
-            times[key].append(time.perf_counter() - start)
-    return {k: 1000 * statistics.median(v) for k, v in times.items()}
 
 
 def main() -> None:

@@ -13,29 +13,16 @@
 from __future__ import annotations
 
 import argparse
-import statistics
-import time
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
+
+from render_bench import interleaved_ms  # bench/ is sys.path[0] when run as a script
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
 
-
-def interleaved_ms(fns: dict[str, Callable[[], object]], runs: int) -> dict[str, float]:
-    """Medians of ``fns`` run in turn, so background load hits each alike (ratios hold)."""
-    for fn in fns.values():
-        fn()
-    times: dict[str, list[float]] = {k: [] for k in fns}
-    for _ in range(runs):
-        for key, fn in fns.items():
-            start = time.perf_counter()
-            fn()
-            times[key].append(time.perf_counter() - start)
-    return {k: 1000 * statistics.median(v) for k, v in times.items()}
 
 
 def main() -> None:

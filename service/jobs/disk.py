@@ -9,11 +9,10 @@ when read and swept on every new job.
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from pathlib import Path
 
+from service.files import write_atomic
 from service.jobs import JobRecord
 
 
@@ -25,7 +24,7 @@ class DiskJobStore:
     def put(self, record: JobRecord) -> None:
         if not self._path(record.id, ".job").exists():  # a new job: sweep the expired ones
             self._sweep()
-        self._write(self._path(record.id, ".job"), record.to_json().encode())
+        write_atomic(self._path(record.id, ".job"), record.to_json().encode())
 
     def get(self, job_id: str) -> JobRecord | None:
         try:
@@ -38,8 +37,8 @@ class DiskJobStore:
         return record
 
     def put_result(self, record: JobRecord, body: bytes) -> None:
-        self._write(self._path(record.id, ".out"), body)
-        self._write(self._path(record.id, ".job"), record.to_json().encode())
+        write_atomic(self._path(record.id, ".out"), body)
+        write_atomic(self._path(record.id, ".job"), record.to_json().encode())
 
     def result(self, job_id: str) -> bytes | None:
         try:
@@ -52,16 +51,6 @@ class DiskJobStore:
 
     def _path(self, job_id: str, suffix: str) -> Path:
         return self.directory / f"{job_id}{suffix}"
-
-    def _write(self, path: Path, data: bytes) -> None:
-        fd, tmp = tempfile.mkstemp(dir=self.directory, prefix=".tmp-")
-        try:
-            with os.fdopen(fd, "wb") as f:
-                f.write(data)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
 
     def _remove(self, job_id: str) -> None:
         for suffix in (".out", ".job"):

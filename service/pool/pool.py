@@ -17,16 +17,14 @@ from __future__ import annotations
 
 import asyncio
 import logging
-import signal
 import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from api_schemas.health import Readiness, WorkerState
-from renderer import errors as renderer_errors
-from renderer.errors import InkmeshError, RenderError, RenderTimeout
-from service.errors import ServiceError, Unavailable, WorkerCrashed
+from renderer.errors import InkmeshError, RenderTimeout
+from service.errors import Unavailable, WorkerCrashed
 from service.logs import bind, job_fields, request_id
 from service.metrics import Metrics
 from service.pool.deadline import deadline_s
@@ -45,6 +43,7 @@ from service.pool.protocol import (
     WorkerConfig,
 )
 from service.pool.quarantine import Quarantine, fingerprint
+from service.pool.slots import Pending, Slot, describe_exit, error_of, log_fields
 from service.settings import Settings
 
 log = logging.getLogger("inkmesh.pool")
@@ -52,39 +51,12 @@ _MAX_BACKOFF_S = 30.0
 _STOP_TIMEOUT_S = 5.0
 
 
-@dataclass(eq=False)
-class _Pending:
-    job: Job
-    future: asyncio.Future[Reply]
-    load: Callable[[], bytes] | None
-    enqueued: float
-    timer: asyncio.TimerHandle | None = None
-    crashes: int = 0  # workers this job has crashed so far
-    progress: Callable[[int, int], None] | None = None  # (views done, total), on the loop
-
-
-@dataclass(eq=False)
-class _Slot:
-    index: int
-    proc: WorkerProcess | None = None
-    state: str = "starting"  # starting ready busy restarting failed stopped
-    renderer: str | None = None
-    restarts: int = 0
-    failures: int = 0  # consecutive failed starts, for the backoff
-    detail: str | None = None
-    held: frozenset[str] = frozenset()
-    current: _Pending | None = None
-    started: float = 0.0
-    deadline: asyncio.TimerHandle | None = None
-    kill_reason: str | None = None
-
-
 @dataclass
 class RenderPool:
     settings: Settings
     metrics: Metrics
-    _slots: list[_Slot] = field(default_factory=list)
-    _queue: deque[_Pending] = field(default_factory=deque)
+    _slots: list[Slot] = field(default_factory=list)
+    _queue: deque[Pending] = field(default_factory=deque)
     _head_skips: int = 0
     _closing: bool = False
     _loop: asyncio.AbstractEventLoop | None = None
@@ -97,7 +69,7 @@ class RenderPool:
 
     async def start(self) -> None:
         self._loop = asyncio.get_running_loop()
-        self._slots = [_Slot(i) for i in range(self.settings.workers)]
+        self._slots = [Slot(i) for i in range(self.settings.workers)]
         for slot in self._slots:
             self._spawn(slot)
         self._gauges()
@@ -163,7 +135,7 @@ class RenderPool:
                 f"all {len(self._slots)} workers are busy and {len(self._queue)} requests are "
                 f"waiting (the queue holds {self.settings.queue_depth}); retry after {retry} s",
                 retry_after_s=retry)
-        pending = _Pending(job, loop.create_future(), load, loop.time(), progress=progress)
+        pending = Pending(job, loop.create_future(), load, loop.time(), progress=progress)
         pending.timer = loop.call_later(deadline_s(self.settings, job), self._expire, pending)
         self._queue.append(pending)
         self._dispatch()
@@ -173,7 +145,7 @@ class RenderPool:
             self._withdraw(pending)
             raise
         if isinstance(reply, Failed):
-            raise _error(reply)
+            raise error_of(reply)
         return reply
 
     def _dispatch(self) -> None:
@@ -190,7 +162,7 @@ class RenderPool:
             self._begin(self._slots[index], pending)
         self._gauges()
 
-    def _begin(self, slot: _Slot, pending: _Pending) -> None:
+    def _begin(self, slot: Slot, pending: Pending) -> None:
         assert self._loop is not None and slot.proc is not None
         if pending.timer is not None:
             pending.timer.cancel()
@@ -233,7 +205,7 @@ class RenderPool:
             self._finish(slot, message)
         self._dispatch()
 
-    def _finish(self, slot: _Slot, reply: Reply) -> None:
+    def _finish(self, slot: Slot, reply: Reply) -> None:
         if slot.deadline is not None:
             slot.deadline.cancel()
         pending, slot.current = slot.current, None
@@ -256,7 +228,7 @@ class RenderPool:
             slot.state = "stopped"
             self._gauges()
             return
-        how = _describe_exit(exitcode)
+        how = describe_exit(exitcode)
         was_starting = slot.state in ("starting", "restarting", "failed")
         reason = slot.kill_reason or ("start_failed" if was_starting else "crash")
         crashed, slot.current = slot.current, None
@@ -266,7 +238,7 @@ class RenderPool:
         self.metrics.worker_restarts.labels(reason).inc()
         log.warning("worker %d (pid %s) %s: %s; restarting", slot.index, proc.pid,
                     {"timeout": "overran its deadline and was killed", "crash": "died",
-                     "start_failed": "failed to start"}[reason], how, extra=_fields(crashed, slot))
+                     "start_failed": "failed to start"}[reason], how, extra=log_fields(crashed, slot))
         slot.kill_reason = None
         if reason == "start_failed":
             slot.state, slot.failures = "failed", slot.failures + 1
@@ -277,7 +249,7 @@ class RenderPool:
             self._spawn(slot)
         self._gauges()
 
-    def _crashed(self, pending: _Pending, how: str) -> None:
+    def _crashed(self, pending: Pending, how: str) -> None:
         """The worker running ``pending`` died (not of its deadline): retry it once, at the
         head of the queue; a second crash fails it and quarantines its fingerprint."""
         assert self._loop is not None
@@ -303,7 +275,7 @@ class RenderPool:
             f"This mesh with these params is quarantined for {self.settings.poison_ttl_s} s "
             "(INKMESH_POISON_TTL_S): change the params or the mesh, and report them"))
 
-    def _overrun(self, slot: _Slot) -> None:
+    def _overrun(self, slot: Slot) -> None:
         pending = slot.current
         if pending is None or slot.proc is None:
             return
@@ -315,7 +287,7 @@ class RenderPool:
         slot.proc.kill()
         self._gauges()
 
-    def _expire(self, pending: _Pending) -> None:
+    def _expire(self, pending: Pending) -> None:
         if pending in self._queue:
             self._queue.remove(pending)
             self.metrics.rejected.labels("queue_timeout").inc()
@@ -326,14 +298,14 @@ class RenderPool:
 
     # -- helpers ---------------------------------------------------------------------------
 
-    def _spawn(self, slot: _Slot) -> None:
+    def _spawn(self, slot: Slot) -> None:
         assert self._loop is not None
         slot.state = "starting" if slot.restarts == 0 else "restarting"
         slot.proc = WorkerProcess(self._config(slot.index), self._loop,
                                   on_message=self._on_message, on_exit=self._on_exit)
         slot.proc.start()
 
-    def _respawn_failed(self, slot: _Slot) -> None:
+    def _respawn_failed(self, slot: Slot) -> None:
         if not self._closing and slot.proc is None:
             self._spawn(slot)
             slot.state = "failed"  # stays "failed" (with its detail) until Ready
@@ -346,7 +318,7 @@ class RenderPool:
                             fault_injection=s.fault_injection, log_level=s.log_level, log_format=s.log_format,
                             max_svg_bytes=s.max_svg_bytes)
 
-    def _slot_of(self, proc: WorkerProcess) -> _Slot | None:
+    def _slot_of(self, proc: WorkerProcess) -> Slot | None:
         for slot in self._slots:
             if slot.proc is proc:
                 return slot
@@ -355,7 +327,7 @@ class RenderPool:
     def _idle(self) -> bool:
         return any(s.state == "ready" for s in self._slots)
 
-    def _withdraw(self, pending: _Pending) -> None:
+    def _withdraw(self, pending: Pending) -> None:
         for slot in self._slots:  # running: tell its worker to stop after the current view
             if slot.current is pending and slot.proc is not None:
                 try:
@@ -368,7 +340,7 @@ class RenderPool:
                 pending.timer.cancel()
             self._gauges()
 
-    def _fail(self, pending: _Pending, exc: Exception) -> None:
+    def _fail(self, pending: Pending, exc: Exception) -> None:
         if pending.timer is not None:
             pending.timer.cancel()
         if not pending.future.done():
@@ -394,29 +366,3 @@ class RenderPool:
                                restarts=s.restarts, detail=s.detail) for s in self._slots]
         renderer = next((s.renderer for s in self._slots if s.renderer), None)
         return Readiness(status="ready" if self.ready else "starting", renderer=renderer, workers=workers)
-
-
-def _error(reply: Failed) -> Exception:
-    """The exception a worker reported, rebuilt from its class name in renderer.errors."""
-    cls = getattr(renderer_errors, reply.error, None)
-    if isinstance(cls, type) and issubclass(cls, InkmeshError) and not issubclass(cls, ServiceError):
-        return cls(reply.message)
-    return RenderError(reply.message)
-
-
-def _fields(pending: _Pending | None, slot: _Slot) -> dict[str, object]:
-    """Log ``extra`` naming the job's request (these lines are written outside its task)."""
-    if pending is None:
-        return job_fields(None, None, slot.index)
-    return job_fields(pending.job.request_id, pending.job.mesh_id, slot.index)
-
-
-def _describe_exit(exitcode: int | None) -> str:
-    if exitcode is None:
-        return "exit status unknown"
-    if exitcode < 0:
-        try:
-            return f"killed by {signal.Signals(-exitcode).name}"
-        except ValueError:
-            return f"killed by signal {-exitcode}"
-    return f"exit code {exitcode}"

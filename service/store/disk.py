@@ -18,8 +18,6 @@ concurrent uploads of the same mesh (same id, same bytes) cannot leave a torn fi
 from __future__ import annotations
 
 import logging
-import os
-import tempfile
 import threading
 from collections import OrderedDict
 from pathlib import Path
@@ -27,6 +25,7 @@ from pathlib import Path
 from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.errors import NotFound
+from service.files import write_atomic
 from service.store.spaces import space_dir
 
 log = logging.getLogger("inkmesh.store")
@@ -78,8 +77,8 @@ class DiskMeshStore:
                 raise LimitExceeded(f"mesh is {len(data):,} bytes; {what} at most {cap:,} bytes ({setting})")
         key = (space_dir(space), info.id)
         (self.directory / key[0]).mkdir(exist_ok=True)
-        self._write(self._mesh_path(key), data)
-        self._write(self._meta_path(key), meta)
+        write_atomic(self._mesh_path(key), data)
+        write_atomic(self._meta_path(key), meta)
         with self._lock:
             self._drop_locked(key)
             self._add_locked(key, info, size)
@@ -155,16 +154,6 @@ class DiskMeshStore:
             evicted += self._evict_locked(space)
         for key in evicted:
             self._unlink(key)
-
-    def _write(self, path: Path, data: bytes) -> None:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix="." + path.name + ".", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "wb") as f:
-                f.write(data)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
 
     def _unlink(self, key: Entry) -> None:
         self._meta_path(key).unlink(missing_ok=True)

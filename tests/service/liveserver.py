@@ -14,6 +14,7 @@ from pathlib import Path
 import httpx
 import uvicorn
 from meshgen import cube_obj
+from readiness import wait_ready
 
 from service.app import create_app
 from service.settings import Settings
@@ -50,15 +51,7 @@ class LiveServer:
         return app.state.pool.worker_pids()  # type: ignore[no-any-return,union-attr]
 
     def wait_ready(self, timeout: float = READY_TIMEOUT_S) -> None:
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            try:
-                if httpx.get(self.url + "/readyz", timeout=5).status_code == 200:
-                    return
-            except httpx.TransportError:
-                pass
-            time.sleep(0.05)
-        raise AssertionError(f"server at {self.url} not ready after {timeout} s")
+        wait_ready(self.url, timeout_s=timeout, poll_s=0.05)
 
     def wait_for(self, name: str, value: float, timeout: float = 30.0, **labels: str) -> None:
         end = time.monotonic() + timeout

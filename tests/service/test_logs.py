@@ -8,11 +8,11 @@ import logging
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import httpx
 from liveserver import CUBE, SMALL, free_port
+from readiness import wait_ready
 
 from service.logs import ContextFilter, JsonFormatter, RequestContext, current
 
@@ -52,15 +52,7 @@ def test_request_ids_reach_the_response_the_problem_and_every_log_line(tmp_path:
     proc = subprocess.Popen([str(exe), "serve"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     url = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 90
-        while True:
-            try:
-                if httpx.get(url + "/readyz", timeout=5).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert time.monotonic() < deadline and proc.poll() is None, "inkmesh serve did not become ready"
-            time.sleep(0.1)
+        wait_ready(url, timeout_s=90, alive=lambda: None if proc.poll() is None else f"exit {proc.poll()}")
         ok = httpx.post(url + "/v1/render", files={"mesh": ("cube.obj", CUBE)}, data={"params": json.dumps(SMALL)},
                         headers={"X-Request-ID": "trace-ok.1"}, timeout=30)
         assert ok.status_code == 200 and ok.headers["x-request-id"] == "trace-ok.1"

@@ -12,6 +12,7 @@ from pathlib import Path
 import httpx
 import pytest
 import uvicorn
+from readiness import wait_ready
 from webtools import CHROMIUM, WEB, WebServer, free_socket
 
 from service.app import create_app
@@ -31,16 +32,7 @@ def web_server(tmp_path_factory: pytest.TempPathFactory, meshes_dir: Path) -> It
                                            lifespan="on", timeout_graceful_shutdown=5))
     thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
     thread.start()
-    end = time.monotonic() + 120
-    while True:
-        try:
-            if httpx.get(url + "/readyz", timeout=5).status_code == 200:
-                break
-        except httpx.TransportError:
-            pass
-        if time.monotonic() > end or not thread.is_alive():
-            raise AssertionError(f"inkmesh at {url} not ready after 120 s")
-        time.sleep(0.1)
+    wait_ready(url, timeout_s=120, alive=lambda: None if thread.is_alive() else "its thread ended")
     yield WebServer(url, settings)
     server.should_exit = True
     thread.join(60)

@@ -15,6 +15,7 @@ from typing import Any
 import httpx
 import pytest
 import uvicorn
+from readiness import wait_ready
 from webtools import WEB, free_socket
 
 from service.app import create_app
@@ -36,15 +37,7 @@ def keyed_url(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     server = uvicorn.Server(uvicorn.Config(create_app(settings), log_level="warning", ws="none", lifespan="on"))
     thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
     thread.start()
-    end = time.monotonic() + 120
-    while True:
-        try:
-            if httpx.get(url + "/readyz", timeout=5).status_code == 200:
-                break
-        except httpx.TransportError:
-            pass
-        assert time.monotonic() < end and thread.is_alive(), f"inkmesh at {url} not ready"
-        time.sleep(0.1)
+    wait_ready(url, timeout_s=120, alive=lambda: None if thread.is_alive() else "its thread ended")
     yield url
     server.should_exit = True
     thread.join(60)

@@ -233,3 +233,12 @@ def test_every_wireframe_method_draws_the_asset_colors(renderer: Renderer, metho
     assert far.sum() > 300
     assert np.abs(wired.reshape(-1, 4)[far].astype(int) - flat.reshape(-1, 4)[far].astype(int)).max() <= 1
     assert len(np.unique(wired.reshape(-1, 4)[far, :3], axis=0)) > 50  # interpolated vertex colors
+
+
+@pytest.mark.parametrize(("preset", "paper"), [("ink", (255, 255, 255)), ("sketch", (0xFB, 0xF8, 0xF0))])
+def test_paper_presets_keep_their_paper_on_a_colored_asset(renderer: Renderer, preset: str, paper: tuple[int, ...]) -> None:
+    prepared = renderer.load(vertex_colored_ply(), "cube.ply")
+    image, meta = render(renderer, prepared, {"preset": preset})
+    keep = interior(cast(prepared.mesh, meta)[0])
+    on_paper = (image.reshape(-1, 4)[keep, :3] == paper).all(axis=1).mean()
+    assert on_paper > 0.9, on_paper  # the fill is the paper (lines cross a few pixels), not the vertex colors

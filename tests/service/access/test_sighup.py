@@ -14,6 +14,7 @@ from pathlib import Path
 import httpx
 from keyed import KEYS, keys_file
 from liveserver import free_port
+from readiness import wait_ready
 
 from service.keys import hash_key
 
@@ -37,15 +38,7 @@ def test_sighup_reloads_the_keys_file(tmp_path: Path) -> None:
     proc = subprocess.Popen([str(exe), "serve"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     url = f"http://127.0.0.1:{port}"
     try:
-        end = time.monotonic() + 90
-        while True:
-            try:
-                if httpx.get(url + "/readyz", timeout=5).status_code == 200:
-                    break
-            except httpx.TransportError:
-                pass
-            assert time.monotonic() < end and proc.poll() is None, "inkmesh serve did not become ready"
-            time.sleep(0.1)
+        wait_ready(url, timeout_s=90, alive=lambda: None if proc.poll() is None else f"exit {proc.poll()}")
         wait_for_status(url, KEYS["alice"], 200)
         wait_for_status(url, "carol-key", 401)
         path.write_text(json.dumps({"carol": {"sha256": hash_key("carol-key")}}), encoding="utf-8")
