@@ -6,13 +6,16 @@ from __future__ import annotations
 
 import json
 import subprocess
+import typing
 from pathlib import Path
 from typing import Any
 
 import PIL.Image
 import pytest
 import trimesh
+from api_schemas.request import RenderRequest
 from assetgen import QUAD_UV, checker, quad, textured
+from pydantic import BaseModel
 from trimesh.visual.material import PBRMaterial
 from webtools import WebServer
 
@@ -60,6 +63,7 @@ def test_the_page_loads_with_presets_samples_and_a_label_on_every_control(seen: 
     assert {"toon", "hidden_line", "technical"} <= set(loaded["presets"])
     assert "fandisk.obj" in loaded["samples"]
     assert loaded["unlabelled"] == []
+    assert loaded["duplicate_ids"] == []
 
 
 def test_an_uploaded_mesh_is_rendered_and_the_gl_renderer_shown(seen: dict[str, Any]) -> None:
@@ -200,3 +204,79 @@ def test_the_plotter_preview_draws_the_page_and_shows_the_pen_up_travel(seen: di
         return float(text.split()[3])
 
     assert 0 < travel(optimized["travel"]) < travel(plotter["none"])
+
+
+def test_every_line_type_has_its_own_stroke_controls_and_a_preset_style_can_be_dropped(seen: dict[str, Any]) -> None:
+    strokes = step(seen, "stroke_types")
+    applied = strokes["applied"]
+    assert applied["request"] == {"preset": "ink"}  # the controls show the preset exactly
+    assert applied["types"] == ["silhouette", "crease", "boundary", "material_boundary", "intersection",
+                                "light_contour", "wireframe"]
+    assert applied["flags"] == [True, True, True, False]  # ink styles silhouettes, creases, boundaries
+    assert strokes["tab"] == {"boundary": True, "silhouette": False}
+    assert strokes["dropped"]["lines"]["boundary"]["stroke"] is None
+    styled = strokes["styled"]["lines"]["light_contour"]
+    assert styled["enabled"] is True and styled["stroke"]["dash"] == [5, 5]
+    assert strokes["before"] != strokes["after"]
+
+
+def test_hidden_lines_get_a_style_per_occlusion_level(seen: dict[str, Any]) -> None:
+    levels = step(seen, "level_styles")
+    assert levels["applied"]["styles"] == "2" and levels["applied"]["color2"] == "#8fb2e8"
+    assert levels["applied"]["request"] == {"preset": "blueprint"}
+    sent = levels["widened"]["request"]["lines"]["hidden"]["style_by_level"]
+    assert [s["width"] for s in sent] == [3, 1] and [s["dash"] for s in sent] == [6, 3]
+    assert levels["widened"]["image"] != levels["before"]
+    hidden = levels["off"]["lines"]["hidden"]
+    assert hidden == {"mode": "off", "levels": None, "style_by_level": None}  # rendered, not refused
+    assert levels["hidden"] is True
+
+
+def test_each_hatch_band_gets_its_spacing_and_angle(seen: dict[str, Any]) -> None:
+    bands = step(seen, "hatch_bands")
+    # the service's defaults for 4 bands of width 1: 4 x 1.5^k, the lightest blank; band 5 hidden
+    assert bands["defaults"] == [["4", True], ["6", True], ["9", True], ["0", True], ["20.25", False]]
+    fill = bands["request"]["fill"]
+    assert fill["spacing"] == [3, 6, 9, 0] and fill["angles"] == [45, -30, 45, 45]
+    assert bands["before"] != bands["after"]
+
+
+def test_every_preset_applied_to_the_controls_sends_back_exactly_the_preset(seen: dict[str, Any]) -> None:
+    presets = step(seen, "presets_shown_exactly")
+    assert list(presets) == step(seen, "loaded")["presets"]
+    for name, shown in presets.items():
+        assert shown["request"] == {"preset": name}, (name, shown["request"])
+        assert shown["status"] == "done", name
+
+
+def _leaf_paths(model: type[BaseModel], prefix: str = "") -> set[str]:
+    """Every scalar field of a request model, dotted; a list of models (style_by_level) by
+    its items' fields, unions by every member's fields."""
+    paths: set[str] = set()
+    for name, field in model.model_fields.items():
+        members = _models(field.annotation)
+        if members:
+            for member in members:
+                paths |= _leaf_paths(member, f"{prefix}{name}.")
+        else:
+            paths.add(prefix + name)
+    return paths
+
+
+def _models(tp: Any) -> list[type[BaseModel]]:
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        return [tp]
+    return [m for arg in typing.get_args(tp) for m in _models(arg)]
+
+
+# The page's own controls that stand for request fields they assemble (lists of styles)
+_ASSEMBLED = {"ui.level1.mode": "lines.hidden.style_by_level.mode", "ui.level1.color": "lines.hidden.style_by_level.color",
+              "ui.level1.width": "lines.hidden.style_by_level.width", "ui.level1.dash": "lines.hidden.style_by_level.dash",
+              "ui.band1.spacing": "fill.spacing", "ui.band1.angle": "fill.angles"}
+
+
+def test_every_fill_and_line_field_of_the_request_has_a_control(seen: dict[str, Any]) -> None:
+    shown = set(step(seen, "loaded")["paths"])
+    covered = {p for p in shown if not p.startswith("ui.")} | {_ASSEMBLED[p] for p in shown if p in _ASSEMBLED}
+    wanted = {p for p in _leaf_paths(RenderRequest) if p.startswith(("fill.", "lines."))}
+    assert sorted(wanted - covered) == []

@@ -91,6 +91,8 @@ try {
       title: await page.title(),
       presets: await page.$$eval("#preset option", (os) => os.map((o) => o.value)),
       samples: await page.$$eval("#sample option", (os) => os.map((o) => o.value).filter(Boolean)),
+      paths: await page.$$eval("[data-path]", (els) => els.map((el) => el.dataset.path)),
+      duplicate_ids: await page.$$eval("[id]", (els) => els.map((el) => el.id).filter((id, i, ids) => ids.indexOf(id) !== i)),
       unlabelled: await page.$$eval("input, select, button", (els) => els
         .filter((el) => !el.labels?.length && !el.getAttribute("aria-label") && !(el.tagName === "BUTTON" && el.textContent.trim()))
         .map((el) => el.id || el.outerHTML.slice(0, 60))),
@@ -155,7 +157,8 @@ try {
   await step("abort", async () => {
     // hold the next render 1.5 s in the browser; a change meanwhile must abort it
     const failed = [];
-    page.on("requestfailed", (r) => { if (r.url().endsWith("/render")) failed.push(r.failure()?.errorText); });
+    const onFailed = (r) => { if (r.url().endsWith("/render")) failed.push(r.failure()?.errorText); };
+    page.on("requestfailed", onFailed);
     await page.route("**/render", async (route) => {
       await new Promise((r) => setTimeout(r, 1500));
       await route.continue().catch(() => {});
@@ -166,6 +169,7 @@ try {
     await page.fill("#halo-width", "0");
     await waitRender(n);
     await page.waitForTimeout(1500);
+    page.off("requestfailed", onFailed); // later steps abort renders of their own
     return { failed, renders: (await renders()) - n, halo: await page.inputValue("#halo-width") };
   });
 
@@ -294,6 +298,91 @@ try {
     return { optimized, none: await page.textContent("#travel"),
              controls: await page.$$eval("#hatch-space, #hatch-bands, #page, #units, #margin, #pen-order",
                                          (els) => els.map((el) => [el.id, el.value])) };
+  });
+
+  await step("presets_shown_exactly", async () => {
+    // every preset, once applied, is exactly what the controls send back: nothing rounded
+    // to a control's step, nothing the controls cannot show
+    const seen = {};
+    for (const name of await page.$$eval("#preset option", (os) => os.map((o) => o.value))) {
+      const n = await renders();
+      await page.selectOption("#preset", name);
+      await page.waitForFunction(([n0]) => {
+        const el = document.querySelector("#view");
+        return Number(el.dataset.renders) > n0 && ["done", "error"].includes(el.dataset.status);
+      }, [n], WAIT);
+      seen[name] = { request: JSON.parse(await page.textContent("#request-json")),
+                     status: await page.$eval("#view", (el) => el.dataset.status) };
+    }
+    return seen;
+  });
+
+  await step("stroke_types", async () => {
+    let n = await renders();
+    await page.selectOption("#preset", "ink"); // styles silhouettes, creases and boundaries
+    await waitRender(n);
+    const checked = (sel) => page.$eval(sel, (el) => el.checked);
+    const shownNow = (sel) => page.$eval(sel, (el) => !el.closest(".field").hidden);
+    const applied = { request: JSON.parse(await page.textContent("#request-json")),
+                      types: await page.$$eval("#stroke-type option", (os) => os.map((o) => o.value)),
+                      flags: [await checked("#stroke-on"), await checked("#crease-stroke-on"), await checked("#boundary-stroke-on"),
+                              await checked("#intersection-stroke-on")] };
+    await page.selectOption("#stroke-type", "boundary");
+    const tab = { boundary: await shownNow("#boundary-taper-start"), silhouette: await shownNow("#taper-start") };
+    n = await renders();
+    await page.uncheck("#boundary-stroke-on");
+    await waitRender(n);
+    const dropped = JSON.parse(await page.textContent("#request-json"));
+    n = await renders();
+    await page.check("#light-contour-on");
+    await waitRender(n);
+    const before = await shown();
+    await page.selectOption("#stroke-type", "light_contour");
+    n = await renders();
+    await page.check("#light-contour-stroke-on");
+    await page.fill("#light-contour-stroke-dash", "5");
+    await page.dispatchEvent("#light-contour-stroke-dash", "change");
+    await waitRender(n);
+    await page.locator("#section-stroke").screenshot({ path: join(out, "strokes-section.png") });
+    return { applied, tab, dropped, before: before.sha256, after: (await shown()).sha256,
+             styled: JSON.parse(await page.textContent("#request-json")) };
+  });
+
+  await step("level_styles", async () => {
+    let n = await renders();
+    await page.selectOption("#preset", "blueprint"); // hidden lines dashed, two levels styled
+    await waitRender(n);
+    const applied = { styles: await page.inputValue("#level-styles"), color2: await page.inputValue("#level2-color"),
+                      request: JSON.parse(await page.textContent("#request-json")) };
+    const before = await shown();
+    n = await renders();
+    await page.fill("#level1-width", "3");
+    await waitRender(n);
+    const widened = { request: JSON.parse(await page.textContent("#request-json")), image: (await shown()).sha256 };
+    n = await renders();
+    await page.selectOption("#hidden-mode", "off"); // the preset's levels must go with it
+    await waitRender(n);
+    return { applied, before: before.sha256, widened, off: JSON.parse(await page.textContent("#request-json")),
+             hidden: await page.$eval("#level1-width", (el) => el.closest(".field").hidden) };
+  });
+
+  await step("hatch_bands", async () => {
+    let n = await renders();
+    await page.selectOption("#fill-mode", "hatch");
+    await waitRender(n);
+    await page.check("#bands-custom");
+    const defaults = await page.$$eval("#band1-spacing, #band2-spacing, #band3-spacing, #band4-spacing, #band5-spacing",
+                                       (els) => els.map((el) => [el.value, !el.closest(".field").hidden]));
+    const before = await shown();
+    n = await renders();
+    await page.fill("#band1-spacing", "3");
+    await page.dispatchEvent("#band1-spacing", "change");
+    await page.fill("#band2-angle", "-30");
+    await page.dispatchEvent("#band2-angle", "change");
+    await waitRender(n);
+    await page.screenshot({ path: join(out, "hatch-bands-1280x800.png") });
+    return { defaults, before: before.sha256, after: (await shown()).sha256,
+             request: JSON.parse(await page.textContent("#request-json")) };
   });
 
   await step("asset_colors", async () => {

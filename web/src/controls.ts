@@ -1,7 +1,7 @@
 // The form: labelled inputs built from fields.ts, their values by RenderRequest path, which
 // of them currently apply (fill mode, enabling checkboxes), and an error slot beside each.
 
-import { FIELDS, SECTIONS, type Field, type Value } from "./fields";
+import { BANDS, FIELDS, SECTIONS, type Field, type Value } from "./fields";
 import { toneRamp } from "./tones";
 
 type Input = HTMLInputElement | HTMLSelectElement;
@@ -91,6 +91,7 @@ export class Form {
     const changed = (): void => {
       this.clearError(field.path);
       if (field.path === "ui.custom_tones" || field.path === "fill.tones.count") this.syncTones(field.path === "ui.custom_tones");
+      if (field.path === "ui.custom_bands" && this.value("ui.custom_bands")) this.fillBands(null, null);
       this.refresh();
       this.onChange(field);
     };
@@ -135,6 +136,19 @@ export class Form {
     this.syncTones(false);
   }
 
+  /** Set the per-band spacing and angle controls: from the lists given, the rest from the
+   * service's defaults (the lightest band blank, band k 4 × width × 1.5^k apart, 45°). */
+  fillBands(spacing: number[] | null, angles: number[] | null): void {
+    const count = Math.round(Number(this.value("fill.bands")) || 4);
+    const width = Number(this.value("fill.width")) || 1;
+    for (const band of BANDS) {
+      const k = band - 1;
+      const fallback = k === count - 1 ? 0 : Math.round(4 * width * 1.5 ** k * 100) / 100;
+      this.set(`ui.band${band}.spacing`, spacing?.[k] ?? fallback);
+      this.set(`ui.band${band}.angle`, angles?.[k] ?? 45);
+    }
+  }
+
   /** Rebuild the tone pickers: from the ramp when just switched on, else keep and resize. */
   private syncTones(fromRamp: boolean): void {
     const count = Math.max(2, Math.min(16, Math.round(Number(this.value("fill.tones.count")) || 3)));
@@ -154,8 +168,18 @@ export class Form {
     });
   }
 
+  /** Whether the field applies to the current fill mode etc.: its `when` holds, and the
+   * field `when` names applies too (a level's style only while hidden lines are drawn). */
   private visible(field: Field): boolean {
-    return !field.when || field.when.values.includes(this.value(field.when.path) as Value);
+    if (!field.when) return true;
+    if (!field.when.values.includes(this.value(field.when.path) as Value)) return false;
+    const parent = FIELDS.find((f) => f.path === field.when!.path);
+    return !parent || this.visible(parent);
+  }
+
+  /** Whether the field is on the tab shown now (fields on another tab still apply). */
+  private onTab(field: Field): boolean {
+    return !field.tab || this.value(field.tab.path) === field.tab.value;
   }
 
   private enabled(field: Field): boolean {
@@ -172,7 +196,7 @@ export class Form {
   refresh(): void {
     for (const field of FIELDS) {
       const wrap = this.wrappers.get(field.path)!;
-      wrap.hidden = !this.visible(field);
+      wrap.hidden = !this.visible(field) || !this.onTab(field);
       this.inputs.get(field.path)!.disabled = !this.enabled(field);
       const out = this.outputs.get(field.path);
       if (out) out.value = format(field, this.value(field.path) ?? "");
@@ -194,6 +218,8 @@ export class Form {
     slot.hidden = false;
     const input = path === "fill.tones" ? this.toneList : this.inputs.get(path);
     input?.setAttribute("aria-invalid", "true");
+    const field = FIELDS.find((f) => f.path === path);
+    if (field?.tab) { this.set(field.tab.path, field.tab.value); this.refresh(); }
     const wrap = this.wrappers.get(path);
     if (wrap?.hidden) wrap.hidden = false;
     slot.scrollIntoView({ block: "nearest" });
