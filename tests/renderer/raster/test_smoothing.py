@@ -10,6 +10,7 @@ from scipy import ndimage  # type: ignore[import-untyped]
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
+from renderer.prepared import PreparedMesh
 
 SIZE = 200
 
@@ -68,9 +69,37 @@ def test_noise_breaks_the_bands_and_smoothing_mends_them(renderer: Renderer, cle
     smoothed = toon(renderer, noisy, 8)
     assert regions(smoothed) <= 4
     # What still differs from the clean sphere is the displaced geometry itself (outline and
-    # band edges move by a pixel): measured 6.2 % of the pixels against 11.1 % unsmoothed.
+    # band edges move by a pixel): measured 6.2 % of the pixels against 11.1 % unsmoothed;
+    # the test below shows the sphere's own normals on this geometry differ by 6.6 %.
     differ = (smoothed != clean).any(axis=-1).mean()
     assert differ <= 0.6 * (rough != clean).any(axis=-1).mean() and differ <= 0.07, differ
+
+
+@pytest.mark.parametrize("noise", [0.15, 0.4])
+def test_smoothing_recovers_the_shading_of_the_surface_the_scan_was_taken_of(
+        renderer: Renderer, clean: np.ndarray, noise: float, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The clean sphere's image is out of reach on displaced geometry (the outline itself
+    moves), so the oracle is the noisy mesh shaded with the true sphere's normals: radial at
+    every vertex. Smoothing must come within 2 % of its pixels; unsmoothed is far off."""
+    noisy = sphere(noise)
+    rough, smoothed = toon(renderer, noisy, 0), toon(renderer, noisy, 8)
+
+    def radial(self: PreparedMesh, smoothing: int) -> np.ndarray:
+        v = self.mesh.vertices.astype(np.float64) - self.center
+        return (v / np.linalg.norm(v, axis=1, keepdims=True)).astype(np.float32)[self.mesh.faces]
+
+    monkeypatch.setattr(PreparedMesh, "shading_normals", radial)
+    own = Renderer()  # its own GPU caches: the fill's normals are uploaded per renderer
+    try:
+        ideal = toon(own, noisy, 8)
+    finally:
+        own.close()
+    assert regions(ideal) == 3
+    geometry = (ideal != clean).any(axis=-1).mean()  # what the displacement alone changes
+    assert geometry > 0.02  # measured 2.8 % (noise 0.15) and 6.6 % (0.4): the oracle is needed
+    assert (rough != ideal).any(axis=-1).mean() > 0.02  # measured 2.8 % and 9.0 %
+    differ = (smoothed != ideal).any(axis=-1).mean()
+    assert differ <= 0.02, differ  # measured 0.56 % and 0.77 %
 
 
 def test_smoothing_leaves_the_outline_and_the_clean_sphere(renderer: Renderer, clean: np.ndarray) -> None:
