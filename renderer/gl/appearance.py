@@ -16,7 +16,8 @@ import moderngl
 import numpy as np
 
 from renderer.assets.materials import AlphaMode, Material
-from renderer.assets.textures import Filter, Texture, Wrap
+from renderer.assets.textures import Filter, Texture
+from renderer.gl import raw
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.lru import LRU
 from renderer.mesh import Mesh
@@ -42,9 +43,8 @@ def _gl_texture(ctx: moderngl.Context, texture: Texture) -> moderngl.Texture:
     if mipmapped:
         gl.build_mipmaps()
     gl.filter = (int(sampler.min_filter), int(sampler.mag_filter))
-    # moderngl offers repeat or clamp; MIRRORED_REPEAT reads as REPEAT (documented).
-    gl.repeat_x = sampler.wrap_s != Wrap.CLAMP_TO_EDGE
-    gl.repeat_y = sampler.wrap_t != Wrap.CLAMP_TO_EDGE
+    # moderngl says repeat or clamp only: the glTF enums are GL's own, set as they are
+    raw.texture_wrap(gl.glo, int(sampler.wrap_s), int(sampler.wrap_t))
     return gl
 
 

@@ -1,5 +1,5 @@
 """The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
-buffers, which EGL context is current).
+buffers, mirrored texture wrapping, which EGL context is current).
 
 GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
 one moderngl made current); EGL calls through ``libEGL.so.1``, the library glcontext loads.
@@ -21,6 +21,8 @@ GL_STENCIL_BUFFER_BIT = 0x00000400
 GL_ALWAYS, GL_NOTEQUAL, GL_EQUAL = 0x0207, 0x0205, 0x0202
 GL_KEEP, GL_REPLACE, GL_ZERO = 0x1E00, 0x1E01, 0
 GL_FRAMEBUFFER_BINDING = 0x8CA6
+GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
+GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
 
 _u = ctypes.c_uint
 _i = ctypes.c_int
@@ -127,3 +129,16 @@ def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
 def clear_stencil(value: int = 0) -> None:
     _fn("glClearStencil", _i)(value)
     _fn("glClear", _u)(GL_STENCIL_BUFFER_BIT)
+
+
+def texture_wrap(texture: int, wrap_s: int, wrap_t: int) -> None:
+    """Set the wrap modes (GL enums, e.g. GL_MIRRORED_REPEAT, which moderngl's ``repeat_x``
+    cannot say) of the 2D texture ``texture`` (a moderngl ``glo``); the binding is restored."""
+    previous = _i(0)
+    get = _lib().glGetIntegerv
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
+    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap_s)
+    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap_t)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)

@@ -17,11 +17,24 @@ import pytest
 import trimesh
 
 sys.path.append(str(Path(__file__).resolve().parents[2]))  # tests/: assetgen, meshgen
-from assetgen import RED_FACTOR, masked_glb, two_material_glb, vertex_colored_ply  # noqa: E402
+import PIL.Image  # noqa: E402
+from assetgen import (  # noqa: E402
+    QUAD_UV,
+    RED_FACTOR,
+    edit_glb,
+    export,
+    masked_glb,
+    pbr,
+    quad,
+    textured,
+    two_material_glb,
+    vertex_colored_ply,
+)
 from meshgen import CUBE_CORNERS, CUBE_QUADS  # noqa: E402
 
 from api_schemas.request import RenderRequest  # noqa: E402
 from renderer import Renderer  # noqa: E402
+from renderer.assets import Wrap  # noqa: E402
 from renderer.mesh import Mesh  # noqa: E402
 from renderer.prepared import PreparedMesh  # noqa: E402
 from renderer.raster.png import read_png_text  # noqa: E402
@@ -242,3 +255,47 @@ def test_paper_presets_keep_their_paper_on_a_colored_asset(renderer: Renderer, p
     keep = interior(cast(prepared.mesh, meta)[0])
     on_paper = (image.reshape(-1, 4)[keep, :3] == paper).all(axis=1).mean()
     assert on_paper > 0.9, on_paper  # the fill is the paper (lines cross a few pixels), not the vertex colors
+
+
+# a 4 x 1 texture, read NEAREST: texel column k has a color of its own
+STRIPES = np.array([[[230, 30, 30, 255], [30, 200, 30, 255], [30, 30, 230, 255], [230, 200, 30, 255]]], np.uint8)
+
+
+def wrapped(u: np.ndarray, wrap: Wrap) -> np.ndarray:
+    """GL's wrap of texture coordinate ``u`` to [0, 1] (the oracle: the GL spec's formulas)."""
+    if wrap is Wrap.REPEAT:
+        return u - np.floor(u)
+    if wrap is Wrap.MIRRORED_REPEAT:
+        t = np.mod(u, 2.0)
+        return np.where(t > 1.0, 2.0 - t, t)
+    return np.clip(u, 0.0, 1.0)
+
+
+@pytest.mark.parametrize("wrap", list(Wrap))
+def test_the_samplers_wrap_mode_reads_uvs_outside_the_unit_square(renderer: Renderer, wrap: Wrap) -> None:
+    """The quad's UVs run from -1 to 2 in u: each wrap mode repeats, mirrors or clamps the
+    stripes as the GL spec says, texel for texel, at every interior pixel."""
+    uv = np.c_[QUAD_UV[:, 0] * 3 - 1, QUAD_UV[:, 1]]
+    material = pbr(name="stripes", baseColorTexture=PIL.Image.fromarray(STRIPES, "RGBA"))
+
+    def edit(doc: dict[str, Any]) -> None:
+        doc["samplers"] = [{"wrapS": int(wrap), "wrapT": int(wrap), "minFilter": 9728, "magFilter": 9728}]
+        doc["textures"][0]["sampler"] = 0
+
+    glb = edit_glb(export(trimesh.Scene(textured(quad(), uv, material)), "glb"), edit)
+    prepared = renderer.load(glb, f"stripes-{wrap.name}.glb")
+    image, meta = render(renderer, prepared, {"camera": {"azimuth": 0, "elevation": 0, "projection": "orthographic"},
+                                              "fill": {"mode": "flat"}})
+    hit, points, triangles = cast(prepared.mesh, meta)
+    keep = interior(hit)
+    face = hit[keep]
+    u = np.einsum("nk,nkc->nc", bary(triangles, face, points[keep]), prepared.mesh.corner_uv[face])[:, 0]
+    x = wrapped(u, wrap) * STRIPES.shape[1]
+    raw = u * STRIPES.shape[1]  # texel borders (and a mirror's folds) at whole numbers, in every mode
+    clear = np.abs(raw - np.round(raw)) > 0.1
+    column = np.minimum(np.floor(x), STRIPES.shape[1] - 1).astype(int)[clear]
+    got = image.reshape(-1, 4)[keep, :3][clear].astype(int)
+    assert clear.sum() > 1500
+    np.testing.assert_array_equal(got, STRIPES[0, column, :3])
+    # every mode is told apart from the others: the u < 0 third differs between all three
+    assert len({tuple(c) for c in got[u[clear] < -0.1]}) >= (1 if wrap is Wrap.CLAMP_TO_EDGE else 4)
