@@ -34,6 +34,7 @@ from renderer.assets.scene import (
     bake,
     read_only,
 )
+from renderer.assets.threemf import attach_3mf_colors
 from renderer.assets.trimesh_look import PlainLook
 from renderer.assets.upload import Upload, open_upload
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
@@ -272,6 +273,8 @@ def _parse(upload: Upload) -> tuple[trimesh.Scene, Look]:
         look = obj.ObjLook(resolver)
     if fmt == "off":
         attach_coff_colors(scene, data)
+    if fmt == "3mf":
+        look.warnings.extend(attach_3mf_colors(scene, data))
     return scene, look
 
 

@@ -270,3 +270,58 @@ def grid_glb(faces: int, *, texture_side: int | None = None, uv: bool = True) ->
     elif uv:
         grid = textured(grid, np.c_[u.ravel(), v.ravel()], pbr(name="flat", baseColorFactor=RED_FACTOR))
     return export(trimesh.Scene(grid), "glb")
+
+
+THREEMF_BASE = [(220, 40, 40, 255), (40, 160, 60, 255)]  # the box's base materials
+THREEMF_GROUP = [(250, 200, 0, 255), (0, 90, 220, 255), (240, 240, 240, 255)]  # the quad's color group
+
+
+def colored_3mf() -> tuple[bytes, list[tuple[int, int, int, int]], list[tuple[int, ...]]]:
+    """A 3MF written by hand (trimesh's exporter writes no colors): object ``box`` (a 2-unit
+    box, faces 0..5 base material 0, the rest base material 1 by the object's default) and
+    object ``quad`` (the unit square at z = 2, a color group: corners colored per vertex,
+    vertex i -> entry i % 3). Returns the file, the box's per-face and the quad's per-corner
+    colors (face-major)."""
+    box = trimesh.creation.box(extents=(2.0, 2.0, 2.0))
+    square = quad(2.0)
+
+    def mesh_xml(mesh: trimesh.Trimesh, triangle: Callable[[int, NDArray[np.int64]], str]) -> str:
+        vertices = "".join(f'<vertex x="{x!r}" y="{y!r}" z="{z!r}"/>' for x, y, z in mesh.vertices.tolist())
+        triangles = "".join(triangle(i, f) for i, f in enumerate(np.asarray(mesh.faces)))
+        return f"<mesh><vertices>{vertices}</vertices><triangles>{triangles}</triangles></mesh>"
+
+    def box_triangle(i: int, f: NDArray[np.int64]) -> str:
+        own = ' pid="1" p1="0"' if i < 6 else ""  # the rest take the object's pid/pindex
+        return f'<triangle v1="{f[0]}" v2="{f[1]}" v3="{f[2]}"{own}/>'
+
+    def quad_triangle(i: int, f: NDArray[np.int64]) -> str:
+        return (f'<triangle v1="{f[0]}" v2="{f[1]}" v3="{f[2]}" pid="2" '
+                f'p1="{f[0] % 3}" p2="{f[1] % 3}" p3="{f[2] % 3}"/>')
+
+    def hex_color(c: tuple[int, ...]) -> str:
+        return "#" + "".join(f"{v:02X}" for v in c)
+
+    model = (
+        '<?xml version="1.0" encoding="UTF-8"?>'
+        '<model unit="millimeter" xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02" '
+        'xmlns:m="http://schemas.microsoft.com/3dmanufacturing/material/2015/02"><resources>'
+        '<basematerials id="1">' + "".join(f'<base name="m{i}" displaycolor="{hex_color(c)}"/>'
+                                           for i, c in enumerate(THREEMF_BASE)) + "</basematerials>"
+        '<m:colorgroup id="2">' + "".join(f'<m:color color="{hex_color(c)}"/>' for c in THREEMF_GROUP) + "</m:colorgroup>"
+        f'<object id="3" name="box" type="model" pid="1" pindex="1">{mesh_xml(box, box_triangle)}</object>'
+        f'<object id="4" name="quad" type="model">{mesh_xml(square, quad_triangle)}</object>'
+        '</resources><build><item objectid="3"/><item objectid="4"/></build></model>'
+    )
+    files = {
+        "[Content_Types].xml": b'<?xml version="1.0" encoding="UTF-8"?><Types xmlns="http://schemas.openxmlformats.org/'
+        b'package/2006/content-types"><Default Extension="rels" ContentType="application/vnd.openxmlformats-package.'
+        b'relationships+xml"/><Default Extension="model" ContentType="application/vnd.ms-package.3dmanufacturing-'
+        b'3dmodel+xml"/></Types>',
+        "_rels/.rels": b'<?xml version="1.0" encoding="UTF-8"?><Relationships xmlns="http://schemas.openxmlformats.org/'
+        b'package/2006/relationships"><Relationship Target="/3D/3dmodel.model" Id="rel0" Type="http://schemas.'
+        b'microsoft.com/3dmanufacturing/2013/01/3dmodel"/></Relationships>',
+        "3D/3dmodel.model": model.encode(),
+    }
+    box_colors = [THREEMF_BASE[0] if i < 6 else THREEMF_BASE[1] for i in range(len(box.faces))]
+    quad_colors = [THREEMF_GROUP[v % 3] for v in np.asarray(square.faces).ravel().tolist()]
+    return zip_files(files), box_colors, quad_colors

@@ -3,12 +3,16 @@ appearance dropped with degenerate faces, and Mesh's defaults for code that buil
 
 from __future__ import annotations
 
+import io
+import zipfile
+
 import numpy as np
 import pytest
 import trimesh
 from assetgen import (
     CORNERS,
     PLY_COLORS,
+    colored_3mf,
     corner_index,
     export,
     face_colored_ply,
@@ -97,3 +101,30 @@ def test_appearance_arrays_must_match_the_faces() -> None:
             source_format="obj",
             corner_uv=np.zeros((1, 3, 2), np.float32),
         )
+
+
+def test_3mf_base_materials_and_color_groups_color_their_triangles() -> None:
+    data, box_colors, quad_colors = colored_3mf()
+    mesh = load_mesh(data, "part.3mf")
+    assert mesh.parts == ("box", "quad") and mesh.corner_color is not None and mesh.warnings == ()
+    box = mesh.face_part == mesh.parts.index("box")
+    assert box.sum() == 12 and (~box).sum() == 2
+    want_box = np.repeat(np.array(box_colors, np.float32)[:, None, :] / 255, 3, axis=1)
+    # faces keep their file order through the merge (no face is degenerate)
+    np.testing.assert_allclose(mesh.corner_color[box], want_box, atol=1e-6)
+    np.testing.assert_allclose(mesh.corner_color[~box].reshape(-1, 4), np.array(quad_colors, np.float32) / 255,
+                               atol=1e-6)
+
+
+def test_3mf_colors_from_a_texture_group_are_named_as_not_read() -> None:
+    data, _, _ = colored_3mf()
+    with zipfile.ZipFile(io.BytesIO(data)) as archive:
+        members = {info.filename: archive.read(info) for info in archive.infolist()}
+    model = members["3D/3dmodel.model"].decode()
+    model = model.replace('<m:colorgroup id="2">', '<m:texture2dgroup id="5" texid="9"/><m:colorgroup id="2">')
+    model = model.replace('pid="2" p1=', 'pid="5" p1=')
+    members["3D/3dmodel.model"] = model.encode()
+    mesh = load_mesh(zip_files(members), "part.3mf")
+    assert any("'quad' is textured (texture2dgroup)" in w for w in mesh.warnings), mesh.warnings
+    assert mesh.corner_color is not None  # the box keeps its base materials
+    np.testing.assert_array_equal(mesh.corner_color[mesh.face_part == mesh.parts.index("quad")], 1.0)

@@ -21,6 +21,7 @@ import PIL.Image  # noqa: E402
 from assetgen import (  # noqa: E402
     QUAD_UV,
     RED_FACTOR,
+    colored_3mf,
     edit_glb,
     export,
     masked_glb,
@@ -120,9 +121,14 @@ def expected_flat(mesh: Mesh, hit: np.ndarray, points: np.ndarray, triangles: np
     return out
 
 
-@pytest.mark.parametrize("asset", ["vertex-colored ply", "textured two-material glb"])
+ASSETS = {"vertex-colored ply": lambda: (vertex_colored_ply(), "cube.ply"),
+          "textured two-material glb": lambda: (two_material_glb(), "a.glb"),
+          "colored 3mf": lambda: (colored_3mf()[0], "part.3mf")}
+
+
+@pytest.mark.parametrize("asset", list(ASSETS))
 def test_flat_is_the_asset_color_at_every_interior_pixel(renderer: Renderer, asset: str) -> None:
-    data, name = (vertex_colored_ply(), "cube.ply") if asset.startswith("vertex") else (two_material_glb(), "a.glb")
+    data, name = ASSETS[asset]()
     prepared = renderer.load(data, name)
     image, meta = render(renderer, prepared, {"fill": {"mode": "flat"}})
     hit, points, triangles = cast(prepared.mesh, meta)
