@@ -17,6 +17,7 @@ import trimesh
 from numpy.typing import NDArray
 
 from renderer.assets.materials import Material
+from renderer.assets.threemf import FACE_MATERIALS
 from renderer.types import Mask
 
 CornerUV = NDArray[np.float32]  # (f, 3, 2) texture coordinates per triangle corner
@@ -121,7 +122,17 @@ def bake(scene: trimesh.Scene, look: Look) -> Baked:
             found += [] if read is None else [read]
         material = -1 if visual_material is None else material_index[id(visual_material)]
         part = parts.setdefault(look.part(scene, node, geometry), len(parts))
-        material_ids.append(np.full(len(corners), material, dtype=np.int32))
+        own = geometry.metadata.get(FACE_MATERIALS)  # materials per face (3MF base materials)
+        if own is not None:
+            local, materials = own
+            for m in materials:
+                if id(m) not in material_index:
+                    material_index[id(m)] = len(found)
+                    found.append(m)
+            mapping = np.array([material_index[id(m)] for m in materials] + [material], dtype=np.int32)
+            material_ids.append(mapping[np.where(local >= 0, local, len(materials))])
+        else:
+            material_ids.append(np.full(len(corners), material, dtype=np.int32))
         part_ids.append(np.full(len(corners), part, dtype=np.int32))
     appearance = Appearance(
         corner_uv=_stack(uvs, faces, (3, 2), 0.0),

@@ -1,15 +1,17 @@
-"""3MF: the colors of base materials and color groups, which trimesh's 3MF reader skips.
+"""3MF: base materials and color groups, which trimesh's 3MF reader skips.
 
-A 3MF model part lists its resources (``<basematerials>`` with ``displaycolor``s,
-``<m:colorgroup>`` with ``color``s) and objects whose triangles point into them: ``pid``
-names the resource, ``p1``/``p2``/``p3`` the entry at each corner (``p2`` and ``p3`` default to
-``p1``; a base material colors the whole triangle by ``p1``), and an object's ``pid`` /
-``pindex`` apply to triangles that name none. Colors are sRGB ``#RRGGBB[AA]``, used as stored.
+A 3MF model part lists its resources (``<basematerials>`` of named ``<base>``s with a
+``displaycolor``, ``<m:colorgroup>`` of ``color``s) and objects whose triangles point into
+them: ``pid`` names the resource, ``p1``/``p2``/``p3`` the entry at each corner (``p2`` and
+``p3`` default to ``p1``; a base material takes the whole triangle, by ``p1``), and an
+object's ``pid`` / ``pindex`` apply to triangles that name none. Colors are sRGB
+``#RRGGBB[AA]``, used as stored.
 
-trimesh reads every object's vertices and triangles in file order; the object it made each
-geometry of is found by comparing those arrays, so a geometry gets exactly its own object's
-colors or none. Colors become per-corner colors of the geometry (the mesh info says
-``vertex_colors``); texture groups are not read (a warning says so).
+Base materials become materials (named, with their color as base color: the mesh info lists
+them, material boundaries see them); color groups become per-corner colors. trimesh reads
+every object's vertices and triangles in file order; the object each geometry was made of is
+found by comparing those arrays, so a geometry gets exactly its own object's look or none.
+Texture groups are not read (a warning says so).
 """
 
 from __future__ import annotations
@@ -23,6 +25,10 @@ import numpy as np
 import trimesh
 from numpy.typing import NDArray
 
+from renderer.assets.materials import Material
+
+FACE_MATERIALS = "inkmesh_face_materials"  # geometry.metadata key: (per-face index, materials)
+
 if TYPE_CHECKING:
     from lxml import etree  # type: ignore[import-untyped]
 
@@ -32,7 +38,9 @@ class _Object:
     name: str
     vertices: NDArray[np.float64]  # (n, 3)
     faces: NDArray[np.int64]  # (f, 3)
-    colors: NDArray[np.float32] | None  # (f, 3, 4) RGBA per corner, or None: no colors
+    colors: NDArray[np.float32] | None  # (f, 3, 4) RGBA per corner from color groups, or None
+    face_material: NDArray[np.int64]  # (f,) index into materials, -1: none
+    materials: tuple[Material, ...]  # the part's base materials
 
 
 def _rgba(text: str) -> tuple[float, float, float, float] | None:
@@ -55,14 +63,17 @@ def _palette(entries: list[tuple[float, float, float, float] | None]) -> NDArray
 
 
 def _read_part(root: etree._Element, warnings: list[str]) -> list[_Object]:
-    """The objects with a mesh of one model part, colored from the part's resources."""
-    palettes: dict[str, NDArray[np.float32]] = {}
-    base_ids: set[str] = set()
+    """The objects with a mesh of one model part, with the part's materials and colors."""
+    materials: list[Material] = []
+    bases: dict[str, tuple[int, int]] = {}  # basematerials id -> (first material, count)
     for group in root.iter("{*}basematerials"):
-        palettes[group.get("id", "")] = _palette([_rgba(b.get("displaycolor", "")) for b in group.iter("{*}base")])
-        base_ids.add(group.get("id", ""))
-    for group in root.iter("{*}colorgroup"):
-        palettes[group.get("id", "")] = _palette([_rgba(c.get("color", "")) for c in group.iter("{*}color")])
+        entries = list(group.iter("{*}base"))
+        bases[group.get("id", "")] = (len(materials), len(entries))
+        for base in entries:
+            rgba = _rgba(base.get("displaycolor", "")) or (1.0, 1.0, 1.0, 1.0)
+            materials.append(Material(name=base.get("name") or f"material {len(materials)}", base_color=rgba))
+    palettes = {g.get("id", ""): _palette([_rgba(c.get("color", "")) for c in g.iter("{*}color")])
+                for g in root.iter("{*}colorgroup")}
     textured = {g.get("id", "") for g in root.iter("{*}texture2dgroup")}
     objects: list[_Object] = []
     for obj in root.iter("{*}object"):
@@ -75,35 +86,42 @@ def _read_part(root: etree._Element, warnings: list[str]) -> list[_Object]:
         faces = np.array([[int(t.get("v1", 0)), int(t.get("v2", 0)), int(t.get("v3", 0))] for t in triangles],
                          np.int64).reshape(-1, 3)
         name = obj.get("name", obj.get("id", ""))
-        pids = [t.get("pid", obj.get("pid")) for t in triangles]
-        colors = _triangle_colors(obj, triangles, pids, palettes, base_ids) if palettes else None
-        if textured and any(pid in textured for pid in pids):
+        # a triangle without a pid takes the object's pid and pindex; with one, p1 is its own
+        pids = np.array([t.get("pid", obj.get("pid")) or "" for t in triangles], dtype=object)
+        default = obj.get("pindex", "0")
+        p = np.array([[t.get("p1", default if t.get("pid") is None else "0")] * 3 for t in triangles],
+                     dtype=object).reshape(-1, 3)
+        for k, key in ((1, "p2"), (2, "p3")):
+            p[:, k] = [t.get(key, p1) for t, p1 in zip(triangles, p[:, 0], strict=True)]
+        corners = _ints(p)
+        face_material = np.full(len(triangles), -1, np.int64)
+        for pid, (first, count) in bases.items():
+            on = pids == pid
+            index = corners[on, 0]
+            face_material[on] = np.where((index >= 0) & (index < count), first + index, -1)
+        colors = None
+        for pid, palette in palettes.items():
+            on = pids == pid
+            if not on.any():
+                continue
+            colors = np.ones((len(triangles), 3, 4), np.float32) if colors is None else colors
+            index = corners[on]
+            colors[on] = palette[np.where((index >= 0) & (index < len(palette) - 1), index, len(palette) - 1)]
+        if textured and any(pid in textured for pid in pids.tolist()):
             warnings.append(f"3MF object {name!r} is textured (texture2dgroup); its textures are not read")
-        objects.append(_Object(name, vertices, faces, colors))
+        objects.append(_Object(name, vertices, faces, colors, face_material, tuple(materials)))
     return objects
 
 
-def _triangle_colors(obj: etree._Element, triangles: list[etree._Element], pids: list[str | None],
-                     palettes: dict[str, NDArray[np.float32]], base_ids: set[str]) -> NDArray[np.float32] | None:
-    """(f, 3, 4) corner colors of an object's triangles (``pids``: each one's resource);
-    white where a triangle has none."""
-    default_index = obj.get("pindex", "0")
-    if not any(pid in palettes for pid in pids):
-        return None
-    first = [t.get("p1", default_index if t.get("pid") is None else "0") for t in triangles]
-    corners = np.array([[p1, t.get("p2", p1), t.get("p3", p1)] for t, p1 in zip(triangles, first, strict=True)])
-    colors = np.ones((len(triangles), 3, 4), np.float32)
-    pid_array = np.array([pid if pid is not None else "" for pid in pids])
-    for pid, palette in palettes.items():
-        on = pid_array == pid
-        if not on.any():
-            continue
-        index = np.array(corners[on], dtype=np.int64)
-        if pid in base_ids:  # a base material colors the whole triangle
-            index = np.repeat(index[:, :1], 3, axis=1)
-        index = np.where((index >= 0) & (index < len(palette) - 1), index, len(palette) - 1)
-        colors[on] = palette[index]
-    return colors
+def _ints(values: NDArray[np.object_]) -> NDArray[np.int64]:
+    """Resource indices as written; one that is not an integer is -1 (no entry)."""
+    flat = []
+    for value in values.ravel().tolist():
+        try:
+            flat.append(int(value))
+        except (TypeError, ValueError):
+            flat.append(-1)
+    return np.array(flat, np.int64).reshape(values.shape)
 
 
 def read_3mf_objects(data: bytes) -> tuple[list[_Object], list[str]]:
@@ -127,21 +145,26 @@ def read_3mf_objects(data: bytes) -> tuple[list[_Object], list[str]]:
 
 
 def attach_3mf_colors(scene: trimesh.Scene, data: bytes) -> list[str]:
-    """Give each geometry of the 3MF scene the colors of the object it was read from; the
+    """Give each geometry of the 3MF scene the materials and colors of the object it was read
+    from (materials per face under ``metadata[FACE_MATERIALS]``, which the baking reads); the
     warnings of what is not read."""
     objects, warnings = read_3mf_objects(data)
-    colored = [o for o in objects if o.colors is not None]
-    if not colored:
+    looks = [o for o in objects if o.colors is not None or (o.face_material >= 0).any()]
+    if not looks:
         return warnings
     for name, geometry in list(scene.geometry.items()):
         if not isinstance(geometry, trimesh.Trimesh):
             continue
         faces = np.asarray(geometry.faces)
-        match = next((o for o in colored if o.faces.shape == faces.shape and np.array_equal(o.faces, faces)
+        match = next((o for o in looks if o.faces.shape == faces.shape and np.array_equal(o.faces, faces)
                       and np.array_equal(o.vertices, np.asarray(geometry.vertices))), None)
-        if match is None or match.colors is None:
+        if match is None:
             continue
-        scene.geometry[name] = _with_corner_colors(geometry, match.colors)
+        colored = geometry if match.colors is None else _with_corner_colors(geometry, match.colors)
+        if colored is geometry:
+            colored = trimesh.Trimesh(geometry.vertices, geometry.faces, process=False)
+        colored.metadata[FACE_MATERIALS] = (match.face_material, match.materials)
+        scene.geometry[name] = colored
     return warnings
 
 

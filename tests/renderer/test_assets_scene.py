@@ -12,6 +12,7 @@ import trimesh
 from assetgen import (
     CORNERS,
     PLY_COLORS,
+    THREEMF_BASE,
     colored_3mf,
     corner_index,
     export,
@@ -22,6 +23,7 @@ from assetgen import (
 )
 
 from renderer.mesh import Mesh, load_mesh
+from renderer.prepared import PreparedMesh
 
 
 def test_ply_vertex_colors_stay_with_their_corner() -> None:
@@ -103,17 +105,31 @@ def test_appearance_arrays_must_match_the_faces() -> None:
         )
 
 
-def test_3mf_base_materials_and_color_groups_color_their_triangles() -> None:
+def test_3mf_base_materials_are_materials_and_color_groups_corner_colors() -> None:
     data, box_colors, quad_colors = colored_3mf()
     mesh = load_mesh(data, "part.3mf")
     assert mesh.parts == ("box", "quad") and mesh.corner_color is not None and mesh.warnings == ()
+    assert [m.name for m in mesh.materials] == ["m0", "m1"]
+    for material, rgba in zip(mesh.materials, THREEMF_BASE, strict=True):
+        np.testing.assert_allclose(material.base_color, np.array(rgba) / 255, atol=1e-6)
     box = mesh.face_part == mesh.parts.index("box")
     assert box.sum() == 12 and (~box).sum() == 2
-    want_box = np.repeat(np.array(box_colors, np.float32)[:, None, :] / 255, 3, axis=1)
     # faces keep their file order through the merge (no face is degenerate)
-    np.testing.assert_allclose(mesh.corner_color[box], want_box, atol=1e-6)
+    want = [THREEMF_BASE.index(c) for c in box_colors]
+    assert mesh.face_material[box].tolist() == want and (mesh.face_material[~box] == -1).all()
+    np.testing.assert_array_equal(mesh.corner_color[box], 1.0)  # the material carries the color
     np.testing.assert_allclose(mesh.corner_color[~box].reshape(-1, 4), np.array(quad_colors, np.float32) / 255,
                                atol=1e-6)
+
+
+def test_3mf_material_boundaries_are_between_the_base_materials() -> None:
+    prepared = PreparedMesh.build(load_mesh(colored_3mf()[0], "part.3mf"))
+    edges = prepared.material_boundary
+    faces = prepared.features.edge_faces[np.isin(
+        prepared.features.edges.view([("a", edges.dtype), ("b", edges.dtype)]).ravel(),
+        edges.view([("a", edges.dtype), ("b", edges.dtype)]).ravel())]
+    materials = prepared.mesh.face_material[faces[:, :2]]
+    assert len(edges) > 0 and (materials[:, 0] != materials[:, 1]).all()
 
 
 def test_3mf_colors_from_a_texture_group_are_named_as_not_read() -> None:
@@ -126,5 +142,5 @@ def test_3mf_colors_from_a_texture_group_are_named_as_not_read() -> None:
     members["3D/3dmodel.model"] = model.encode()
     mesh = load_mesh(zip_files(members), "part.3mf")
     assert any("'quad' is textured (texture2dgroup)" in w for w in mesh.warnings), mesh.warnings
-    assert mesh.corner_color is not None  # the box keeps its base materials
-    np.testing.assert_array_equal(mesh.corner_color[mesh.face_part == mesh.parts.index("quad")], 1.0)
+    assert mesh.corner_color is None  # the quad's colors are not read
+    assert len(mesh.materials) == 2  # the box keeps its base materials
