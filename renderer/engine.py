@@ -280,7 +280,8 @@ class Renderer:
         index = band_index(self._raster(prepared, plan, size, Sampling.choose(1, self.info.max_samples)))
         full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         index = cut_along(index, contour_segments(prepared, full, items, scale, drawn), HATCH_SCALE)
-        lines, _ = hatch_lines(band_regions(index, fill.bands, HATCH_SCALE), hatch, out.height)
+        blank = frozenset(k for k, s in enumerate(hatch.spacing) if s <= 0)  # nothing to clip: not traced
+        lines, _ = hatch_lines(band_regions(index, fill.bands, HATCH_SCALE, blank), hatch, out.height)
         return LineLayer("hatch", Stroke(hatch.ink.color, hatch.ink.width), lines)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:

@@ -75,13 +75,15 @@ def cut_along(index: NDArray[np.int16], segments: Floats, scale: int) -> NDArray
     return out
 
 
-def band_regions(index: NDArray[np.int16], bands: int, scale: int) -> list[Polylines]:
+def band_regions(index: NDArray[np.int16], bands: int, scale: int,
+                 blank: frozenset[int] = frozenset()) -> list[Polylines]:
     """Per band (0 = darkest) the outlines of its pixels, traced at the 0.5 level between
     pixel centres (marching squares on the band's mask), in output pixels: closed rings,
-    outer and hole alike (inside = inside an odd number of them)."""
+    outer and hole alike (inside = inside an odd number of them). Bands in ``blank`` (no
+    lines: spacing 0) are not traced: no rings."""
     out = []
     for k in range(bands):  # at most 8
-        mask = index == k
+        mask = index == k if k not in blank else np.zeros((0, 0), bool)
         rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
         if len(rows) == 0:
             out.append(Polylines.empty())

@@ -53,7 +53,8 @@ def optimize(lines: Polylines, *, merge: float, tolerance: float) -> Polylines:
     merged = merge_touching(lines, merge)
     if len(merged) < len(lines):  # joints to smooth out (the drawing's paths are simplified already)
         lines = simplify(merged, tolerance)
-    order, flip = greedy_order(lines)
+    near = nearest_ends(end_points(lines))
+    order, flip = greedy_order(lines, near)
     order, flip = two_opt(lines, order, flip)
     return oriented(lines, order, flip)
 
@@ -137,23 +138,35 @@ def _splice(lines: Polylines, darts: Ints, chain: Ints) -> Polylines:
     return Polylines(points, offsets, closed)
 
 
-def greedy_order(lines: Polylines) -> tuple[Ints, NDArray[np.bool_]]:
+def end_points(lines: Polylines) -> Floats:
+    """(2p, 2) every path end: end ``e`` is path ``e % p``'s first point, its last when ``e >= p``."""
+    start, end = _ends(lines)
+    xy: Floats = np.vstack([start, end])
+    return xy
+
+
+def nearest_ends(xy: Floats) -> Ints:
+    """(2p, k) ids of the ``TABLE + 1`` ends nearest each end of ``xy`` (itself first), k-d tree."""
+    near: Ints = cKDTree(xy).query(xy, k=min(TABLE + 1, len(xy)))[1].astype(np.int64)
+    return near
+
+
+def greedy_order(lines: Polylines, near: Ints | None = None) -> tuple[Ints, NDArray[np.bool_]]:
     """Order and reversal: from (0, 0), the path with the nearest free end next.
 
     Sequential by nature (each step starts where the last ended): a loop over paths on
-    Python scalars. The ``TABLE`` nearest ends of every end are found at once; the k-d tree
-    of the free ends is asked only when all of those are used, and rebuilt from the free
-    ends when half of it is used.
+    Python scalars. ``near`` (:func:`nearest_ends`, found here when None): the nearest ends
+    of every end, which answer most steps; the k-d tree of the free ends is asked only
+    when all of those are used, and rebuilt from the free ends when half of it is used.
     """
     p = len(lines)
-    start, end = _ends(lines)
-    xy = np.vstack([start, end])  # end e: path e % p, its last point when e >= p
+    xy = end_points(lines)  # end e: path e % p, its last point when e >= p
     used = bytearray(p)
     order = np.empty(p, np.int64)
     flip = np.zeros(p, bool)
     # The pen always stands on a path end: each end's nearest ends, found once, answer
     # most steps; the tree is asked only when all of them are used.
-    table = cKDTree(xy).query(xy, k=min(TABLE + 1, 2 * p))[1].tolist()
+    table = (nearest_ends(xy) if near is None else near).tolist()
     ids = np.arange(2 * p)
     ids_list = ids.tolist()
     tree: cKDTree | None = None
@@ -197,58 +210,54 @@ def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> tuple[Int
     """2-opt on the open tour of oriented paths: reversing positions i+1..j replaces the gaps
     (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1}).
 
-    Candidates j: the ``NEIGHBOURS`` positions whose exit is nearest i's exit (k-d tree,
-    once per sweep); moves are applied as found (a loop over positions, on Python lists).
+    Candidates j: the paths whose exit was among the ``NEIGHBOURS`` nearest i's exit at the
+    sweep's start (k-d tree, once per sweep); moves are applied as found, a loop over
+    positions on Python lists. The tour is kept by position (entry and exit point and end
+    of the path at each position), so a reversal is a few list slices (C, not a Python
+    loop over the run); only where each path now is (``slot``) is scattered, by numpy.
     """
     p = len(order)
     if p < 4:
         return order, flip
-    start, end = _ends(lines)
-    order_l, flip_l = order.tolist(), flip.tolist()
+    xy = end_points(lines)  # end e: path e % p, its last point when e >= p
+    entry = order + p * flip  # the end the pen comes in at, per position
     for _ in range(SWEEPS):
-        o, f = np.asarray(order_l), np.asarray(flip_l)
-        first = np.where(f[:, None], end[o], start[o])  # entry point per position
-        last = np.where(f[:, None], start[o], end[o])
+        exit_ = (entry + p) % (2 * p)
+        last = xy[exit_]
         near = cKDTree(last).query(last, k=min(NEIGHBOURS + 1, p))[1].tolist()
-        fx, fy = first[:, 0].tolist(), first[:, 1].tolist()
-        lx, ly = last[:, 0].tolist(), last[:, 1].tolist()
-        # positions move as runs reverse: track where the path first placed at q now is
-        slot = list(range(p))  # slot[q]: current position of the element placed at q this sweep
-        at = list(range(p))  # at[i]: which original q sits at position i
-        rev = [False] * p  # walked the other way round than at the sweep's start
+        # by position: entry and exit point and end, and q (the position at the sweep's start)
+        fin, fout = xy[entry].tolist(), last.tolist()
+        ins, outs, qs = entry.tolist(), exit_.tolist(), list(range(p))
+        slot = np.arange(p)  # slot[q]: current position of the path placed at q this sweep
         improved = False
         for i in range(p - 1):
-            qi, qn = at[i], at[i + 1]
-            ox, oy = lx[qi], ly[qi]
-            gap_i = math.hypot(fx[qn] - ox, fy[qn] - oy)
+            ox, oy = fout[i]
+            nx, ny = fin[i + 1]
+            gap_i = math.hypot(nx - ox, ny - oy)
             best, best_j = 1e-9, -1
-            for q in near[qi]:
-                j = slot[q]
+            for q in near[qs[i]]:
+                j = int(slot[q])
                 if j <= i:  # j = i + 1: that path alone turned round
                     continue
-                gain = gap_i - math.hypot(lx[q] - ox, ly[q] - oy)
+                jx, jy = fout[j]
+                gain = gap_i - math.hypot(jx - ox, jy - oy)
                 if j + 1 < p:
-                    r = at[j + 1]
-                    gain += math.hypot(fx[r] - lx[q], fy[r] - ly[q]) - math.hypot(fx[r] - fx[qn], fy[r] - fy[qn])
+                    rx, ry = fin[j + 1]
+                    gain += math.hypot(rx - jx, ry - jy) - math.hypot(rx - nx, ry - ny)
                 if gain > best:
                     best, best_j = gain, j
             if best_j < 0:
                 continue
-            j = best_j
-            run = at[i + 1:j + 1][::-1]
-            at[i + 1:j + 1] = run
-            for pos, q in enumerate(run, start=i + 1):
-                slot[q] = pos
-                # the run is walked the other way: its entries and exits swap
-                fx[q], lx[q] = lx[q], fx[q]
-                fy[q], ly[q] = ly[q], fy[q]
-                rev[q] = not rev[q]
+            a, b = i + 1, best_j + 1  # the run a..b-1 turns round: entries and exits swap
+            fin[a:b], fout[a:b] = fout[a:b][::-1], fin[a:b][::-1]
+            ins[a:b], outs[a:b] = outs[a:b][::-1], ins[a:b][::-1]
+            qs[a:b] = qs[a:b][::-1]
+            slot[qs[a:b]] = np.arange(a, b)
             improved = True
-        order_l = [order_l[q] for q in at]
-        flip_l = [flip_l[q] != rev[q] for q in at]
+        entry = np.asarray(ins, np.int64)
         if not improved:
             break
-    return np.asarray(order_l, np.int64), np.asarray(flip_l, bool)
+    return entry % p, entry >= p
 
 
 def oriented(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> Polylines:
