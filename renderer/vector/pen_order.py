@@ -13,8 +13,12 @@ next path's first point, in drawing order (:func:`travel`).
   each choice depends on the last — so it is a loop over paths, with the k-d tree of free
   ends rebuilt whenever half of it is used up (``O(p log p)`` in all).
 - :func:`two_opt`: improves the greedy tour with 2-opt moves, each reversing a run of paths
-  (and every path in it): for path i, the move joining i's end to the end of j (one of
-  the ``NEIGHBOURS`` nearest) is taken when it shortens the tour; a few sweeps.
+  (and every path in it): for the gap after path i, the best move through one of the ends
+  nearest either side of the gap (neighbour lists, left at the first end as far as the
+  gap is long) is taken when it shortens the tour; a few sweeps.
+
+Both read one table of every end's ``TABLE`` nearest ends (:func:`nearest_ends`, one k-d
+tree query), found once per layer.
 """
 
 from __future__ import annotations
@@ -31,10 +35,11 @@ from renderer.vector.polylines import Polylines, _jump_to_end, simplify
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
+EndTable = list[list[int]]  # per path end, the ids of the ends nearest it, nearest first
 
-NEIGHBOURS = 6  # candidate ends per 2-opt move
-TABLE = 16  # nearest ends kept per end for the greedy walk
-SWEEPS = 2  # 2-opt passes over the tour (a third gains ~2 % for as much time again)
+TABLE = 16  # nearest ends kept per end, for the greedy walk and the 2-opt candidates
+SWEEPS = 2  # 2-opt passes over the tour (each later one gains less)
+MIN_GAIN = 1e-9  # pixels: a 2-opt move must shorten the tour by more
 
 
 def travel(lines: Polylines) -> float:
@@ -55,7 +60,7 @@ def optimize(lines: Polylines, *, merge: float, tolerance: float) -> Polylines:
         lines = simplify(merged, tolerance)
     near = nearest_ends(end_points(lines))
     order, flip = greedy_order(lines, near)
-    order, flip = two_opt(lines, order, flip)
+    order, flip = two_opt(lines, order, flip, near)
     return oriented(lines, order, flip)
 
 
@@ -145,13 +150,14 @@ def end_points(lines: Polylines) -> Floats:
     return xy
 
 
-def nearest_ends(xy: Floats) -> Ints:
-    """(2p, k) ids of the ``TABLE + 1`` ends nearest each end of ``xy`` (itself first), k-d tree."""
-    near: Ints = cKDTree(xy).query(xy, k=min(TABLE + 1, len(xy)))[1].astype(np.int64)
+def nearest_ends(xy: Floats) -> EndTable:
+    """For every end of ``xy`` (2p, 2), the ids of the ``TABLE + 1`` ends nearest it,
+    nearest first (itself first of all): a k-d tree query, as Python lists (read per step)."""
+    near: EndTable = cKDTree(xy).query(xy, k=min(TABLE + 1, len(xy)))[1].tolist()
     return near
 
 
-def greedy_order(lines: Polylines, near: Ints | None = None) -> tuple[Ints, NDArray[np.bool_]]:
+def greedy_order(lines: Polylines, near: EndTable | None = None) -> tuple[Ints, NDArray[np.bool_]]:
     """Order and reversal: from (0, 0), the path with the nearest free end next.
 
     Sequential by nature (each step starts where the last ended): a loop over paths on
@@ -166,7 +172,7 @@ def greedy_order(lines: Polylines, near: Ints | None = None) -> tuple[Ints, NDAr
     flip = np.zeros(p, bool)
     # The pen always stands on a path end: each end's nearest ends, found once, answer
     # most steps; the tree is asked only when all of them are used.
-    table = (nearest_ends(xy) if near is None else near).tolist()
+    table = nearest_ends(xy) if near is None else near
     ids = np.arange(2 * p)
     ids_list = ids.tolist()
     tree: cKDTree | None = None
@@ -206,57 +212,80 @@ def greedy_order(lines: Polylines, near: Ints | None = None) -> tuple[Ints, NDAr
     return order, flip
 
 
-def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> tuple[Ints, NDArray[np.bool_]]:
+def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_],
+            near: EndTable | None = None) -> tuple[Ints, NDArray[np.bool_]]:
     """2-opt on the open tour of oriented paths: reversing positions i+1..j replaces the gaps
-    (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1}).
+    (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1});
+    the gaps inside the run keep their lengths.
 
-    Candidates j: the paths whose exit was among the ``NEIGHBOURS`` nearest i's exit at the
-    sweep's start (k-d tree, once per sweep); moves are applied as found, a loop over
-    positions on Python lists. The tour is kept by position (entry and exit point and end
-    of the path at each position), so a reversal is a few list slices (C, not a Python
-    loop over the run); only where each path now is (``slot``) is scattered, by numpy.
+    Neighbour lists (Bentley's 2-opt): a move gains only if one of its new gaps is shorter
+    than the old gap it starts from, so for the gap at i the candidates are the ends
+    nearest ``out_i`` that are exits of later paths (out_j: reverse i+1..j) and those
+    nearest ``in_{i+1}`` that are entries of later paths (in_{j+1}: the same move seen
+    from its other new gap), each list walked nearest first and left at the first end as
+    far as the gap itself. ``near``: every end's nearest ends (:func:`nearest_ends`,
+    static: distances between ends do not change). The best move of each i is applied at
+    once; sweeps over the tour until one finds nothing (at most ``SWEEPS``).
+
+    The tour is kept by position (entry and exit end of the path at each position), so a
+    reversal is a few list slices (C, not a Python loop over the run); where each path now
+    is (``slot``) is scattered by numpy.
     """
     p = len(order)
     if p < 4:
         return order, flip
     xy = end_points(lines)  # end e: path e % p, its last point when e >= p
-    entry = order + p * flip  # the end the pen comes in at, per position
+    if near is None:
+        near = nearest_ends(xy)
+    pts = xy.tolist()
+    ins = (order + p * flip).tolist()  # the end the pen comes in at, per position
+    outs = (order + p * ~flip).tolist()
+    slot = np.empty(p, np.int64)
+    slot[order] = np.arange(p)  # slot[path]: its position; scattered by numpy, read through
+    at = memoryview(slot)  # a memoryview (Python ints, no numpy scalars)
     for _ in range(SWEEPS):
-        exit_ = (entry + p) % (2 * p)
-        last = xy[exit_]
-        near = cKDTree(last).query(last, k=min(NEIGHBOURS + 1, p))[1].tolist()
-        # by position: entry and exit point and end, and q (the position at the sweep's start)
-        fin, fout = xy[entry].tolist(), last.tolist()
-        ins, outs, qs = entry.tolist(), exit_.tolist(), list(range(p))
-        slot = np.arange(p)  # slot[q]: current position of the path placed at q this sweep
         improved = False
         for i in range(p - 1):
-            ox, oy = fout[i]
-            nx, ny = fin[i + 1]
+            ox, oy = pts[outs[i]]
+            nx, ny = pts[ins[i + 1]]
             gap_i = math.hypot(nx - ox, ny - oy)
-            best, best_j = 1e-9, -1
-            for q in near[qs[i]]:
-                j = int(slot[q])
-                if j <= i:  # j = i + 1: that path alone turned round
+            best, best_j = MIN_GAIN, -1
+            for e in near[outs[i]]:  # new gap out_i -> out_j
+                jx, jy = pts[e]
+                d = math.hypot(jx - ox, jy - oy)
+                if d >= gap_i:
+                    break
+                j = at[e % p]
+                if j <= i or outs[j] != e:
                     continue
-                jx, jy = fout[j]
-                gain = gap_i - math.hypot(jx - ox, jy - oy)
+                gain = gap_i - d
                 if j + 1 < p:
-                    rx, ry = fin[j + 1]
+                    rx, ry = pts[ins[j + 1]]
                     gain += math.hypot(rx - jx, ry - jy) - math.hypot(rx - nx, ry - ny)
                 if gain > best:
                     best, best_j = gain, j
+            for e in near[ins[i + 1]]:  # new gap in_{i+1} -> in_{j+1}
+                rx, ry = pts[e]
+                d = math.hypot(rx - nx, ry - ny)
+                if d >= gap_i:
+                    break
+                k = at[e % p]
+                if k <= i + 1 or ins[k] != e:
+                    continue
+                jx, jy = pts[outs[k - 1]]
+                gain = gap_i - d + math.hypot(rx - jx, ry - jy) - math.hypot(jx - ox, jy - oy)
+                if gain > best:
+                    best, best_j = gain, k - 1
             if best_j < 0:
                 continue
             a, b = i + 1, best_j + 1  # the run a..b-1 turns round: entries and exits swap
-            fin[a:b], fout[a:b] = fout[a:b][::-1], fin[a:b][::-1]
             ins[a:b], outs[a:b] = outs[a:b][::-1], ins[a:b][::-1]
-            qs[a:b] = qs[a:b][::-1]
-            slot[qs[a:b]] = np.arange(a, b)
+            run = np.asarray(ins[a:b]) % p
+            slot[run] = np.arange(a, b)
             improved = True
-        entry = np.asarray(ins, np.int64)
         if not improved:
             break
+    entry = np.asarray(ins, np.int64)
     return entry % p, entry >= p
 
 
