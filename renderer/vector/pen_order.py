@@ -242,7 +242,7 @@ def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_],
     outs = (order + p * ~flip).tolist()
     slot = np.empty(p, np.int64)
     slot[order] = np.arange(p)  # slot[path]: its position; scattered by numpy, read through
-    at = memoryview(slot)  # a memoryview (Python ints, no numpy scalars)
+    at = slot.data  # a memoryview of it (Python ints, no numpy scalars)
     for _ in range(SWEEPS):
         improved = False
         for i in range(p - 1):
