@@ -40,9 +40,9 @@ from renderer.vector.fill import (
 from renderer.vector.hatch import (
     HATCH_SCALE,
     OFF_SURFACE,
+    band_boundaries,
     band_fill,
     band_index,
-    band_regions,
     contour_segments,
     cut_along,
     hatch_lines,
@@ -281,7 +281,7 @@ class Renderer:
         full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         index = cut_along(index, contour_segments(prepared, full, items, scale, drawn), HATCH_SCALE)
         blank = frozenset(k for k, s in enumerate(hatch.spacing) if s <= 0)  # nothing to clip: not traced
-        lines, _ = hatch_lines(band_regions(index, fill.bands, HATCH_SCALE, blank), hatch, out.height)
+        lines, _ = hatch_lines(band_boundaries(index, fill.bands, HATCH_SCALE, blank), hatch, out.height)
         return LineLayer("hatch", Stroke(hatch.ink.color, hatch.ink.width), lines)
 
     def _svg_fill(self, prepared: PreparedMesh, request: RenderRequest) -> Fill:

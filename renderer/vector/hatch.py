@@ -5,7 +5,10 @@ exact colour per band at ``HATCH_SCALE`` × the output size (:func:`band_fill`),
 as a band index per pixel (:func:`band_index`). Visible occluding contours
 (silhouettes, boundaries) are burnt into that image as "no band" (:func:`cut_along`), so a
 band that runs on behind an ear is two regions, and no hatch line crosses a silhouette.
-Each band is traced into closed rings (contourpy's marching squares), specks smaller than
+Each band is traced into closed rings by marching squares, all bands in one vectorised
+pass over the cells where bands meet (:func:`band_boundaries`: the directed edges and
+rings contourpy's serial tracer draws, checked against it in the tests, at a quarter of
+its time; the rings are kept as edges, which is all the clip needs), specks smaller than
 half a hatch cell dropped, and every parallel line of a band and direction clipped to its
 rings at once by scanline (:func:`clip_lines`, even-odd, exact for the rings; the tests
 check it against shapely's point-in-polygon and intersection). An earlier version clipped
@@ -19,9 +22,12 @@ on the inputs: lines in band, direction, line and along-line order.
 
 from __future__ import annotations
 
-import contourpy
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
+from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 
 from api_schemas.fill import HatchFill, Specular, ToonFill
 from renderer.camera import View
@@ -75,42 +81,104 @@ def cut_along(index: NDArray[np.int16], segments: Floats, scale: int) -> NDArray
     return out
 
 
-def band_regions(index: NDArray[np.int16], bands: int, scale: int,
-                 blank: frozenset[int] = frozenset()) -> list[Polylines]:
+# Marching squares at the level 0.5 on a band's mask, per cell of four pixel centres
+# (corners top-left, top-right, bottom-right, bottom-left: bits 0..3 of the cell's case):
+# the outline's pieces join midpoints of the cell's edges (0 top, 1 right, 2 bottom,
+# 3 left), each directed with the band on its left in x right, y down (cross > 0), and a
+# saddle's two band corners kept apart: the segments contourpy's serial tracer draws.
+_CASE_SEGMENTS = ((), ((0, 3),), ((1, 0),), ((1, 3),), ((2, 1),), ((0, 3), (2, 1)), ((2, 0),), ((2, 3),),
+                  ((3, 2),), ((0, 2),), ((1, 0), (3, 2)), ((1, 2),), ((3, 1),), ((0, 1),), ((3, 0),), ())
+_EDGE_X = (0.5, 1.0, 0.5, 0.0)  # each edge's midpoint in its cell, pixels from the top-left corner
+_EDGE_Y = (0.0, 0.5, 1.0, 0.5)
+
+
+@dataclass(frozen=True, eq=False)
+class Boundary:
+    """Closed rings as directed edges, output pixels: inside = inside an odd number of rings.
+
+    Attributes
+    ----------
+    start, end : (e, 2) float64
+        Each edge's ends (x right, y down); a ring's edges follow one another.
+    ring : (e,) int64
+        The ring of each edge, ``0 .. rings - 1``.
+    """
+
+    start: Floats
+    end: Floats
+    ring: Ints
+    rings: int
+
+    @staticmethod
+    def of_rings(rings: Polylines) -> Boundary:
+        """The edges of closed ``rings`` (each repeating its first point last)."""
+        inner = np.ones(len(rings.points), bool)
+        inner[rings.offsets[1:] - 1] = False
+        i = np.flatnonzero(inner)
+        return Boundary(rings.points[i, :2], rings.points[i + 1, :2], rings.owner()[i], len(rings))
+
+    def areas(self) -> Floats:
+        """(rings,) float64 unsigned area of each ring (shoelace over its edges)."""
+        cross = self.start[:, 0] * self.end[:, 1] - self.end[:, 0] * self.start[:, 1]
+        areas: Floats = np.abs(np.bincount(self.ring, weights=cross, minlength=self.rings)) / 2
+        return areas
+
+    def keep(self, rings: NDArray[np.bool_]) -> Boundary:
+        """The edges of the rings where ``rings`` (rings,) is true (ring ids unchanged)."""
+        e = rings[self.ring]
+        return Boundary(self.start[e], self.end[e], self.ring[e], self.rings)
+
+
+def band_boundaries(index: NDArray[np.int16], bands: int, scale: int,
+                    blank: frozenset[int] = frozenset()) -> list[Boundary]:
     """Per band (0 = darkest) the outlines of its pixels, traced at the 0.5 level between
-    pixel centres (marching squares on the band's mask), in output pixels: closed rings,
-    outer and hole alike (inside = inside an odd number of them). Bands in ``blank`` (no
-    lines: spacing 0) are not traced: no rings."""
+    pixel centres (marching squares on the band's mask, all bands at once), in output
+    pixels: closed rings, outer and hole alike. Bands in ``blank`` (no lines: spacing 0)
+    are not traced.
+
+    Only the cells whose four pixels are not all of one band are looked at. Ring ids: the
+    edge leaving each edge's end is the one that starts there (one per midpoint), so the
+    rings are the cycles of that successor map (connected components).
+    """
+    padded = np.pad(index, 1, constant_values=-1)  # every ring closes inside the frame
+    rows, cols = padded.shape
+    tl, tr, br, bl = padded[:-1, :-1], padded[:-1, 1:], padded[1:, 1:], padded[1:, :-1]
+    r, c = np.nonzero((tl != tr) | (tl != br) | (tl != bl))
+    corners = np.stack([tl[r, c], tr[r, c], br[r, c], bl[r, c]], axis=1)  # (n, 4)
+    count = np.array([len(s) for s in _CASE_SEGMENTS])
+    edge_from = np.array([[s[i][0] if i < len(s) else 0 for i in range(2)] for s in _CASE_SEGMENTS])
+    edge_to = np.array([[s[i][1] if i < len(s) else 0 for i in range(2)] for s in _CASE_SEGMENTS])
+    ex, ey = np.array(_EDGE_X), np.array(_EDGE_Y)
+    # midpoint ids: horizontal grid edges (top, bottom of a cell) r * cols + c, vertical
+    # ones (left, right) rows * cols + r * cols + c, each at its own grid row and column
+    base = np.array([0, rows * cols, 0, rows * cols])
+    dr, dc = np.array([0, 0, 1, 0]), np.array([0, 1, 0, 0])
     out = []
     for k in range(bands):  # at most 8
-        mask = index == k if k not in blank else np.zeros((0, 0), bool)
-        rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
-        if len(rows) == 0:
-            out.append(Polylines.empty())
+        if k in blank:
+            out.append(Boundary(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0, np.int64), 0))
             continue
-        # the band's bounding box, padded by one empty pixel so every ring closes
-        y0, x0 = rows[0], cols[0]
-        z = np.pad(mask[y0:rows[-1] + 1, x0:cols[-1] + 1], 1).astype(np.float64)
-        gen = contourpy.contour_generator(z=z, line_type="ChunkCombinedOffset", name="serial")
-        points, offsets = gen.lines(0.5)  # type: ignore[misc]
-        xy = (np.asarray(points[0], np.float64) + [x0 - 0.5, y0 - 0.5]) / scale
-        offs = np.asarray(offsets[0], np.int64)
-        out.append(Polylines(np.hstack([xy, np.zeros((len(xy), 1))]), offs, np.ones(len(offs) - 1, bool)))
+        case = (corners == k) @ np.array([1, 2, 4, 8])
+        n = count[case]
+        cell = np.repeat(np.arange(len(case)), n)
+        which = np.arange(len(cell)) - np.repeat(np.cumsum(n) - n, n)  # 1st or 2nd segment of its cell
+        a, b = edge_from[case[cell], which], edge_to[case[cell], which]
+        cr, cc = r[cell], c[cell]
+        # padded pixel (row, col) has its centre at output (col - 0.5, row - 0.5) x scale
+        start = np.stack([(cc + ex[a] - 0.5) / scale, (cr + ey[a] - 0.5) / scale], axis=1)
+        end = np.stack([(cc + ex[b] - 0.5) / scale, (cr + ey[b] - 0.5) / scale], axis=1)
+        src = base[a] + (cr + dr[a]) * cols + cc + dc[a]
+        dst = base[b] + (cr + dr[b]) * cols + cc + dc[b]
+        order = np.argsort(src, kind="stable")
+        succ = order[np.searchsorted(src[order], dst)]  # the edge starting where each ends
+        m = len(src)
+        graph = coo_matrix((np.ones(m), (np.arange(m), succ)), shape=(m, m))
+        rings, ring = connected_components(graph, directed=True, connection="weak") if m else (0, np.zeros(0))
+        out.append(Boundary(start, end, ring.astype(np.int64), int(rings)))
     return out
 
 
-def ring_areas(rings: Polylines) -> Floats:
-    """(r,) float64 unsigned area of each closed ring (shoelace)."""
-    xy = rings.points[:, :2]
-    nxt = np.roll(xy, -1, axis=0)
-    cross = xy[:, 0] * nxt[:, 1] - nxt[:, 0] * xy[:, 1]
-    last = rings.offsets[1:] - 1
-    cross[last] = 0.0  # a ring repeats its first point last: no wrap-around term
-    areas: Floats = np.abs(np.add.reduceat(cross, rings.offsets[:-1])) / 2 if len(rings) else np.zeros(0)
-    return areas
-
-
-def hatch_lines(regions: list[Polylines], plan: HatchPlan, height: float) -> tuple[Polylines, Ints]:
+def hatch_lines(regions: list[Boundary], plan: HatchPlan, height: float) -> tuple[Polylines, Ints]:
     """Hatch lines of each band clipped to its rings, and the band of each line.
 
     ``plan``: spacing and width in output pixels (the vector plan, scale 1). Rings smaller
@@ -120,9 +188,9 @@ def hatch_lines(regions: list[Polylines], plan: HatchPlan, height: float) -> tup
     band_of: list[Ints] = []
     for k, rings in enumerate(regions):  # bands x directions: at most 16 clips
         s = float(plan.spacing[k])
-        if s <= 0 or len(rings) == 0:
+        if s <= 0 or rings.rings == 0:
             continue
-        rings = rings.take(np.flatnonzero(ring_areas(rings) >= MIN_AREA * s * s))
+        rings = rings.keep(rings.areas() >= MIN_AREA * s * s)
         angles = [plan.angle[k]] + ([plan.angle[k] + np.pi / 2] if plan.crossed[k] else [])
         for a in angles:
             seg = clip_lines(rings, float(a), s, height)
@@ -137,7 +205,7 @@ def hatch_lines(regions: list[Polylines], plan: HatchPlan, height: float) -> tup
     return Polylines(points, offsets, np.zeros(len(seg), bool)), np.concatenate(band_of)
 
 
-def clip_lines(rings: Polylines, angle: float, spacing: float, height: float) -> Floats:
+def clip_lines(rings: Boundary, angle: float, spacing: float, height: float) -> Floats:
     """(n, 2, 2) segments: the lines g = m (integers m), g = (-x sin a + (H - y) cos a) / s,
     where they run inside ``rings`` (even-odd), ordered by line, then along it.
 
@@ -146,22 +214,19 @@ def clip_lines(rings: Polylines, angle: float, spacing: float, height: float) ->
     line is counted once); a closed ring crosses each line an even number of times, so
     the crossings of one line sorted by u pair up into inside runs (1st-2nd, 3rd-4th, ...).
     """
-    if len(rings) == 0:
+    if len(rings.ring) == 0:
         return np.zeros((0, 2, 2))
     normal = np.array([-np.sin(angle), -np.cos(angle)])  # unit; g s = p . normal + H cos a
     along = np.array([np.cos(angle), -np.sin(angle)])
     offset = height * np.cos(angle)
-    xy = rings.points[:, :2]
-    v = (xy @ normal + offset) / spacing
-    u = xy @ along
-    # edges i -> i + 1 within each ring (rings repeat their first point last)
-    start = np.ones(len(xy), bool)
-    start[rings.offsets[1:] - 1] = False
-    i = np.flatnonzero(start)
-    v0, v1, u0, u1 = v[i], v[i + 1], u[i], u[i + 1]
+    p0, p1 = rings.start, rings.end
+    v0 = (p0[:, 0] * normal[0] + p0[:, 1] * normal[1] + offset) / spacing
+    v1 = (p1[:, 0] * normal[0] + p1[:, 1] * normal[1] + offset) / spacing
+    u0 = p0[:, 0] * along[0] + p0[:, 1] * along[1]
+    u1 = p1[:, 0] * along[0] + p1[:, 1] * along[1]
     lo, hi = np.ceil(np.minimum(v0, v1)), np.ceil(np.maximum(v0, v1))
     count = (hi - lo).astype(np.int64)
-    edge = np.repeat(np.arange(len(i)), count)
+    edge = np.repeat(np.arange(len(v0)), count)
     m = lo[edge] + (np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count))
     t = (m - v0[edge]) / (v1[edge] - v0[edge])  # count > 0: v0 != v1
     cross_u = u0[edge] + t * (u1[edge] - u0[edge])
