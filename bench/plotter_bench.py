@@ -7,7 +7,7 @@ For each case (bunny and fandisk with the default lines; a hatched sphere and bu
 once in drawing order (``pen_order = none``, pixels). Then, on the same paths:
 
 - inkmesh: ``renderer.vector.page.on_page`` with pen order on (merge within 0.5 px,
-  simplify 0.1 px, greedy nearest end, 2-opt), timed;
+  simplify 0.1 px, greedy nearest end, 2-opt), timed, interleaved with vpype's two runs;
 - vpype (library, what its CLI commands run): ``LineCollection.merge(tolerance, flip=True)``
   then linesort's greedy nearest-end walk over a ``vp.LineIndex``, per layer, timed; at
   vpype's default tolerance (0.05 mm = 0.19 px) and at inkmesh's 0.5 px;
@@ -41,7 +41,7 @@ from renderer.vector.page import on_page
 from renderer.vector.svg import write_svg
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.append(str(Path(__file__).resolve().parents[1] / "tests"))  # meshgen; last, so tests/renderer shadows nothing
 _NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 _CMD = re.compile(r"([MLZmlzHVhvCc])([^MLZmlzHVhvCc]*)")
 
@@ -141,8 +141,10 @@ def main() -> None:
 
     r = Renderer()
     tmp = Path(tempfile.mkdtemp(prefix="plotter-bench-"))
-    print(f"{'case':16s} {'paths':>6s} | {'travel px: none':>15s} {'inkmesh':>9s} {'vpype .19':>9s} "
-          f"{'vpype .5':>9s} {'vpype CLI':>9s} | {'ms: inkmesh':>11s} {'vpype .19':>9s} {'vpype .5':>9s}")
+    print(f"Pen order at {args.size}², medians of {args.repeat} interleaved runs; travel in px of the drawing\n")
+    print("| case | paths | travel: none | inkmesh | vpype .19 | vpype .5 | vpype CLI | ms: inkmesh | vpype .19 | "
+          "vpype .5 |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for case, (mesh, params) in CASES.items():
         data = uv_sphere_obj(48, 96) if mesh == "sphere" else (MESHES / mesh).read_bytes()
         prepared = r.load(data, "sphere.obj" if mesh == "sphere" else mesh)
@@ -154,29 +156,30 @@ def main() -> None:
         src = tmp / f"{case.replace(' ', '-')}.svg"
         src.write_bytes(plain)
         plan = PagePlan("px", args.size, args.size, 1.0, (0.0, 0.0), 2, True)
-        times = []
-        for _ in range(args.repeat):
+        times: list[float] = []
+        vp_times: dict[float, list[float]] = {0.19: [], 0.5: []}
+        vp_travel = {}
+        for _ in range(args.repeat):  # interleaved: inkmesh, vpype .19, vpype .5, inkmesh, ...
             t = time.perf_counter()
             ours = on_page(drawing, plan)
             times.append(time.perf_counter() - t)
+            for tol in vp_times:
+                doc, seconds = vpype_order(src, tol)
+                vp_times[tol].append(seconds)
+                vp_travel[tol] = vpype_travel(doc)[0]
+        vp_t = {tol: statistics.median(v) for tol, v in vp_times.items()}
         ours_svg = write_svg(replace(ours))
         (tmp / f"{src.stem}-inkmesh.svg").write_bytes(ours_svg)
         travel_none, paths = svg_travel(plain, args.size)
         travel_ours, _ = svg_travel(ours_svg, args.size)
-        vp_t = {}
-        vp_travel = {}
-        for tol in (0.19, 0.5):
-            runs = [vpype_order(src, tol) for _ in range(args.repeat)]
-            vp_t[tol] = statistics.median(t for _, t in runs)
-            vp_travel[tol] = vpype_travel(runs[0][0])[0]
         cli_out = tmp / f"{src.stem}-vpype.svg"
         subprocess.run([str(Path(sys.executable).with_name("vpype")), "read", str(src), "linemerge", "linesort",
                         "write", str(cli_out)], check=True, capture_output=True)
         travel_cli, _ = svg_travel(cli_out.read_bytes(), args.size)
-        print(f"{case:16s} {paths:6d} | {travel_none:15.0f} {travel_ours:9.0f} {vp_travel[0.19]:9.0f} "
-              f"{vp_travel[0.5]:9.0f} {travel_cli:9.0f} | {1000 * statistics.median(times):11.1f} "
-              f"{1000 * vp_t[0.19]:9.1f} {1000 * vp_t[0.5]:9.1f}")
-    print(f"files in {tmp}")
+        print(f"| {case} | {paths} | {travel_none:.0f} | {travel_ours:.0f} | {vp_travel[0.19]:.0f} | "
+              f"{vp_travel[0.5]:.0f} | {travel_cli:.0f} | {1000 * statistics.median(times):.1f} | "
+              f"{1000 * vp_t[0.19]:.1f} | {1000 * vp_t[0.5]:.1f} |")
+    print(f"\nfiles in {tmp}")
     r.close()
 
 
