@@ -12,6 +12,7 @@ from api_schemas.fill import HatchFill, NoFill
 from api_schemas.request import RenderRequest
 from renderer.camera import View, make_view, screen_box
 from renderer.errors import LimitExceeded, RenderError
+from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
 from renderer.gl.item_buffer import ItemTarget
@@ -225,34 +226,53 @@ class Renderer:
     def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
                 strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> Image:
         """Draw ``plan`` into a pooled target of ``size`` output pixels; read it back."""
+        image = self._submit(prepared, plan, size, sampling, strokes).read()
+        if plan.background == "transparent":
+            image = unpremultiply(image)
+        return image
+
+    def _submit(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
+                strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> RenderTarget:
+        """Draw ``plan`` into a pooled target of ``size`` output pixels and flush: it
+        rasterises (llvmpipe's threads, or the GPU) while the caller goes on; its
+        ``read()`` waits for it. Nothing may draw into that target before the read."""
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
                               sampling.scale, self._gpu(prepared), plan.view), prepared, plan, strokes or ())
-        image = target.read()
-        if plan.background == "transparent":
-            image = unpremultiply(image)
-        return image
+        raw.flush()
+        return target
 
     def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
         """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill`` (a vector
         hatch: its lines, the bottom pen); on the page of ``output.page``."""
         out = request.output
         plan = plan_frame(prepared, request, view, vector=True)
-        hatched = isinstance(request.fill, HatchFill) and out.svg_fill == "vector" and plan.surface.hatch is not None
-        fill = Fill() if hatched else self._svg_fill(prepared, request)
-        drawing, items, scale = self._trace(prepared, plan, view, out.width, out.height, metadata, fill)
-        if hatched and isinstance(request.fill, HatchFill) and plan.surface.hatch is not None:
-            drawn = {layer.name: layer.lines for layer in drawing.layers}
-            layer = self._svg_hatch(prepared, request, request.fill, plan.surface.hatch, items, scale, drawn)
-            drawing = replace(drawing, layers=[layer, *drawing.layers])  # the bottom pen
-        return on_page(drawing, page_plan(out))
+        fill, hatch = request.fill, plan.surface.hatch
+        if not (isinstance(fill, HatchFill) and out.svg_fill == "vector" and hatch is not None):
+            drawing, _, _ = self._trace(prepared, plan, view, out.width, out.height, metadata,
+                                        self._svg_fill(prepared, request))
+            return on_page(drawing, page_plan(out))
+        items, scale, layers = self._items(prepared, plan, view, out.width, out.height)
+        # the band image rasterises while the lines are traced (CPU): it is read after them
+        bands = self._band_image(prepared, request, fill)
+        drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, Fill(), layers)
+        drawn = {layer.name: layer.lines for layer in drawing.layers}
+        layer = self._svg_hatch(prepared, request, fill, hatch, band_index(bands.read()), items, scale, drawn)
+        return on_page(replace(drawing, layers=[layer, *drawing.layers]), page_plan(out))  # hatch: the bottom pen
 
     def _trace(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int, height: int,
                metadata: str, fill: Fill) -> tuple[Drawing, np.ndarray | None, int]:
         """The drawing of the vector ``plan`` at ``width`` × ``height`` output pixels, the item
         buffer it was traced against (None: nothing hidden) and that buffer's scale."""
+        items, scale, layers = self._items(prepared, plan, view, width, height)
+        return build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers), items, scale
+
+    def _items(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int,
+               height: int) -> tuple[np.ndarray | None, int, list[np.ndarray] | None]:
+        """The item buffer the vector ``plan`` is traced against (None: nothing hidden), its
+        scale, and the depth-peeled layers of the occlusion levels (None: not asked for)."""
         items = None
         layers = None
         scale = visibility_scale(width, height)
@@ -266,18 +286,23 @@ class Renderer:
                     size, lambda: DepthPeel(self.ctx, *size))
                 peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
                 layers = peel.items()
-        return build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers), items, scale
+        return items, scale, layers
 
-    def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
-                   items: np.ndarray | None, scale: int, drawn: dict[str, Polylines]) -> LineLayer:
-        """The hatch layer: the bands drawn at ``HATCH_SCALE`` × the size as exact tones,
-        cut along the visible contours (``drawn``: the drawing's own silhouettes and
-        boundaries, where it has them), traced, and filled with clipped parallel lines."""
+    def _band_image(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill) -> RenderTarget:
+        """The hatch's bands drawn at ``HATCH_SCALE`` × the size as exact tones
+        (:func:`band_fill`), submitted (:meth:`_submit`): read it for :func:`band_index`."""
         out = request.output
         size = (out.width * HATCH_SCALE, out.height * HATCH_SCALE)
         view = make_view(request.camera, prepared.center, prepared.radius, *size)
         plan = plan_fill_layer(prepared, request, band_fill(fill), view, scale=1, background=OFF_SURFACE)
-        index = band_index(self._raster(prepared, plan, size, Sampling.choose(1, self.info.max_samples)))
+        return self._submit(prepared, plan, size, Sampling.choose(1, self.info.max_samples))
+
+    def _svg_hatch(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill, hatch: HatchPlan,
+                   index: np.ndarray, items: np.ndarray | None, scale: int, drawn: dict[str, Polylines]) -> LineLayer:
+        """The hatch layer: the band ``index`` (:meth:`_band_image`) cut along the visible
+        contours (``drawn``: the drawing's own silhouettes and boundaries, where it has
+        them), traced, and filled with clipped parallel lines."""
+        out = request.output
         full = make_view(request.camera, prepared.center, prepared.radius, out.width, out.height)
         index = cut_along(index, contour_segments(prepared, full, items, scale, drawn), HATCH_SCALE)
         blank = frozenset(k for k, s in enumerate(hatch.spacing) if s <= 0)  # nothing to clip: not traced

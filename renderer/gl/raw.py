@@ -1,5 +1,5 @@
 """The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
-buffers, which EGL context is current).
+buffers, glFlush, which EGL context is current).
 
 GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
 one moderngl made current); EGL calls through ``libEGL.so.1``, the library glcontext loads.
@@ -122,6 +122,11 @@ def stencil_func(func: int, ref: int, mask: int) -> None:
 
 def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
     _fn("glStencilOp", _u, _u, _u)(sfail, dpfail, dppass)
+
+
+def flush() -> None:
+    """glFlush: what is drawn so far starts to rasterise (llvmpipe's threads) without a wait."""
+    _fn("glFlush")()
 
 
 def clear_stencil(value: int = 0) -> None:
