@@ -12,10 +12,12 @@ baseline (background load on the shared box hits both alike: read the ratios):
   interleaved with the same SVG without hatching (``svg_fill = none``: the line drawing
   alone); with ``--baseline DIR`` also the hatched SVG of another code tree (a child process,
   ``PYTHONPATH=DIR``, asked in turn: e.g. ``git archive <commit> | tar -x -C DIR``).
-- Where the hatched SVG's time goes: the engine's steps timed in place (wall): the line
-  drawing (item buffer, visibility, chaining: ``Renderer._trace``), the band image (the
-  ``_raster`` of the band fill: a GPU pass and its read-back), cutting it along the
-  contours, tracing the bands, clipping the hatch lines, writing the SVG.
+- Where the hatched SVG's time goes: the engine's steps timed in place (wall): the item
+  buffer (``Renderer._items``), the band image's draw (``_submit``: submitted and flushed,
+  llvmpipe rasterises it while the lines are traced), line visibility and chaining
+  (``build_drawing``), what is left of the wait for the band image (``RenderTarget.read``),
+  cutting it along the contours, tracing the bands, clipping the hatch lines, writing the
+  SVG. The line steps (item buffer, visibility, chaining) are issue-vector's.
 - Pen order: ``renderer.vector.pen_order.optimize`` on 5,000 random short segments and on
   the hatched bunny's layer; wall and process CPU, travel before and after. With
   ``--baseline DIR`` that tree's ``renderer/vector/pen_order.py`` (loaded by path) in turn.
@@ -162,10 +164,13 @@ def svg_table(r: Any, bunny: Any, size: int, repeat: int, baseline: Baseline | N
 def stage_table(r: Any, bunny: Any, size: int, repeat: int) -> None:
     """The hatched SVG's steps, timed where the engine calls them (wall, ms)."""
     from renderer import engine
+    from renderer.gl.targets import RenderTarget
 
     spent: dict[str, list[float]] = {}
-    names = {"_trace": "line drawing (item buffer, visibility, chaining)",
-             "_raster": "band image (GPU pass + read-back)",
+    names = {"_items": "item buffer (GPU pass + read-back)",
+             "_submit": "band image drawn (submitted; rasterised meanwhile)",
+             "build_drawing": "line visibility + chaining (CPU)",
+             "read": "band image read-back (what is left of its wait)",
              "cut_along": "band image cut along the contours",
              "band_boundaries": "bands traced (marching squares)",
              "hatch_lines": "hatch lines clipped (scanline)"}
@@ -183,9 +188,10 @@ def stage_table(r: Any, bunny: Any, size: int, repeat: int) -> None:
 
         setattr(owner, attr, wrapper)
 
-    for attr in ("_trace", "_raster"):
+    for attr in ("_items", "_submit"):
         timed(engine.Renderer, attr)
-    for attr in ("cut_along", "band_boundaries", "hatch_lines"):
+    timed(RenderTarget, "read")
+    for attr in ("build_drawing", "cut_along", "band_boundaries", "hatch_lines"):
         timed(engine, attr)
     q = hatched_svg(size)
     totals, writes, rest = [], [], []
