@@ -38,6 +38,7 @@ Ints = NDArray[np.int64]
 EndTable = list[list[int]]  # per path end, the ids of the ends nearest it, nearest first
 
 TABLE = 16  # nearest ends kept per end, for the greedy walk and the 2-opt candidates
+FALLBACK = 64  # free ends asked of the k-d tree at once when the table is used up (doubled if all used)
 SWEEPS = 2  # 2-opt passes over the tour (each later one gains less)
 MIN_GAIN = 1e-9  # pixels: a 2-opt move must shorten the tour by more
 
@@ -167,49 +168,45 @@ def greedy_order(lines: Polylines, near: EndTable | None = None) -> tuple[Ints, 
     """
     p = len(lines)
     xy = end_points(lines)  # end e: path e % p, its last point when e >= p
-    used = bytearray(p)
-    order = np.empty(p, np.int64)
-    flip = np.zeros(p, bool)
+    taken = bytearray(2 * p)  # per end: its path is drawn
+    order: list[int] = []
     # The pen always stands on a path end: each end's nearest ends, found once, answer
     # most steps; the tree is asked only when all of them are used.
     table = nearest_ends(xy) if near is None else near
-    ids = np.arange(2 * p)
-    ids_list = ids.tolist()
+    ids_list: list[int] = []
     tree: cKDTree | None = None
-    at: tuple[float, float] = (0.0, 0.0)
+    pts = xy.tolist()
+    at: list[float] = [0.0, 0.0]
     here = -1  # the end the pen stands on; -1 at the origin
     dead = 0
-    pts = xy.tolist()
-    for step in range(p):
+    for _ in range(p):
         e = -1
         if here >= 0:
             for c in table[here]:
-                if not used[c % p]:
+                if not taken[c]:
                     e = c
                     break
         if e < 0:
             if tree is None or dead * 2 > len(ids_list):  # half the tree is used ends: rebuild it
-                free = np.frombuffer(bytes(used), np.uint8) == 0
-                ids = np.flatnonzero(np.concatenate([free, free]))
+                ids = np.flatnonzero(np.frombuffer(bytes(taken), np.uint8) == 0)
                 ids_list = ids.tolist()
                 tree = cKDTree(xy[ids])
                 dead = 0
-            k = min(8, len(ids_list))
+            k = min(FALLBACK, len(ids_list))
             while e < 0:
                 for n in np.atleast_1d(tree.query(at, k=k)[1]).tolist():
                     c = ids_list[n]
-                    if not used[c % p]:
+                    if not taken[c]:
                         e = c
                         break
                 k = min(2 * k, len(ids_list))
-        path = e % p
-        used[path] = 1
-        dead += 2
-        order[step] = path
-        flip[step] = e >= p
+        order.append(e)
         here = e - p if e >= p else e + p  # out at the other end
-        at = (pts[here][0], pts[here][1])
-    return order, flip
+        taken[e] = taken[here] = 1
+        dead += 2
+        at = pts[here]
+    entered = np.asarray(order, np.int64)
+    return entered % p, entered >= p
 
 
 def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_],
