@@ -4,6 +4,7 @@ keeps every path, travel as the gaps between consecutive paths."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from renderer.vector.pen_order import greedy_order, merge_touching, optimize, oriented, travel, two_opt
 from renderer.vector.polylines import Polylines
@@ -63,3 +64,16 @@ def test_optimize_is_deterministic() -> None:
     lines = _lines([[list(p), list(p + 3)] for p in a])
     first, second = optimize(lines, merge=0.5, tolerance=0.1), optimize(lines, merge=0.5, tolerance=0.1)
     assert np.array_equal(first.points, second.points) and np.array_equal(first.offsets, second.offsets)
+
+
+def test_two_opt_finds_a_move_seen_only_from_the_entry_side_of_a_gap() -> None:
+    """Path 1 is a long detour up and back: the tour gets shorter by walking 3, 2, 1 the
+    other way, though from path 0's exit every other exit is farther than the gap it
+    leaves; only the ends near path 1's entry (path 2's entry, 1 px away) show the move."""
+    lines = _lines([[[-1, 0], [0, 0]], [[10, 0], [10, 20]], [[11, 0], [12, 0]], [[13, 0], [14, 0]]])
+    order, flip = np.arange(4), np.zeros(4, bool)
+    before = travel(lines)  # 10 + |(10, 20) - (11, 0)| + 1
+    after = travel(oriented(lines, *two_opt(lines, order, flip)))
+    assert before == pytest.approx(11 + np.hypot(1, 20))
+    assert after == pytest.approx(16.0)  # 0 -> 3 (14 px), then 1 px steps back to 1's foot
+
