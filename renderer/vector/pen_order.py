@@ -13,8 +13,12 @@ next path's first point, in drawing order (:func:`travel`).
   each choice depends on the last — so it is a loop over paths, with the k-d tree of free
   ends rebuilt whenever half of it is used up (``O(p log p)`` in all).
 - :func:`two_opt`: improves the greedy tour with 2-opt moves, each reversing a run of paths
-  (and every path in it): for path i, the move joining i's end to the end of j (one of
-  the ``NEIGHBOURS`` nearest) is taken when it shortens the tour; a few sweeps.
+  (and every path in it): for the gap after path i, the best move through one of the ends
+  nearest either side of the gap (neighbour lists, left at the first end as far as the
+  gap is long) is taken when it shortens the tour; a few sweeps.
+
+Both read one table of every end's ``TABLE`` nearest ends (:func:`nearest_ends`, one k-d
+tree query), found once per layer.
 """
 
 from __future__ import annotations
@@ -31,10 +35,12 @@ from renderer.vector.polylines import Polylines, _jump_to_end, simplify
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
+EndTable = list[list[int]]  # per path end, the ids of the ends nearest it, nearest first
 
-NEIGHBOURS = 6  # candidate ends per 2-opt move
-TABLE = 16  # nearest ends kept per end for the greedy walk
-SWEEPS = 2  # 2-opt passes over the tour (a third gains ~2 % for as much time again)
+TABLE = 16  # nearest ends kept per end, for the greedy walk and the 2-opt candidates
+FALLBACK = 64  # free ends asked of the k-d tree at once when the table is used up (doubled if all used)
+SWEEPS = 2  # 2-opt passes over the tour (each later one gains less)
+MIN_GAIN = 1e-9  # pixels: a 2-opt move must shorten the tour by more
 
 
 def travel(lines: Polylines) -> float:
@@ -53,8 +59,9 @@ def optimize(lines: Polylines, *, merge: float, tolerance: float) -> Polylines:
     merged = merge_touching(lines, merge)
     if len(merged) < len(lines):  # joints to smooth out (the drawing's paths are simplified already)
         lines = simplify(merged, tolerance)
-    order, flip = greedy_order(lines)
-    order, flip = two_opt(lines, order, flip)
+    near = nearest_ends(end_points(lines))
+    order, flip = greedy_order(lines, near)
+    order, flip = two_opt(lines, order, flip, near)
     return oriented(lines, order, flip)
 
 
@@ -137,118 +144,146 @@ def _splice(lines: Polylines, darts: Ints, chain: Ints) -> Polylines:
     return Polylines(points, offsets, closed)
 
 
-def greedy_order(lines: Polylines) -> tuple[Ints, NDArray[np.bool_]]:
+def end_points(lines: Polylines) -> Floats:
+    """(2p, 2) every path end: end ``e`` is path ``e % p``'s first point, its last when ``e >= p``."""
+    start, end = _ends(lines)
+    xy: Floats = np.vstack([start, end])
+    return xy
+
+
+def nearest_ends(xy: Floats) -> EndTable:
+    """For every end of ``xy`` (2p, 2), the ids of the ``TABLE + 1`` ends nearest it,
+    nearest first (itself first of all): a k-d tree query, as Python lists (read per step)."""
+    near: EndTable = cKDTree(xy).query(xy, k=min(TABLE + 1, len(xy)))[1].tolist()
+    return near
+
+
+def greedy_order(lines: Polylines, near: EndTable | None = None) -> tuple[Ints, NDArray[np.bool_]]:
     """Order and reversal: from (0, 0), the path with the nearest free end next.
 
     Sequential by nature (each step starts where the last ended): a loop over paths on
-    Python scalars. The ``TABLE`` nearest ends of every end are found at once; the k-d tree
-    of the free ends is asked only when all of those are used, and rebuilt from the free
-    ends when half of it is used.
+    Python scalars. ``near`` (:func:`nearest_ends`, found here when None): the nearest ends
+    of every end, which answer most steps; the k-d tree of the free ends is asked only
+    when all of those are used, and rebuilt from the free ends when half of it is used.
     """
     p = len(lines)
-    start, end = _ends(lines)
-    xy = np.vstack([start, end])  # end e: path e % p, its last point when e >= p
-    used = bytearray(p)
-    order = np.empty(p, np.int64)
-    flip = np.zeros(p, bool)
+    xy = end_points(lines)  # end e: path e % p, its last point when e >= p
+    taken = bytearray(2 * p)  # per end: its path is drawn
+    order: list[int] = []
     # The pen always stands on a path end: each end's nearest ends, found once, answer
     # most steps; the tree is asked only when all of them are used.
-    table = cKDTree(xy).query(xy, k=min(TABLE + 1, 2 * p))[1].tolist()
-    ids = np.arange(2 * p)
-    ids_list = ids.tolist()
+    table = nearest_ends(xy) if near is None else near
+    ids_list: list[int] = []
     tree: cKDTree | None = None
-    at: tuple[float, float] = (0.0, 0.0)
+    pts = xy.tolist()
+    at: list[float] = [0.0, 0.0]
     here = -1  # the end the pen stands on; -1 at the origin
     dead = 0
-    pts = xy.tolist()
-    for step in range(p):
+    for _ in range(p):
         e = -1
         if here >= 0:
             for c in table[here]:
-                if not used[c % p]:
+                if not taken[c]:
                     e = c
                     break
         if e < 0:
             if tree is None or dead * 2 > len(ids_list):  # half the tree is used ends: rebuild it
-                free = np.frombuffer(bytes(used), np.uint8) == 0
-                ids = np.flatnonzero(np.concatenate([free, free]))
+                ids = np.flatnonzero(np.frombuffer(bytes(taken), np.uint8) == 0)
                 ids_list = ids.tolist()
                 tree = cKDTree(xy[ids])
                 dead = 0
-            k = min(8, len(ids_list))
+            k = min(FALLBACK, len(ids_list))
             while e < 0:
                 for n in np.atleast_1d(tree.query(at, k=k)[1]).tolist():
                     c = ids_list[n]
-                    if not used[c % p]:
+                    if not taken[c]:
                         e = c
                         break
                 k = min(2 * k, len(ids_list))
-        path = e % p
-        used[path] = 1
-        dead += 2
-        order[step] = path
-        flip[step] = e >= p
+        order.append(e)
         here = e - p if e >= p else e + p  # out at the other end
-        at = (pts[here][0], pts[here][1])
-    return order, flip
+        taken[e] = taken[here] = 1
+        dead += 2
+        at = pts[here]
+    entered = np.asarray(order, np.int64)
+    return entered % p, entered >= p
 
 
-def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> tuple[Ints, NDArray[np.bool_]]:
+def two_opt(lines: Polylines, order: Ints, flip: NDArray[np.bool_],
+            near: EndTable | None = None) -> tuple[Ints, NDArray[np.bool_]]:
     """2-opt on the open tour of oriented paths: reversing positions i+1..j replaces the gaps
-    (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1}).
+    (out_i -> in_{i+1}) and (out_j -> in_{j+1}) by (out_i -> out_j) and (in_{i+1} -> in_{j+1});
+    the gaps inside the run keep their lengths.
 
-    Candidates j: the ``NEIGHBOURS`` positions whose exit is nearest i's exit (k-d tree,
-    once per sweep); moves are applied as found (a loop over positions, on Python lists).
+    Neighbour lists (Bentley's 2-opt): a move gains only if one of its new gaps is shorter
+    than the old gap it starts from, so for the gap at i the candidates are the ends
+    nearest ``out_i`` that are exits of later paths (out_j: reverse i+1..j) and those
+    nearest ``in_{i+1}`` that are entries of later paths (in_{j+1}: the same move seen
+    from its other new gap), each list walked nearest first and left at the first end as
+    far as the gap itself. ``near``: every end's nearest ends (:func:`nearest_ends`,
+    static: distances between ends do not change). The best move of each i is applied at
+    once; sweeps over the tour until one finds nothing (at most ``SWEEPS``).
+
+    The tour is kept by position (entry and exit end of the path at each position), so a
+    reversal is a few list slices (C, not a Python loop over the run); where each path now
+    is (``slot``) is scattered by numpy.
     """
     p = len(order)
     if p < 4:
         return order, flip
-    start, end = _ends(lines)
-    order_l, flip_l = order.tolist(), flip.tolist()
+    xy = end_points(lines)  # end e: path e % p, its last point when e >= p
+    if near is None:
+        near = nearest_ends(xy)
+    pts = xy.tolist()
+    ins = (order + p * flip).tolist()  # the end the pen comes in at, per position
+    outs = (order + p * ~flip).tolist()
+    slot = np.empty(p, np.int64)
+    slot[order] = np.arange(p)  # slot[path]: its position; scattered by numpy, read through
+    at = slot.data  # a memoryview of it (Python ints, no numpy scalars)
     for _ in range(SWEEPS):
-        o, f = np.asarray(order_l), np.asarray(flip_l)
-        first = np.where(f[:, None], end[o], start[o])  # entry point per position
-        last = np.where(f[:, None], start[o], end[o])
-        near = cKDTree(last).query(last, k=min(NEIGHBOURS + 1, p))[1].tolist()
-        fx, fy = first[:, 0].tolist(), first[:, 1].tolist()
-        lx, ly = last[:, 0].tolist(), last[:, 1].tolist()
-        # positions move as runs reverse: track where the path first placed at q now is
-        slot = list(range(p))  # slot[q]: current position of the element placed at q this sweep
-        at = list(range(p))  # at[i]: which original q sits at position i
-        rev = [False] * p  # walked the other way round than at the sweep's start
         improved = False
         for i in range(p - 1):
-            qi, qn = at[i], at[i + 1]
-            ox, oy = lx[qi], ly[qi]
-            gap_i = math.hypot(fx[qn] - ox, fy[qn] - oy)
-            best, best_j = 1e-9, -1
-            for q in near[qi]:
-                j = slot[q]
-                if j <= i:  # j = i + 1: that path alone turned round
+            ox, oy = pts[outs[i]]
+            nx, ny = pts[ins[i + 1]]
+            gap_i = math.hypot(nx - ox, ny - oy)
+            best, best_j = MIN_GAIN, -1
+            for e in near[outs[i]]:  # new gap out_i -> out_j
+                jx, jy = pts[e]
+                d = math.hypot(jx - ox, jy - oy)
+                if d >= gap_i:
+                    break
+                j = at[e % p]
+                if j <= i or outs[j] != e:
                     continue
-                gain = gap_i - math.hypot(lx[q] - ox, ly[q] - oy)
+                gain = gap_i - d
                 if j + 1 < p:
-                    r = at[j + 1]
-                    gain += math.hypot(fx[r] - lx[q], fy[r] - ly[q]) - math.hypot(fx[r] - fx[qn], fy[r] - fy[qn])
+                    rx, ry = pts[ins[j + 1]]
+                    gain += math.hypot(rx - jx, ry - jy) - math.hypot(rx - nx, ry - ny)
                 if gain > best:
                     best, best_j = gain, j
+            for e in near[ins[i + 1]]:  # new gap in_{i+1} -> in_{j+1}
+                rx, ry = pts[e]
+                d = math.hypot(rx - nx, ry - ny)
+                if d >= gap_i:
+                    break
+                k = at[e % p]
+                if k <= i + 1 or ins[k] != e:
+                    continue
+                jx, jy = pts[outs[k - 1]]
+                gain = gap_i - d + math.hypot(rx - jx, ry - jy) - math.hypot(jx - ox, jy - oy)
+                if gain > best:
+                    best, best_j = gain, k - 1
             if best_j < 0:
                 continue
-            j = best_j
-            run = at[i + 1:j + 1][::-1]
-            at[i + 1:j + 1] = run
-            for pos, q in enumerate(run, start=i + 1):
-                slot[q] = pos
-                # the run is walked the other way: its entries and exits swap
-                fx[q], lx[q] = lx[q], fx[q]
-                fy[q], ly[q] = ly[q], fy[q]
-                rev[q] = not rev[q]
+            a, b = i + 1, best_j + 1  # the run a..b-1 turns round: entries and exits swap
+            ins[a:b], outs[a:b] = outs[a:b][::-1], ins[a:b][::-1]
+            run = np.asarray(ins[a:b]) % p
+            slot[run] = np.arange(a, b)
             improved = True
-        order_l = [order_l[q] for q in at]
-        flip_l = [flip_l[q] != rev[q] for q in at]
         if not improved:
             break
-    return np.asarray(order_l, np.int64), np.asarray(flip_l, bool)
+    entry = np.asarray(ins, np.int64)
+    return entry % p, entry >= p
 
 
 def oriented(lines: Polylines, order: Ints, flip: NDArray[np.bool_]) -> Polylines:
