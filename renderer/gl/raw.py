@@ -1,5 +1,4 @@
 """The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
-"""The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
 buffers, mirrored texture wrapping, glFlush, which EGL context is current).
 
 GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
