@@ -3,6 +3,7 @@
 #include "lighting.glsl"
 #include "asset.glsl"
 #include "wire_texture.glsl"
+#include "silhouette_ink.glsl"
 uniform vec3 u_cool;
 uniform vec3 u_warm;
 uniform float u_alpha;
@@ -24,8 +25,8 @@ void main() {
     vec3 c = surface_color(vec4(1.0)).rgb;
     vec3 cool = clamp(u_cool_base + u_tint.x * c, 0.0, 1.0);
     vec3 warm = clamp(u_warm_base + u_tint.y * c, 0.0, 1.0);
-    out_color = apply_wire(surface_unlit() ? vec4(c, 1.0) : vec4(mix(cool, warm, k), 1.0));
+    out_color = apply_silhouette(apply_wire(surface_unlit() ? vec4(c, 1.0) : vec4(mix(cool, warm, k), 1.0)));
 #else
-    out_color = apply_wire(vec4(mix(u_cool, u_warm, k), u_alpha));
+    out_color = apply_silhouette(apply_wire(vec4(mix(u_cool, u_warm, k), u_alpha)));
 #endif
 }

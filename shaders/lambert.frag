@@ -3,6 +3,7 @@
 #include "lighting.glsl"
 #include "asset.glsl"
 #include "wire_texture.glsl"
+#include "silhouette_ink.glsl"
 uniform vec4 u_color;
 uniform vec3 u_light;
 uniform float u_ambient;
@@ -13,5 +14,5 @@ out vec4 out_color;
 void main() {
     vec4 color = surface_color(u_color);
     float d = surface_unlit() ? 1.0 : min(diffuse(facing_normal(v_normal), u_light) + u_ambient, 1.0);
-    out_color = apply_wire(vec4(color.rgb * d, color.a));
+    out_color = apply_silhouette(apply_wire(vec4(color.rgb * d, color.a)));
 }

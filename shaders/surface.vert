@@ -1,6 +1,7 @@
 #version 330 core
 // Transforms mesh positions to clip space and normals to view space. The surface buffer is
 // a triangle soup, so gl_VertexID % 3 is the corner: v_bary is its barycentric coordinate.
+// With SILHOUETTE_TEXTURE the smooth normal (a second buffer) feeds the folded-in ink.
 uniform mat4 u_mvp;
 uniform mat4 u_view;
 in vec3 in_position;
@@ -14,6 +15,11 @@ in vec2 in_uv;
 out vec4 v_color;
 out vec2 v_uv;
 #endif
+#ifdef SILHOUETTE_TEXTURE
+in vec3 in_smooth_normal;
+centroid out vec3 v_sil_normal;
+centroid out vec3 v_sil_view_pos;
+#endif
 
 void main() {
     gl_Position = u_mvp * vec4(in_position, 1.0);
@@ -24,5 +30,9 @@ void main() {
 #ifdef ASSET_COLOR
     v_color = in_color;
     v_uv = in_uv;
+#endif
+#ifdef SILHOUETTE_TEXTURE
+    v_sil_normal = mat3(u_view) * in_smooth_normal;
+    v_sil_view_pos = v_view_pos;
 #endif
 }

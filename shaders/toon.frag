@@ -4,6 +4,7 @@
 #include "ramp.glsl"
 #include "asset.glsl"
 #include "wire_texture.glsl"
+#include "silhouette_ink.glsl"
 uniform sampler2D u_tones;
 uniform sampler2D u_specular_ramp;
 uniform vec4 u_specular_color;
@@ -26,5 +27,5 @@ void main() {
         vec3 h = normalize(u_light + view_vector(v_view_pos, u_orthographic));
         color.rgb = mix(color.rgb, u_specular_color.rgb, highlight(u_specular_ramp, n, h));
     }
-    out_color = apply_wire(color);
+    out_color = apply_silhouette(apply_wire(color));
 }

@@ -44,6 +44,7 @@ class GpuMesh:
         self._segment_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer, moderngl.Buffer]] = LRU(
             4, on_evict=_release_all)
         self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
+        self._corner_smooth: moderngl.Buffer | None = None
         self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
     def surface_vao(self, program: moderngl.Program, surface: moderngl.Buffer | None = None) -> moderngl.VertexArray:
@@ -55,6 +56,25 @@ class GpuMesh:
             names = [n for n in ("in_position", "in_normal") if n in program]
             layout = "3f 3f" if len(names) == 2 else "3f 12x"
             vao = self.ctx.vertex_array(program, [(surface, layout, *names)])
+            self._surface_vaos[key] = vao
+        return vao
+
+    def surface_ink_vao(self, program: moderngl.Program, surface: moderngl.Buffer,
+                        vertex_normals: np.ndarray) -> moderngl.VertexArray:
+        """As :meth:`surface_vao`, with each corner's smooth, position-merged normal
+        (``in_smooth_normal``; ``vertex_normals`` (n, 3) uploaded per corner on first use) for
+        the fills that draw the sphere-map silhouette in their own pass (cached)."""
+        if self._corner_smooth is None:
+            corners = np.take(np.asarray(vertex_normals, dtype=np.float32), self.faces.ravel(), axis=0)
+            self._corner_smooth = self.ctx.buffer(np.ascontiguousarray(corners))
+            self.nbytes += self._corner_smooth.size
+        key = (program.glo, surface.glo)
+        vao = self._surface_vaos.get(key)
+        if vao is None:
+            names = [n for n in ("in_position", "in_normal") if n in program]
+            layout = "3f 3f" if len(names) == 2 else "3f 12x"
+            vao = self.ctx.vertex_array(program, [(surface, layout, *names),
+                                                  (self._corner_smooth, "3f", "in_smooth_normal")])
             self._surface_vaos[key] = vao
         return vao
 
@@ -163,6 +183,8 @@ class GpuMesh:
         if self._smooth is not None:
             for buffer in self._smooth:
                 buffer.release()
+        if self._corner_smooth is not None:
+            self._corner_smooth.release()
         self.surface.release()
         self.points.release()
 

@@ -35,13 +35,15 @@ _FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
 _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
 _ASSET = (("ASSET_COLOR", "1"),)
 _MASK = (("ALPHA_MASK", "1"),)
+_SILHOUETTE = (("SILHOUETTE_TEXTURE", "1"),)
 _HATCH = ("screen", "object")
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
 # ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in; ``_asset`` takes
 # the color from the asset (material, texture, vertex colors) instead of a uniform; ``_mask``
-# adds the alphaMode MASK discard (only MASK materials are drawn with it).
+# adds the alphaMode MASK discard (only MASK materials are drawn with it); ``_sil`` folds the
+# sphere-map silhouette (``silhouette.method = texture``) into the fill's own pass.
 PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
@@ -51,6 +53,9 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_asset_mask_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _MASK + _WIRE_TEXTURE)
        for mode in _LIT},
     **{f"fill_{mode}_asset_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _WIRE_TEXTURE)
+       for mode in _LIT},
+    **{f"fill_{mode}_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_SILHOUETTE) for mode in _LIT},
+    **{f"fill_{mode}_wire_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_WIRE_TEXTURE + _SILHOUETTE)
        for mode in _LIT},
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
     **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},

@@ -3,7 +3,8 @@
 1. Surface: the fill with polygon offset, writing depth (hidden-line step 1; with fill
    ``none`` color writes are off). Under ``hidden.mode = show`` it writes no depth at all.
    The ``stencil`` and ``texture`` wireframe methods replace this pass with their own.
-2. Silhouettes that are passes rather than edges (texture, back faces, image space).
+2. Silhouettes that are passes rather than edges (texture, back faces, image space); the
+   texture silhouette is drawn by the fill itself where the fill can carry it.
 3. Halo depth: thick lines into the z-buffer only.
 4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
    by occlusion level (depth peeling) when the plan selects levels.
@@ -29,6 +30,7 @@ from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
 from renderer.raster.passes.silhouette import draw_silhouette_pass
+from renderer.raster.passes.silhouette_texture import folds_into_fill
 from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.target import PassTarget
 from renderer.style import RGBA
@@ -39,12 +41,13 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan,
     """Draw ``plan`` into ``t`` (cleared first); ``strokes``: the styled line types'
     triangles from the vector drawing (output pixels), drawn last."""
     surface = plan.surface
+    folded = folds_into_fill(surface, plan.silhouette_pass)
     if surface.method == "stencil_wireframe":
         assert surface.wire is not None
         draw_stencil_wireframe(t, prepared, surface, plan.light, surface.wire)
     elif surface.method != "none":
-        draw_fill(t, prepared, surface, plan.light)
-    if plan.silhouette_pass is not None:
+        draw_fill(t, prepared, surface, plan.light, plan.silhouette_pass if folded else None)
+    if plan.silhouette_pass is not None and not folded:
         draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset)
     if plan.halo is not None:
         draw_halo_depth(t, prepared.mesh.vertices, plan.lines, plan.halo, plan.line_offset, prepared.radius)

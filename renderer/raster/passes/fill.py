@@ -9,10 +9,11 @@ from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, 
 from renderer.camera import View
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
-from renderer.plan import HatchPlan, Ink, SurfacePlan
+from renderer.plan import HatchPlan, Ink, SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
 from renderer.raster.passes.hatch import bind_hatch, hatch_program_name
 from renderer.raster.passes.lines_texture import bind_wire_texture
+from renderer.raster.passes.silhouette_texture import bind_folded_ink, folds_into_fill
 from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
 from renderer.style import gooch_tints, rgba
@@ -22,15 +23,17 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
 
 
 def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
-                 asset: bool = False, mask: bool = False, hatch: HatchPlan | None = None) -> moderngl.Program:
+                 asset: bool = False, mask: bool = False, hatch: HatchPlan | None = None,
+                 ink: bool = False) -> moderngl.Program:
     """The program of ``fill``; a hatch fill's comes from its plan (screen or object space).
-    ``mask``: the asset program that discards below a MASK material's alpha cutoff."""
+    ``mask``: the asset program that discards below a MASK material's alpha cutoff; ``ink``:
+    the program with the sphere-map silhouette folded in."""
     if isinstance(fill, HatchFill):
         if hatch is None:
             raise ValueError("a hatch fill is drawn from its HatchPlan")
         return programs[hatch_program_name(hatch) + ("_wire" if wire else "")]
     variant = ("_asset" if asset else "") + ("_mask" if asset and mask else "")
-    return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "")]
+    return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "") + ("_sil" if ink else "")]
 
 
 def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) -> moderngl.Buffer:
@@ -38,16 +41,23 @@ def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) 
     return t.gpu.smoothed_surface(surface.smoothing, lambda: prepared.shading_normals(surface.smoothing))
 
 
-def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray) -> None:
+def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
+              ink: SilhouettePass | None = None) -> None:
     """Fill the surface, writing depth unless ``surface.writes_depth`` is off, pushed back by
     ``surface.offset`` (glPolygonOffset). The ``texture_wireframe`` method draws its 1D-texture
-    wireframe (``surface.wire``) in the same pass."""
+    wireframe (``surface.wire``) in the same pass; so does ``ink``, a texture silhouette the
+    fill carries (:func:`folds_into_fill`)."""
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
-    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, hatch=surface.hatch)
+    if ink is not None and not folds_into_fill(surface, ink):
+        raise ValueError("this fill cannot carry the texture silhouette: draw it as its own pass")
+    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, hatch=surface.hatch,
+                           ink=ink is not None)
     release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
+    if ink is not None:
+        bind_folded_ink(t, program, ink)
     depth_only = isinstance(fill, NoFill)
     state = GLState(depth_func="<", depth_write=surface.writes_depth,
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
@@ -62,6 +72,9 @@ def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light
                 if wire is not None:
                     release += bind_wire_texture(t.ctx, masked, wire)
             look.draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing), masked=masked)
+        elif ink is not None:
+            soup = surface_buffer(t, prepared, surface)
+            t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
         else:
             t.gpu.surface_vao(program, surface_buffer(t, prepared, surface)).render(moderngl.TRIANGLES)
     for obj in release:

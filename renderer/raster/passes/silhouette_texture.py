@@ -17,6 +17,14 @@ dark in a broad smear; where the normal turns faster than ``MAX_NV`` allows (ear
 of a scan, the facets of a coarse mesh) the line thins and breaks and bumps get dark
 flecks; the finest level (the framebuffer's size) caps how flat a region may be before its
 ring widens. The ring lies on the surface, inside the outline, not across it.
+
+Where the fill can carry it (a flat, lambert, toon or gooch fill in a uniform color that
+writes depth) the ink is drawn in the fill's own pass (the ``fill_<mode>_sil`` programs,
+``shaders/include/silhouette_ink.glsl``): the same interpolants, mip level and "over", so
+the surface is rasterised once instead of twice; the two differ by the rounding of the
+blend (the separate pass blends over the fill already stored in 8 bits), at most one level.
+Asset colors, hatch fills, fill ``none`` and the x-ray (``hidden.mode = show``) keep the
+separate pass.
 """
 
 from __future__ import annotations
@@ -24,11 +32,13 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from api_schemas.fill import FlatFill, GoochFill, LambertFill, ToonFill
+from api_schemas.lines import TextureSilhouette
 from renderer.camera import View, view_cosines
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.gl.state import GLState
-from renderer.plan import PolygonOffset, SilhouettePass
+from renderer.plan import PolygonOffset, SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
 from renderer.raster.target import PassTarget
 from renderer.types import Faces
@@ -39,6 +49,10 @@ from renderer.types import Faces
 MAX_NV = 0.7
 _RIM_REACH = 1.0 - float(np.sqrt(1.0 - MAX_NV**2))  # the same bound as 1 − ρ
 _FACE_MARGIN = 0.1
+
+# Units 0..3 are the toon ramps, the wire ramp and an asset's texture.
+_INK_UNIT = 4
+_FOLDED_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 # Sphere maps kept per context, by (size, ring width in texels): building one costs ~20 ms.
 _RING_CACHE = 4
@@ -80,6 +94,21 @@ def sphere_map(ctx: moderngl.Context, cache: PassCache, size: int, width: float)
     lru = cache.lru("sphere_maps", _RING_CACHE, lambda t: t.release())
     ring: moderngl.Texture = lru.get_or_make((size, round(width, 3)), lambda: _make_ring(ctx, size, width))
     return ring
+
+
+def folds_into_fill(surface: SurfacePlan, sil: SilhouettePass | None) -> bool:
+    """Whether the fill of ``surface`` draws the sphere-map ink of ``sil`` in its own pass."""
+    return (sil is not None and isinstance(sil.style, TextureSilhouette)
+            and surface.method in ("fill", "texture_wireframe") and isinstance(surface.fill, _FOLDED_FILLS)
+            and not surface.asset and surface.writes_depth)
+
+
+def bind_folded_ink(t: PassTarget, program: moderngl.Program, sil: SilhouettePass) -> None:
+    """The ink uniforms and ring texture of ``sil`` on a ``fill_<mode>_sil`` program."""
+    uniform(program, "u_sil_color").value = sil.ink.rgba
+    uniform(program, "u_sil_orthographic").value = t.view.orthographic
+    uniform(program, "u_sil_ring").value = _INK_UNIT
+    sphere_map(t.ctx, t.cache, texture_size(t.size), sil.ink.width).use(location=_INK_UNIT)
 
 
 def ring_faces(prepared: PreparedMesh, view: View) -> Faces:
