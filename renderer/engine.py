@@ -228,8 +228,10 @@ class Renderer:
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
+        with_color = None if sampling.samples else target.with_color
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan, strokes or ())
+                              sampling.scale, self._gpu(prepared), plan.view, with_color),
+                   prepared, plan, strokes or ())
         image = target.read()
         if plan.background == "transparent":
             image = unpremultiply(image)

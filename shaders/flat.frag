@@ -4,11 +4,13 @@
 #include "asset.glsl"
 #include "wire_texture.glsl"
 #include "silhouette_ink.glsl"
+#include "gbuffer.glsl"
 uniform vec4 u_color;
 in vec3 v_normal;
 in vec3 v_view_pos;
-out vec4 out_color;
+layout(location = 0) out vec4 out_color;
 
 void main() {
+    write_gbuffer(v_view_pos);
     out_color = apply_silhouette(apply_wire(surface_color(u_color)));
 }

@@ -4,13 +4,14 @@
 #include "asset.glsl"
 #include "wire_texture.glsl"
 #include "silhouette_ink.glsl"
+#include "gbuffer.glsl"
 uniform vec3 u_cool;
 uniform vec3 u_warm;
 uniform float u_alpha;
 uniform vec3 u_light;
 in vec3 v_normal;
 in vec3 v_view_pos;
-out vec4 out_color;
+layout(location = 0) out vec4 out_color;
 
 #ifdef ASSET_COLOR
 // cool/warm tinted per fragment by the asset color: cool + alpha * color, warm + beta * color
@@ -20,6 +21,7 @@ uniform vec2 u_tint;  // (alpha, beta)
 #endif
 
 void main() {
+    write_gbuffer(v_view_pos);
     float k = 0.5 * (1.0 + dot(facing_normal(v_normal), u_light));
 #ifdef ASSET_COLOR
     vec3 c = surface_color(vec4(1.0)).rgb;

@@ -5,6 +5,7 @@
 #include "asset.glsl"
 #include "wire_texture.glsl"
 #include "silhouette_ink.glsl"
+#include "gbuffer.glsl"
 uniform sampler2D u_tones;
 uniform sampler2D u_specular_ramp;
 uniform vec4 u_specular_color;
@@ -13,9 +14,10 @@ uniform bool u_orthographic;
 uniform vec3 u_light;
 in vec3 v_normal;
 in vec3 v_view_pos;
-out vec4 out_color;
+layout(location = 0) out vec4 out_color;
 
 void main() {
+    write_gbuffer(v_view_pos);
     vec3 n = facing_normal(v_normal);
     vec4 color = tone(u_tones, n, u_light);
 #ifdef ASSET_COLOR

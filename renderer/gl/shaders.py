@@ -36,6 +36,7 @@ _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
 _ASSET = (("ASSET_COLOR", "1"),)
 _MASK = (("ALPHA_MASK", "1"),)
 _SILHOUETTE = (("SILHOUETTE_TEXTURE", "1"),)
+_GBUFFER = (("IMAGE_SPACE_GBUFFER", "1"),)
 _HATCH = ("screen", "object")
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
@@ -43,7 +44,8 @@ _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset'
 # ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in; ``_asset`` takes
 # the color from the asset (material, texture, vertex colors) instead of a uniform; ``_mask``
 # adds the alphaMode MASK discard (only MASK materials are drawn with it); ``_sil`` folds the
-# sphere-map silhouette (``silhouette.method = texture``) into the fill's own pass.
+# sphere-map silhouette (``silhouette.method = texture``) into the fill's own pass; ``_gbuf``
+# writes the image-space silhouette's G-buffer as a second output.
 PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
@@ -57,6 +59,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_SILHOUETTE) for mode in _LIT},
     **{f"fill_{mode}_wire_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_WIRE_TEXTURE + _SILHOUETTE)
        for mode in _LIT},
+    **{f"fill_{mode}_gbuf": ProgramSpec("surface.vert", _FILLS[mode], defines=_GBUFFER) for mode in _LIT},
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
     **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},
     **{f"fill_hatch_{space}_wire": ProgramSpec("hatch.vert", f"hatch_{space}.frag", defines=_WIRE_TEXTURE)

@@ -54,6 +54,16 @@ class RenderTarget:
             self._resolved_color = ctx.renderbuffer(self.size, 4)
             self._resolve = ctx.framebuffer(color_attachments=[self._resolved_color])
 
+    def with_color(self, texture: moderngl.Texture) -> moderngl.Framebuffer:
+        """A framebuffer of this target's color and depth-stencil with ``texture`` (same size)
+        as a second color attachment, for a pass with two outputs; single-sampled targets
+        only. The caller releases it after binding another framebuffer."""
+        if self.sampling.samples:
+            raise ValueError("a multisampled target takes no single-sampled attachment")
+        fbo = self.ctx.framebuffer(color_attachments=[self._color, texture])
+        raw.attach_depth_stencil(fbo.glo, self._depth_stencil)
+        return fbo
+
     def use(self) -> None:
         self.fbo.use()
         self.ctx.viewport = (0, 0, *self.size)

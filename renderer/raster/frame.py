@@ -4,7 +4,8 @@
    ``none`` color writes are off). Under ``hidden.mode = show`` it writes no depth at all.
    The ``stencil`` and ``texture`` wireframe methods replace this pass with their own.
 2. Silhouettes that are passes rather than edges (texture, back faces, image space); the
-   texture silhouette is drawn by the fill itself where the fill can carry it.
+   texture silhouette's ink and the image-space G-buffer are drawn by the fill itself where
+   the fill can carry them.
 3. Halo depth: thick lines into the z-buffer only.
 4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
    by occlusion level (depth peeling) when the plan selects levels.
@@ -29,8 +30,7 @@ from renderer.raster.passes.hidden_levels import draw_hidden_levels
 from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
-from renderer.raster.passes.silhouette import draw_silhouette_pass
-from renderer.raster.passes.silhouette_texture import folds_into_fill
+from renderer.raster.passes.silhouette import carried_by_fill, draw_silhouette_pass
 from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.target import PassTarget
 from renderer.style import RGBA
@@ -41,14 +41,14 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan,
     """Draw ``plan`` into ``t`` (cleared first); ``strokes``: the styled line types'
     triangles from the vector drawing (output pixels), drawn last."""
     surface = plan.surface
-    folded = folds_into_fill(surface, plan.silhouette_pass)
+    carried = carried_by_fill(t, surface, plan.silhouette_pass)
     if surface.method == "stencil_wireframe":
         assert surface.wire is not None
         draw_stencil_wireframe(t, prepared, surface, plan.light, surface.wire)
     elif surface.method != "none":
-        draw_fill(t, prepared, surface, plan.light, plan.silhouette_pass if folded else None)
-    if plan.silhouette_pass is not None and not folded:
-        draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset)
+        draw_fill(t, prepared, surface, plan.light, plan.silhouette_pass if carried else None)
+    if plan.silhouette_pass is not None:
+        draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset, carried=carried)
     if plan.halo is not None:
         draw_halo_depth(t, prepared.mesh.vertices, plan.lines, plan.halo, plan.line_offset, prepared.radius)
     if plan.hidden.drawn and plan.hidden.levels:

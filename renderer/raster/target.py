@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
@@ -18,7 +19,9 @@ from renderer.gl.state import GLState, gl_state
 class PassTarget:
     """The context and its programs, the frame's framebuffer and its size, the mesh's buffers
     and the view of one frame. ``scale``: framebuffer pixels per output pixel (the plan's
-    widths are already multiplied by it)."""
+    widths are already multiplied by it). ``with_color``: the framebuffer with a texture as
+    a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
+    where the target cannot take one (multisampled)."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -28,6 +31,7 @@ class PassTarget:
     scale: int
     gpu: GpuMesh
     view: View
+    with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
 
     def state(self, state: GLState) -> AbstractContextManager[None]:
         """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""

@@ -2,18 +2,23 @@
 
 from __future__ import annotations
 
+from contextlib import ExitStack
+
 import moderngl
 import numpy as np
 
 from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
+from api_schemas.lines import ImageSpace, TextureSilhouette
 from renderer.camera import View
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import HatchPlan, Ink, SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
 from renderer.raster.passes.hatch import bind_hatch, hatch_program_name
+from renderer.raster.passes.image_space import bind_gbuffer_output, gbuffer_fill_target
 from renderer.raster.passes.lines_texture import bind_wire_texture
-from renderer.raster.passes.silhouette_texture import bind_folded_ink, folds_into_fill
+from renderer.raster.passes.silhouette import carried_by_fill
+from renderer.raster.passes.silhouette_texture import bind_folded_ink
 from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
 from renderer.style import gooch_tints, rgba
@@ -24,16 +29,18 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
 
 def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
                  asset: bool = False, mask: bool = False, hatch: HatchPlan | None = None,
-                 ink: bool = False) -> moderngl.Program:
+                 carried: SilhouettePass | None = None) -> moderngl.Program:
     """The program of ``fill``; a hatch fill's comes from its plan (screen or object space).
-    ``mask``: the asset program that discards below a MASK material's alpha cutoff; ``ink``:
-    the program with the sphere-map silhouette folded in."""
+    ``mask``: the asset program that discards below a MASK material's alpha cutoff;
+    ``carried``: the silhouette the fill draws in its own pass (the texture method's ink, or
+    the image-space method's G-buffer as a second output)."""
     if isinstance(fill, HatchFill):
         if hatch is None:
             raise ValueError("a hatch fill is drawn from its HatchPlan")
         return programs[hatch_program_name(hatch) + ("_wire" if wire else "")]
     variant = ("_asset" if asset else "") + ("_mask" if asset and mask else "")
-    return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "") + ("_sil" if ink else "")]
+    carry = "" if carried is None else "_gbuf" if isinstance(carried.style, ImageSpace) else "_sil"
+    return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "") + carry]
 
 
 def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) -> moderngl.Buffer:
@@ -42,22 +49,34 @@ def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) 
 
 
 def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
-              ink: SilhouettePass | None = None) -> None:
+              carried: SilhouettePass | None = None) -> None:
     """Fill the surface, writing depth unless ``surface.writes_depth`` is off, pushed back by
     ``surface.offset`` (glPolygonOffset). The ``texture_wireframe`` method draws its 1D-texture
-    wireframe (``surface.wire``) in the same pass; so does ``ink``, a texture silhouette the
-    fill carries (:func:`folds_into_fill`)."""
+    wireframe (``surface.wire``) in the same pass; ``carried``: a silhouette whose surface
+    work this pass does too (:func:`renderer.raster.passes.silhouette.carried_by_fill`): the
+    texture method's ink, or the image-space method's G-buffer."""
+    if carried is not None and not carried_by_fill(t, surface, carried):
+        raise ValueError("this fill cannot carry the silhouette: draw it as its own pass")
+    with ExitStack() as stack:
+        if carried is not None and isinstance(carried.style, ImageSpace):
+            t = stack.enter_context(gbuffer_fill_target(t, prepared, carried))
+        _draw_fill(t, prepared, surface, light, carried)
+
+
+def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
+               carried: SilhouettePass | None) -> None:
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
-    if ink is not None and not folds_into_fill(surface, ink):
-        raise ValueError("this fill cannot carry the texture silhouette: draw it as its own pass")
     program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, hatch=surface.hatch,
-                           ink=ink is not None)
+                           carried=carried)
     release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
+    ink = carried if carried is not None and isinstance(carried.style, TextureSilhouette) else None
     if ink is not None:
         bind_folded_ink(t, program, ink)
+    elif carried is not None:
+        bind_gbuffer_output(t, prepared, program)
     depth_only = isinstance(fill, NoFill)
     state = GLState(depth_func="<", depth_write=surface.writes_depth,
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,

@@ -13,6 +13,13 @@ Beyond the lecture. Three steps, in buffers of the target's own framebuffer size
    between pixels) within ``width / 2`` and blends ``color`` with a one-pixel ramp, so the
    line is centred on the discontinuity, ``width`` wide and antialiased.
 
+Where the frame is single-sampled and the fill a flat, lambert, toon or gooch fill in a
+uniform color that writes depth, step 1 is the fill's own second output (``fill_<mode>_gbuf``
+into the target's color and depth plus the G-buffer texture, :func:`gbuffer_fill_target`):
+the surface is rasterised once. The texel is the same (``shaders/include/gbuffer.glsl``);
+the fill's polygon offset moves its depth test only, so the surfaces that win are the same
+ones but for exact depth ties.
+
 Trade-off: sees only what is rendered (no hidden lines, no SVG), needs no mesh topology
 (works on polygon soup), finds creases and occluding contours at once; a surface seen at a
 grazing angle jumps in depth between pixels and can be taken for a contour.
@@ -21,16 +28,19 @@ grazing angle jumps in depth between pixels and can be taken for a contour.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, replace
 
 import moderngl
 import numpy as np
 
+from api_schemas.fill import FlatFill, GoochFill, LambertFill, ToonFill
 from api_schemas.lines import ImageSpace
 from renderer.camera import screen_box
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.gl.state import GLState, gl_state
-from renderer.plan import SilhouettePass
+from renderer.plan import SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
 from renderer.raster.target import PassTarget
 
@@ -38,6 +48,7 @@ _BUFFER_CACHE = 2  # sizes kept per context
 # The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
 # crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3).
 _SKIP_LEVELS = 3
+_GBUFFER_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 
 @dataclass(eq=False)
@@ -81,32 +92,84 @@ def _fullscreen(ctx: moderngl.Context, program: moderngl.Program) -> None:
     vao.release()
 
 
-def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, sil: SilhouettePass) -> None:
-    """Blend image-space edges of ``sil.ink`` into ``t.fbo`` (re-bound after)."""
+def gbuffer_in_fill(t: PassTarget, surface: SurfacePlan, sil: SilhouettePass | None) -> bool:
+    """Whether the fill of ``surface`` writes the G-buffer of ``sil`` (step 1) itself."""
+    return (sil is not None and isinstance(sil.style, ImageSpace) and t.with_color is not None
+            and surface.method == "fill" and isinstance(surface.fill, _GBUFFER_FILLS)
+            and not surface.asset and surface.writes_depth)
+
+
+def _reach(sil: SilhouettePass) -> int:
+    return int(math.ceil(sil.ink.width / 2 + 0.5))
+
+
+def _depth_range(prepared: PreparedMesh, t: PassTarget) -> tuple[float, float]:
+    """(view depth of the bounding sphere's near side, 1 / diameter)."""
+    center = (t.view.view @ np.append(prepared.center, 1.0))[2]
+    diameter = 2.0 * max(prepared.radius, 1e-12)
+    return float(-center - diameter / 2), float(1.0 / diameter)
+
+
+def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass) -> None:
+    """The G-buffer's background (w = -1) over everything later passes read: the crack box
+    plus two pixels."""
+    clear_box = screen_box(t.view, prepared.mesh.bounds, t.size, 2 * _reach(sil) + 4)
+    # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
+    # after binding its framebuffer and reset to None after drawing.
+    with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<")):
+        t.ctx.scissor = None
+        buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
+
+
+def _gbuffer_uniforms(program: moderngl.Program, t: PassTarget, prepared: PreparedMesh, orthographic: str) -> None:
+    near, scale = _depth_range(prepared, t)
+    uniform(program, "u_depth_near").value = near
+    uniform(program, "u_depth_scale").value = scale
+    uniform(program, orthographic).value = t.view.orthographic
+
+
+def bind_gbuffer_output(t: PassTarget, prepared: PreparedMesh, program: moderngl.Program) -> None:
+    """The G-buffer uniforms of a ``fill_<mode>_gbuf`` program."""
+    _gbuffer_uniforms(program, t, prepared, "u_gbuffer_orthographic")
+
+
+@contextmanager
+def gbuffer_fill_target(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass) -> Iterator[PassTarget]:
+    """``t`` drawing into its color and depth plus the cleared G-buffer of its size (the
+    fill's second output), for a ``with`` block; ``t.fbo`` is bound again after it."""
+    if t.with_color is None:
+        raise ValueError("this target takes no second color attachment")
+    buffers = _image_buffers(t)  # made while t.fbo is bound: moderngl re-binds it
+    _clear_gbuffer(t, prepared, buffers, sil)
+    both = t.with_color(buffers.gbuffer)
+    try:
+        yield replace(t, fbo=both)
+    finally:
+        t.fbo.use()
+        both.release()
+
+
+def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, sil: SilhouettePass, *,
+                     gbuffer_drawn: bool = False) -> None:
+    """Blend image-space edges of ``sil.ink`` into ``t.fbo`` (re-bound after).
+    ``gbuffer_drawn``: the fill wrote this frame's G-buffer (:func:`gbuffer_fill_target`)."""
     ctx, view = t.ctx, t.view
     programs = t.programs
     buffers = _image_buffers(t)  # made while t.fbo is bound: moderngl re-binds it
-    center = (view.view @ np.append(prepared.center, 1.0))[2]
-    diameter = 2.0 * max(prepared.radius, 1e-12)
 
     # 1. G-buffer.
-    g = programs["image_space_gbuffer"]
-    write_matrix(g, "u_mvp", view.mvp)
-    write_matrix(g, "u_view", view.view)
-    uniform(g, "u_depth_near").value = float(-center - diameter / 2)
-    uniform(g, "u_depth_scale").value = float(1.0 / diameter)
-    uniform(g, "u_orthographic").value = view.orthographic
-    # Everything later passes read lies within the crack box plus two pixels.
     half = sil.ink.width / 2
-    reach = int(math.ceil(half + 0.5))
+    reach = _reach(sil)
+    # Everything later passes read lies within the crack box plus two pixels.
     crack_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 2)
-    clear_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 4)
-    # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
-    # after binding its framebuffer and reset to None after drawing.
-    with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
-        ctx.scissor = None
-        buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
-        t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
+    if not gbuffer_drawn:
+        g = programs["image_space_gbuffer"]
+        write_matrix(g, "u_mvp", view.mvp)
+        write_matrix(g, "u_view", view.view)
+        _gbuffer_uniforms(g, t, prepared, "u_orthographic")
+        _clear_gbuffer(t, prepared, buffers, sil)
+        with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
+            t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
 
     # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
     # the ink reads is of this frame).

@@ -1,9 +1,11 @@
-"""The texture silhouette drawn inside the fill's own pass (``fill_<mode>_sil``): which
-fills carry it, and the ink it draws against the separate pass and against the blend of
+"""Silhouette work done by the fill's own pass: the texture method's ink
+(``fill_<mode>_sil``) and the image-space method's G-buffer (``fill_<mode>_gbuf``). Which
+fills carry them, and what they draw against the separate passes and against the blend of
 one visible surface."""
 
 from __future__ import annotations
 
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -12,14 +14,18 @@ from meshgen import uv_sphere_obj
 
 import renderer.raster.frame as frame
 from api_schemas.fill import HatchFill, LambertFill, NoFill, ToonFill
-from api_schemas.lines import BackfaceFill, TextureSilhouette
+from api_schemas.lines import BackfaceFill, ImageSpace, TextureSilhouette
 from renderer.plan import Ink, PolygonOffset, SilhouettePass, SurfacePlan
+from renderer.raster.passes.image_space import gbuffer_in_fill
 from renderer.raster.passes.silhouette_texture import folds_into_fill
 
 SIZE = 256
 NO_LINES = {"crease": {"enabled": False}, "boundary": {"enabled": False}}
 INK = Ink(2.0, "#000000", (0.0, 0.0, 0.0, 1.0))
 TEXTURE = SilhouettePass(TextureSilhouette(), INK, 0.0)
+IMAGE = SilhouettePass(ImageSpace(), INK, 0.0)
+SINGLE = SimpleNamespace(with_color=lambda texture: None)  # a target that takes a second attachment
+MSAA = SimpleNamespace(with_color=None)
 
 
 def _surface(**kw: Any) -> SurfacePlan:
@@ -47,6 +53,49 @@ def test_other_surfaces_keep_the_separate_pass(case: str) -> None:
     assert not folds_into_fill(surface, sil)
 
 
+def test_single_sampled_uniform_fills_write_the_image_space_gbuffer() -> None:
+    assert gbuffer_in_fill(SINGLE, _surface(), IMAGE)  # type: ignore[arg-type]
+    assert gbuffer_in_fill(SINGLE, _surface(fill=LambertFill()), IMAGE)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("case", ["msaa", "asset", "hatch", "none", "xray", "texture wire", "other method"])
+def test_other_targets_and_surfaces_draw_their_own_gbuffer(case: str) -> None:
+    target, surface, sil = {
+        "msaa": (MSAA, _surface(), IMAGE),
+        "asset": (SINGLE, _surface(asset=True), IMAGE),
+        "hatch": (SINGLE, _surface(fill=HatchFill()), IMAGE),
+        "none": (SINGLE, _surface(fill=NoFill(), method="none"), IMAGE),
+        "xray": (SINGLE, _surface(writes_depth=False), IMAGE),
+        "texture wire": (SINGLE, _surface(method="texture_wireframe"), IMAGE),
+        "other method": (SINGLE, _surface(), TEXTURE),
+    }[case]
+    assert not gbuffer_in_fill(target, surface, sil)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("mesh", ["sphere", "fandisk.obj", "stanford-bunny.obj"])
+@pytest.mark.parametrize("offset", ["zero", "default"])
+def test_image_space_edges_from_the_fill_gbuffer_match_the_separate_pass(  # type: ignore[no-untyped-def]
+        scene, monkeypatch: pytest.MonkeyPatch, mesh: str, offset: str) -> None:
+    # The texels are the same; only the fill's polygon offset (the G-buffer pass had none)
+    # can make another surface win a pixel where two lie within the offset of each other
+    # (grazing planes, the outline's inner side). With no offset nothing differs; with the
+    # default one at most 0.5 % of the pixels.
+    s = scene(uv_sphere_obj(48, 96)) if mesh == "sphere" else scene(mesh)
+    lines: dict[str, Any] = {**NO_LINES, "silhouette": {"method": "image_space", "width": 2.0}}
+    if offset == "zero":
+        lines["offset"] = {"factor": 0, "units": 0}
+    request = {"output": {"width": SIZE, "height": SIZE, "antialias": 1}, "fill": {"mode": "toon"}, "lines": lines}
+    in_fill, _ = s.render(request)
+    monkeypatch.setattr(frame, "carried_by_fill", lambda t, surface, sil: False)
+    separate, _ = s.render(request)
+    diff = np.abs(in_fill.astype(int) - separate.astype(int)).max(axis=2)
+    assert (in_fill[..., :3] < 40).all(axis=2).sum() > 200  # edges were drawn
+    if offset == "zero":
+        assert diff.max() <= 1
+    else:
+        assert (diff <= 1).mean() >= 0.995, f"{(diff > 1).sum()} pixels differ by more than one level"
+
+
 def _request(color: str, antialias: int = 1, lines: dict[str, Any] = NO_LINES) -> dict[str, Any]:
     return {"output": {"width": SIZE, "height": SIZE, "antialias": antialias},
             "fill": {"mode": "flat", "color": "#ffffff"},
@@ -58,7 +107,7 @@ def test_folded_ink_matches_the_separate_pass_on_a_sphere(scene, monkeypatch: py
                                                           antialias: int) -> None:
     s = scene(uv_sphere_obj(48, 96))
     folded, _ = s.render(_request("#000000", antialias))
-    monkeypatch.setattr(frame, "folds_into_fill", lambda surface, sil: False)
+    monkeypatch.setattr(frame, "carried_by_fill", lambda t, surface, sil: False)
     separate, _ = s.render(_request("#000000", antialias))
     diff = np.abs(folded.astype(int) - separate.astype(int)).max(axis=2)
     assert (folded[..., :3] < 128).any(axis=2).sum() > 200  # a ring was drawn
