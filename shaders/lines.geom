@@ -1,5 +1,8 @@
 #version 330 core
-// Expands a segment into a quad `u_width` pixels wide (+1 px feather for antialiasing),
+// Expands a segment into a quad `u_width` pixels wide plus `u_feather` px each side (the
+// antialiased fringe: the coverage ramp ends 1/2 px past the half width, so 1/2 px holds
+// every pixel centre it reaches; under MSAA 1 px, so every covered sample of such a pixel is
+// inside the quad),
 // extended by half the width past each end for round caps, after trimming `u_shorten`
 // pixels off each end marked by v_shorten (halo depth pass: keeps corners where lines meet).
 // v_coord: (distance along the kept segment from its start, signed distance across), pixels.
@@ -9,6 +12,7 @@ layout(triangle_strip, max_vertices = 4) out;
 uniform vec2 u_viewport;     // target size in pixels
 uniform float u_width;       // pixels
 uniform float u_shorten;     // pixels trimmed at each marked end
+uniform float u_feather;     // pixels past the half width
 in float v_shorten[];
 uniform float u_depth_bias;  // NDC z pulled toward the viewer
 out vec2 v_coord;
@@ -37,7 +41,7 @@ void main() {
         t1 = full - cut1;
     }
     vec2 nrm = vec2(-dir.y, dir.x);
-    float r = 0.5 * u_width + 1.0;
+    float r = 0.5 * u_width + u_feather;
     float len = t1 - t0;
     v_length = len;
     vec2 corner[4] = vec2[](vec2(-r, -r), vec2(-r, r), vec2(len + r, -r), vec2(len + r, r));

@@ -10,10 +10,12 @@ out vec3 v_normal;
 out vec3 v_view_pos;
 out vec3 v_bary;
 #ifdef ASSET_COLOR
-in vec4 in_color;
 in vec2 in_uv;
-out vec4 v_color;
 out vec2 v_uv;
+#endif
+#ifdef VERTEX_COLOR
+in vec4 in_color;
+out vec4 v_color;
 #endif
 #ifdef SILHOUETTE_TEXTURE
 in vec3 in_smooth_normal;
@@ -28,8 +30,10 @@ void main() {
     int corner = gl_VertexID % 3;
     v_bary = vec3(corner == 0, corner == 1, corner == 2);
 #ifdef ASSET_COLOR
-    v_color = in_color;
     v_uv = in_uv;
+#endif
+#ifdef VERTEX_COLOR
+    v_color = in_color;
 #endif
 #ifdef SILHOUETTE_TEXTURE
     v_sil_normal = mat3(u_view) * in_smooth_normal;

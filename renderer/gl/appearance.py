@@ -62,6 +62,7 @@ class GpuAppearance:
         self.mesh = mesh
         f = len(mesh.faces)
         self.order = np.argsort(mesh.face_material, kind="stable")  # faces, by material
+        self.vertex_colors = mesh.corner_color is not None  # else every corner is white
         color = mesh.corner_color if mesh.corner_color is not None else np.ones((f, 3, 4), np.float32)
         uv = mesh.corner_uv if mesh.corner_uv is not None else np.zeros((f, 3, 2), np.float32)
         self._color = np.round(np.clip(color[self.order], 0, 1) * 255).astype(np.uint8).reshape(-1, 4)
@@ -92,10 +93,13 @@ class GpuAppearance:
         buffer, vaos = self._soup(level, corner_normals)
         vao = vaos.get(program.glo)
         if vao is None:
-            # attributes a program does not read (flat has no normals) are skipped over
-            layout = ("3f 3f 4f1 2f", "in_position", "in_normal", "in_color", "in_uv") if "in_normal" in program \
-                else ("3f 12x 4f1 2f", "in_position", "in_color", "in_uv")
-            vao = vaos[program.glo] = self.ctx.vertex_array(program, [(buffer, *layout)])
+            # attributes a program does not read (flat has no normals, a mesh without vertex
+            # colors is drawn without them) are skipped over
+            fields = (("in_position", "3f", "12x"), ("in_normal", "3f", "12x"), ("in_color", "4f1", "4x"),
+                      ("in_uv", "2f", "8x"))
+            layout = " ".join(kind if name in program else skip for name, kind, skip in fields)
+            names = [name for name, _, _ in fields if name in program]
+            vao = vaos[program.glo] = self.ctx.vertex_array(program, [(buffer, layout, *names)])
         return vao
 
     def bind(self, program: moderngl.Program, material: Material) -> None:

@@ -35,6 +35,7 @@ _FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
 _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
 _ASSET = (("ASSET_COLOR", "1"),)
 _MASK = (("ALPHA_MASK", "1"),)
+_VERTEX_COLOR = (("VERTEX_COLOR", "1"),)
 _SILHOUETTE = (("SILHOUETTE_TEXTURE", "1"),)
 _GBUFFER = (("IMAGE_SPACE_GBUFFER", "1"),)
 _HATCH = ("screen", "object")
@@ -42,7 +43,8 @@ _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset'
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
 # ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in; ``_asset`` takes
-# the color from the asset (material, texture, vertex colors) instead of a uniform; ``_mask``
+# the color from the asset (material, texture) instead of a uniform, ``_vc`` times its vertex
+# colors (compiled in only for meshes that have them: two varyings less otherwise); ``_mask``
 # adds the alphaMode MASK discard (only MASK materials are drawn with it); ``_sil`` folds the
 # sphere-map silhouette (``silhouette.method = texture``) into the fill's own pass; ``_gbuf``
 # writes the image-space silhouette's G-buffer as a second output.
@@ -50,12 +52,12 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
        for mode, frag in _FILLS.items()},
-    **{f"fill_{mode}_asset": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET) for mode in _LIT},
-    **{f"fill_{mode}_asset_mask": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _MASK) for mode in _LIT},
-    **{f"fill_{mode}_asset_mask_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _MASK + _WIRE_TEXTURE)
-       for mode in _LIT},
-    **{f"fill_{mode}_asset_wire": ProgramSpec("surface.vert", _FILLS[mode], defines=_ASSET + _WIRE_TEXTURE)
-       for mode in _LIT},
+    **{f"fill_{mode}_asset{vc}{mask}{wire}": ProgramSpec("surface.vert", _FILLS[mode],
+                                                        defines=_ASSET + vc_defs + mask_defs + wire_defs)
+       for mode in _LIT
+       for vc, vc_defs in (("", ()), ("_vc", _VERTEX_COLOR))
+       for mask, mask_defs in (("", ()), ("_mask", _MASK))
+       for wire, wire_defs in (("", ()), ("_wire", _WIRE_TEXTURE))},
     **{f"fill_{mode}_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_SILHOUETTE) for mode in _LIT},
     **{f"fill_{mode}_wire_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_WIRE_TEXTURE + _SILHOUETTE)
        for mode in _LIT},

@@ -19,7 +19,8 @@ from renderer.gl.state import GLState, gl_state
 class PassTarget:
     """The context and its programs, the frame's framebuffer and its size, the mesh's buffers
     and the view of one frame. ``scale``: framebuffer pixels per output pixel (the plan's
-    widths are already multiplied by it). ``with_color``: the framebuffer with a texture as
+    widths are already multiplied by it); ``samples``: MSAA samples of ``fbo`` (0: one per
+    pixel). ``with_color``: the framebuffer with a texture as
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
     where the target cannot take one (multisampled)."""
 
@@ -31,6 +32,7 @@ class PassTarget:
     scale: int
     gpu: GpuMesh
     view: View
+    samples: int = 0
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
 
     def state(self, state: GLState) -> AbstractContextManager[None]:

@@ -2,8 +2,9 @@
 // base color texture (its UV transform applied) x vertex color, as glTF and three.js do.
 // Texels are sampled as stored (sRGB values, no decoding): the render stays in the space
 // the uniform colors are in. alphaMode MASK discards below the cutoff (compiled in with
-// ALPHA_MASK); everything else is drawn opaque (BLEND included). Without ASSET_COLOR the
-// fill's uniform color is used.
+// ALPHA_MASK); everything else is drawn opaque (BLEND included). The vertex color is read
+// only with VERTEX_COLOR (meshes without vertex colors skip its varying). Without
+// ASSET_COLOR the fill's uniform color is used.
 #ifdef ASSET_COLOR
 uniform vec4 u_base_color;
 uniform bool u_textured;
@@ -13,11 +14,16 @@ uniform mat3 u_uv_transform;
 uniform float u_alpha_cutoff;
 #endif
 uniform bool u_unlit;
-in vec4 v_color;
 in vec2 v_uv;
+#ifdef VERTEX_COLOR
+in vec4 v_color;
+#endif
 
 vec4 surface_color(vec4 uniform_color) {
-    vec4 c = u_base_color * v_color;
+    vec4 c = u_base_color;
+#ifdef VERTEX_COLOR
+    c *= v_color;
+#endif
     if (u_textured) {
         c *= texture(u_base_texture, (u_uv_transform * vec3(v_uv, 1.0)).xy);
     }

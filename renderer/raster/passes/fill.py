@@ -28,17 +28,19 @@ _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lamb
 
 
 def fill_program(programs: ProgramRegistry, fill: Fill, *, wire: bool = False,
-                 asset: bool = False, mask: bool = False, hatch: HatchPlan | None = None,
-                 carried: SilhouettePass | None = None) -> moderngl.Program:
+                 asset: bool = False, vertex_color: bool = False, mask: bool = False,
+                 hatch: HatchPlan | None = None, carried: SilhouettePass | None = None) -> moderngl.Program:
     """The program of ``fill``; a hatch fill's comes from its plan (screen or object space).
-    ``mask``: the asset program that discards below a MASK material's alpha cutoff;
+    ``vertex_color``: the asset program that reads the mesh's vertex colors (meshes without
+    them are drawn with the one that has no such varying); ``mask``: the asset program that
+    discards below a MASK material's alpha cutoff;
     ``carried``: the silhouette the fill draws in its own pass (the texture method's ink, or
     the image-space method's G-buffer as a second output)."""
     if isinstance(fill, HatchFill):
         if hatch is None:
             raise ValueError("a hatch fill is drawn from its HatchPlan")
         return programs[hatch_program_name(hatch) + ("_wire" if wire else "")]
-    variant = ("_asset" if asset else "") + ("_mask" if asset and mask else "")
+    variant = ("_asset" + ("_vc" if vertex_color else "") + ("_mask" if mask else "")) if asset else ""
     carry = "" if carried is None else "_gbuf" if isinstance(carried.style, ImageSpace) else "_sil"
     return programs[_PROGRAM[type(fill)] + variant + ("_wire" if wire else "") + carry]
 
@@ -67,8 +69,9 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
                carried: SilhouettePass | None) -> None:
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
-    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, hatch=surface.hatch,
-                           carried=carried)
+    vertex_color = surface.asset and t.gpu.appearance().vertex_colors
+    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, vertex_color=vertex_color,
+                           hatch=surface.hatch, carried=carried)
     release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
@@ -86,7 +89,8 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             look = t.gpu.appearance()
             masked = None
             if look.masked:  # MASK materials only: the discard costs the early depth test
-                masked = fill_program(t.programs, fill, wire=wire is not None, asset=True, mask=True)
+                masked = fill_program(t.programs, fill, wire=wire is not None, asset=True,
+                                      vertex_color=vertex_color, mask=True)
                 release += set_fill_uniforms(t.ctx, masked, t.view, fill, light, asset=True)
                 if wire is not None:
                     release += bind_wire_texture(t.ctx, masked, wire)

@@ -15,6 +15,12 @@ from renderer.raster.target import PassTarget
 from renderer.style import RGBA
 from renderer.types import Edges, Points
 
+# How far a line quad reaches past the half width (lines.geom): the coverage ramp ends 1/2 px
+# out, so 1/2 px holds every pixel centre with ink; under MSAA a pixel's samples spread ~1/2
+# px round its centre, so the quad reaches 1 px to cover all of them.
+FEATHER = 0.5
+FEATHER_MSAA = 1.0
+
 # Lines are pulled toward the viewer by this much NDC depth on top of the fill's polygon
 # offset, so a wide quad spilling over the faces beside a crease is not cut by them.
 DEPTH_BIAS = 2e-5
@@ -53,6 +59,7 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke, program_name: str = "li
     uniform(program, "u_pixel").value = 2.0 / (float(t.view.proj[1, 1]) * t.size[1])  # view units per pixel
     uniform(program, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
     uniform(program, "u_width").value = stroke.width
+    uniform(program, "u_feather").value = FEATHER_MSAA if t.samples else FEATHER
     uniform(program, "u_color").value = stroke.color
     uniform(program, "u_dash").value = stroke.dash
     uniform(program, "u_shorten").value = stroke.shorten

@@ -39,7 +39,9 @@ def draw_stencil_wireframe(t: PassTarget, prepared: PreparedMesh, surface: Surfa
     offset = (surface.offset.factor, surface.offset.units)
     # one program for every face: the discarding one when some material is MASK
     mask = surface.asset and gpu.appearance().masked
-    program = fill_program(t.programs, fill, asset=surface.asset, mask=mask, hatch=surface.hatch)
+    vertex_color = surface.asset and gpu.appearance().vertex_colors
+    program = fill_program(t.programs, fill, asset=surface.asset, vertex_color=vertex_color, mask=mask,
+                           hatch=surface.hatch)
     release = set_fill_uniforms(ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     # with asset colors the faces go material by material (the look's sorted soup), each
     # material's uniforms bound where its range starts
