@@ -21,7 +21,7 @@ from trimesh.visual.material import PBRMaterial
 from trimesh.visual.texture import TextureVisuals
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from render_bench import MESHES, interleaved_ms  # noqa: E402
+from render_bench import MESHES, interleaved  # noqa: E402
 
 from api_schemas.request import RenderRequest  # noqa: E402
 from renderer import Renderer  # noqa: E402
@@ -65,27 +65,33 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", type=int, default=9)
     parser.add_argument("--size", type=int, default=1024)
+    parser.add_argument("--antialias", type=int, nargs="+", default=[4],
+                        help="antialias levels of the textured case (the request's default is 4)")
     args = parser.parse_args()
     r = Renderer()
     mesh = bunny()
 
-    def request(source: str) -> RenderRequest:
+    def request(source: str, antialias: int = 4) -> RenderRequest:
         return RenderRequest.model_validate({"fill": {"mode": "toon", "source": source},
-                                             "output": {"width": args.size, "height": args.size}})
+                                             "output": {"width": args.size, "height": args.size,
+                                                        "antialias": antialias}})
 
     print(f"{r.info.renderer}; {args.size}x{args.size}, median of {args.runs}, interleaved\n")
-    print("| case | ms | baseline ms | ratio | target |")
-    print("|---|---|---|---|---|")
+    print("| case | ms | baseline ms | ratio | CPU ms | baseline CPU ms | CPU ratio | target |")
+    print("|---|---|---|---|---|---|---|---|")
     tex = r.load(textured(mesh), "bunny.glb")
-    t = interleaved_ms({"asset": lambda: r.render(tex, request("asset")).image,
-                        "uniform": lambda: r.render(tex, request("uniform")).image}, args.runs)
-    print(f"| textured toon vs source=uniform | {t['asset']:.1f} | {t['uniform']:.1f} | "
-          f"{t['asset'] / t['uniform']:.2f}x | <= 1.15x |")
+    for aa in args.antialias:
+        t, c = interleaved({"asset": lambda: r.render(tex, request("asset", aa)).image,
+                            "uniform": lambda: r.render(tex, request("uniform", aa)).image}, args.runs)
+        print(f"| textured toon vs source=uniform, antialias {aa} | {t['asset']:.1f} | {t['uniform']:.1f} | "
+              f"{t['asset'] / t['uniform']:.2f}x | {c['asset']:.1f} | {c['uniform']:.1f} | "
+              f"{c['asset'] / c['uniform']:.2f}x | <= 1.15x |")
     many = r.load(many_materials(mesh, 64), "bunny64.glb")
     one = r.load(many_materials(mesh, 1), "bunny1.glb")
-    t = interleaved_ms({"64": lambda: r.render(many, request("asset")).image,
+    t, c = interleaved({"64": lambda: r.render(many, request("asset")).image,
                         "1": lambda: r.render(one, request("asset")).image}, args.runs)
-    print(f"| 64 materials vs 1 (asset colors) | {t['64']:.1f} | {t['1']:.1f} | {t['64'] / t['1']:.2f}x | <= 1.3x |")
+    print(f"| 64 materials vs 1 (asset colors) | {t['64']:.1f} | {t['1']:.1f} | {t['64'] / t['1']:.2f}x | "
+          f"{c['64']:.1f} | {c['1']:.1f} | {c['64'] / c['1']:.2f}x | <= 1.3x |")
     print(f"\nmaterials: {len(many.mesh.materials)} vs {len(one.mesh.materials)}; faces {len(many.mesh.faces):,}")
     r.close()
 

@@ -31,17 +31,28 @@ def median_ms(fn: Callable[[], object], runs: int) -> float:
     return 1000 * statistics.median(times)
 
 
-def interleaved_ms(fns: dict[str, Callable[[], object]], runs: int) -> dict[str, float]:
-    """Medians of ``fns`` run in turn, so background load hits each alike (ratios hold)."""
+def interleaved(fns: dict[str, Callable[[], object]], runs: int) -> tuple[dict[str, float], dict[str, float]]:
+    """(wall, cpu): medians in ms of ``fns`` run in turn, so background load hits each alike.
+    ``cpu`` is this process's CPU time (every llvmpipe thread included): on a shared box it
+    moves far less with other people's load than the wall clock, so its ratios are the
+    steadier read of how much rendering work a request costs."""
     for fn in fns.values():
         fn()
-    times: dict[str, list[float]] = {k: [] for k in fns}
+    wall: dict[str, list[float]] = {k: [] for k in fns}
+    cpu: dict[str, list[float]] = {k: [] for k in fns}
     for _ in range(runs):
         for key, fn in fns.items():
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             fn()
-            times[key].append(time.perf_counter() - start)
-    return {k: 1000 * statistics.median(v) for k, v in times.items()}
+            wall[key].append(time.perf_counter() - start)
+            cpu[key].append(time.process_time() - start_cpu)
+    return ({k: 1000 * statistics.median(v) for k, v in wall.items()},
+            {k: 1000 * statistics.median(v) for k, v in cpu.items()})
+
+
+def interleaved_ms(fns: dict[str, Callable[[], object]], runs: int) -> dict[str, float]:
+    """Wall-clock medians of ``fns`` run in turn, so background load hits each alike (ratios hold)."""
+    return interleaved(fns, runs)[0]
 
 
 def request(size: int, **params: Any) -> RenderRequest:
@@ -92,13 +103,14 @@ def methods(renderer: Renderer, runs: int, size: int) -> None:
     bare_req = request(size, preset="lambert")
     print(f"\n## Methods on the bunny, {size}x{size}, median of {runs}, each interleaved with "
           "the bare lambert pass\n")
-    print("| method | ms | bare lambert ms | ratio to bare |")
-    print("|---|---|---|---|")
+    print("| method | ms | bare lambert ms | ratio to bare | CPU ms | bare CPU ms | CPU ratio |")
+    print("|---|---|---|---|---|---|---|")
     for label, params in METHODS.items():
         req = request(size, **params)
-        t = interleaved_ms({"bare": lambda: renderer.render(prepared, bare_req),
+        t, c = interleaved({"bare": lambda: renderer.render(prepared, bare_req),
                             "method": lambda: renderer.render(prepared, req)}, runs)
-        print(f"| {label} | {t['method']:.1f} | {t['bare']:.1f} | {t['method'] / t['bare']:.2f}x |")
+        print(f"| {label} | {t['method']:.1f} | {t['bare']:.1f} | {t['method'] / t['bare']:.2f}x | "
+              f"{c['method']:.1f} | {c['bare']:.1f} | {c['method'] / c['bare']:.2f}x |")
     fandisk = renderer.load((MESHES / "fandisk.obj").read_bytes(), "fandisk.obj")
     bare_f = median_ms(lambda: renderer.render(fandisk, request(size, preset="lambert")), runs)
     stencil = request(size, lines={"wireframe": {"enabled": True, "method": "stencil"}})
