@@ -1,8 +1,9 @@
 """Silhouette methods that are passes of their own, dispatched by method. ``object_space``
 is an edge set, drawn with the other lines (``renderer/linesets.py``).
 
-A fill that can carries part of a method (:func:`carried_by_fill`): the texture method's ink
-is drawn by the fill itself, the image-space method's G-buffer is the fill's second output.
+Where the fill can, it does part of a method's work in its own pass (:func:`carried_by_fill`):
+the texture method's ink is drawn by the fill itself, the image-space method's G-buffer is
+the fill's second output.
 
 Each pass runs after the fill, over the depth it wrote (fill ``none`` writes depth with
 color masked), blends its ink "over" as the line passes do (premultiplied onto a transparent
