@@ -239,8 +239,10 @@ class Renderer:
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
+        with_color = None if sampling.samples else target.with_color
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view), prepared, plan, strokes or ())
+                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color),
+                   prepared, plan, strokes or ())
         raw.flush()
         return target
 

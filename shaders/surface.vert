@@ -1,6 +1,7 @@
 #version 330 core
 // Transforms mesh positions to clip space and normals to view space. The surface buffer is
 // a triangle soup, so gl_VertexID % 3 is the corner: v_bary is its barycentric coordinate.
+// With SILHOUETTE_TEXTURE the smooth normal (a second buffer) feeds the folded-in ink.
 uniform mat4 u_mvp;
 uniform mat4 u_view;
 in vec3 in_position;
@@ -9,10 +10,17 @@ out vec3 v_normal;
 out vec3 v_view_pos;
 out vec3 v_bary;
 #ifdef ASSET_COLOR
-in vec4 in_color;
 in vec2 in_uv;
-out vec4 v_color;
 out vec2 v_uv;
+#endif
+#ifdef VERTEX_COLOR
+in vec4 in_color;
+out vec4 v_color;
+#endif
+#ifdef SILHOUETTE_TEXTURE
+in vec3 in_smooth_normal;
+centroid out vec3 v_sil_normal;
+centroid out vec3 v_sil_view_pos;
 #endif
 
 void main() {
@@ -22,7 +30,13 @@ void main() {
     int corner = gl_VertexID % 3;
     v_bary = vec3(corner == 0, corner == 1, corner == 2);
 #ifdef ASSET_COLOR
-    v_color = in_color;
     v_uv = in_uv;
+#endif
+#ifdef VERTEX_COLOR
+    v_color = in_color;
+#endif
+#ifdef SILHOUETTE_TEXTURE
+    v_sil_normal = mat3(u_view) * in_smooth_normal;
+    v_sil_view_pos = v_view_pos;
 #endif
 }

@@ -4,6 +4,8 @@
 #include "ramp.glsl"
 #include "asset.glsl"
 #include "wire_texture.glsl"
+#include "silhouette_ink.glsl"
+#include "gbuffer.glsl"
 uniform sampler2D u_tones;
 uniform sampler2D u_specular_ramp;
 uniform vec4 u_specular_color;
@@ -12,9 +14,10 @@ uniform bool u_orthographic;
 uniform vec3 u_light;
 in vec3 v_normal;
 in vec3 v_view_pos;
-out vec4 out_color;
+layout(location = 0) out vec4 out_color;
 
 void main() {
+    write_gbuffer(v_view_pos);
     vec3 n = facing_normal(v_normal);
     vec4 color = tone(u_tones, n, u_light);
 #ifdef ASSET_COLOR
@@ -26,5 +29,5 @@ void main() {
         vec3 h = normalize(u_light + view_vector(v_view_pos, u_orthographic));
         color.rgb = mix(color.rgb, u_specular_color.rgb, highlight(u_specular_ramp, n, h));
     }
-    out_color = apply_wire(color);
+    out_color = apply_silhouette(apply_wire(color));
 }
