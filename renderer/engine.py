@@ -145,6 +145,11 @@ class Renderer:
         """``mesh`` with its features, from the cache when its content hash is there."""
         return self.meshes.get_or_make(mesh.content_hash, lambda: _Cached(PreparedMesh.build(mesh))).prepared
 
+    def adopt(self, prepared: PreparedMesh) -> PreparedMesh:
+        """Keep ``prepared`` (built elsewhere: read back by :mod:`renderer.prepared_io`) in
+        the cache under its content hash; the cached one if that hash is there already."""
+        return self.meshes.get_or_make(prepared.mesh.content_hash, lambda: _Cached(prepared)).prepared
+
     def cached(self, key: str) -> PreparedMesh | None:
         """The prepared mesh of content hash ``key`` if the cache holds it (now most recent)."""
         entry = self.meshes.get(key)

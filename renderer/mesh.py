@@ -146,8 +146,16 @@ def content_hash(data: bytes, fmt: str, *, model: str | None = None) -> str:
     service's mesh id. A zip upload's ``model`` choice is part of it, as ``"zip:<model>"``
     in place of the format name.
     """
+    hasher = content_hasher(fmt, model=model)
+    hasher.update(data)
+    return hasher.hexdigest()
+
+
+def content_hasher(fmt: str, *, model: str | None = None) -> hashlib._Hash:
+    """The sha256 of :func:`content_hash` before the file bytes: feed it the bytes in
+    chunks (an upload streaming in), then ``hexdigest()``."""
     key = fmt if model is None else f"{fmt}:{model}"
-    return hashlib.sha256(key.encode() + b"\0" + data).hexdigest()
+    return hashlib.sha256(key.encode() + b"\0")
 
 
 @cache

@@ -73,6 +73,10 @@ class Settings(BaseSettings):
                                   "never (Redis maxmemory with an LRU policy bounds it).")
     store_dir: Path = Field(default_factory=_store_dir,
                             description="Directory of the uploaded-mesh store.")
+    store_prepared: bool = Field(default=True, description="Share prepared meshes (parsed arrays and "
+                                 "features) through the mesh store: written once at upload, read by "
+                                 "any worker that does not hold the mesh instead of parsing it again. "
+                                 "Counts in the store's size (about 8x a binary PLY's bytes).")
     store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
                                  "least recently used meshes are evicted past it.")
     poison_ttl_s: int = Field(default=600, ge=0, description="A job (mesh id and params) that crashed two "

@@ -45,6 +45,7 @@ from service.pool.protocol import (
 from service.pool.quarantine import Quarantine, fingerprint
 from service.pool.slots import Pending, Slot, describe_exit, error_of, log_fields
 from service.settings import Settings
+from service.store import shared_prepared
 
 log = logging.getLogger("inkmesh.pool")
 _MAX_BACKOFF_S = 30.0
@@ -316,7 +317,7 @@ class RenderPool:
                             stencil_max_faces=s.stencil_max_faces, max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
                             egl_device=s.egl_device, llvmpipe_threads=s.llvmpipe_threads, png_level=s.png_level,
                             fault_injection=s.fault_injection, log_level=s.log_level, log_format=s.log_format,
-                            max_svg_bytes=s.max_svg_bytes)
+                            max_svg_bytes=s.max_svg_bytes, shared=shared_prepared(s))
 
     def _slot_of(self, proc: WorkerProcess) -> Slot | None:
         for slot in self._slots:

@@ -17,6 +17,7 @@ from typing import Literal
 
 from api_schemas.meshes import MeshStats
 from api_schemas.request import RenderRequest
+from service.store.prepared import SharedPrepared
 
 JobKind = Literal["render", "stats"]
 
@@ -38,6 +39,7 @@ class WorkerConfig:
     max_svg_bytes: int = 64 * 2**20
     log_level: str = "info"
     log_format: str = "text"  # service.logs.LogFormat
+    shared: SharedPrepared | None = None  # where prepared meshes are shared; None: not at all
 
 
 @dataclass(frozen=True)
@@ -50,6 +52,9 @@ class Job:
     fault: str | None = None  # test-only fault, honoured when the worker's config allows
     model: str | None = None  # in a .zip upload holding several models: which one
     request_id: str | None = None  # of the HTTP request, for the worker's log lines
+    space: str | None = None  # the mesh's store space (service.store.spaces), for its prepared entry
+    stored: bool = False  # the mesh is in the store (render by id, upload): share its prepared entry
+    path: str | None = None  # the mesh file on this machine's disk when ``data`` is None (a staged upload)
 
 
 @dataclass(frozen=True)

@@ -4,6 +4,11 @@
 thread is inherited. The mesh cache is the Renderer's own (``cached``, ``load``, ``held``),
 keyed by content hash, which is the service's mesh id. Untrusted mesh bytes are parsed only
 here, under the pool's deadline and this process's memory limit.
+
+A mesh the cache lacks comes, in this order, from the store's prepared entry (a stored mesh
+when ``config.shared`` is set: :mod:`service.store.prepared`), else from parsing the bytes
+the job carries. A stored mesh parsed here gets its prepared entry written: at upload before
+the reply, after a render once the reply is sent (:meth:`Worker.after_reply`).
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ import signal
 import time
 from collections.abc import Callable
 from multiprocessing.connection import Connection
+from pathlib import Path
 
 from api_schemas.lines import Crease
 from api_schemas.meshes import MeshStats
@@ -40,6 +46,7 @@ from service.pool.protocol import (
 )
 from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
+from service.store.prepared import SharedMeshes
 
 log = logging.getLogger("inkmesh.worker")
 DEFAULT_CREASE_DEG = Crease().angle  # the angle MeshStats.crease_edges counts at
@@ -65,6 +72,7 @@ def main(conn: Connection, config: WorkerConfig) -> None:
         if isinstance(job, Cancel):  # came after its job had finished
             continue
         conn.send(worker.handle(job, progress=_reporter(conn, worker)))
+        worker.after_reply()
         if worker.stopping:
             break
     worker.close()
@@ -103,6 +111,8 @@ class Worker:
                                  max_faces=config.max_faces, max_bytes=config.max_bytes,
                                  stencil_max_faces=config.stencil_max_faces)
         warm_up(self.renderer)
+        self.shared = SharedMeshes(config.shared) if config.shared is not None else None
+        self._unsaved: tuple[PreparedMesh, str | None] | None = None  # parsed by a render, for after_reply
 
     def handle(self, job: Job, *, progress: Callable[[int, int], None] | None = None) -> Reply:
         """The reply to ``job``, its log lines bound to the job's request id and mesh;
@@ -175,13 +185,34 @@ class Worker:
         return slow
 
     def _load(self, job: Job) -> PreparedMesh:
-        if job.data is None:
+        """The mesh of ``job``: its verified prepared entry from the store, else parsed from
+        the job's bytes (and its entry written: now for an upload, after the reply for a
+        render)."""
+        shared = self.shared if job.stored else None
+        if shared is not None and job.kind == "render":
+            stored = shared.load(job.mesh_id, job.space)
+            if stored is not None and len(stored.mesh.faces) <= self.renderer.max_faces:
+                return self.renderer.adopt(stored)
+        data = job.data if job.data is not None or job.path is None else Path(job.path).read_bytes()
+        if data is None:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
-        prepared = self.renderer.load(job.data, job.fmt, model=job.model)
+        prepared = self.renderer.load(data, job.fmt, model=job.model)
         if prepared.mesh.content_hash != job.mesh_id:
             raise RenderError(f"worker {self.config.index}: mesh {job.mesh_id} arrived as "
                               f"{prepared.mesh.content_hash} (format {job.fmt!r})")
+        if shared is not None and job.kind == "stats":  # an upload: the entry is stored next
+            shared.save(prepared, job.space, must_exist=False)
+        elif shared is not None:
+            self._unsaved = (prepared, job.space)
         return prepared
+
+    def after_reply(self) -> None:
+        """Write the prepared entry of a stored mesh the last job had to parse (its reply is
+        sent: the client does not wait for this, the next job does)."""
+        if self._unsaved is not None and self.shared is not None:
+            prepared, space = self._unsaved
+            self._unsaved = None
+            self.shared.save(prepared, space, must_exist=True)
 
     def close(self) -> None:
         self.renderer.close()

@@ -25,7 +25,7 @@ from service.errors import NotFound
 from service.http import openapi
 from service.http.json_route import JsonGuardedRoute
 from service.http.params import finalize
-from service.http.upload import FORMAT_PART, MESH_PART, MODEL_PART, read_upload
+from service.http.upload import FORMAT_PART, MESH_PART, MODEL_PART, stage_upload
 from service.jobs.respond import render_or_accept
 from service.logs import bind
 from service.pool.protocol import Job, Stats
@@ -67,18 +67,24 @@ async def upload_mesh(
 ) -> MeshInfo:
     """Parse and store a mesh; its id is the sha256 of its format and bytes, so the same
     file always gets the same id, and a second upload is not parsed again."""
-    upload = await read_upload(mesh, format, settings, model)
-    response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
-    known = await run_in_threadpool(lambda: store.get(upload.mesh_id, space=space))
-    if known is not None:
-        metrics.store_meshes_uploaded.labels("existing").inc()
-        response.status_code = 200
-        return known
-    reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, upload.data, None, fault, upload.model))
-    assert isinstance(reply, Stats)
-    info = MeshInfo(id=upload.mesh_id, format=upload.fmt, model=upload.model, bytes=len(upload.data),
-                    **reply.stats.model_dump())
-    await run_in_threadpool(lambda: store.put(info, upload.data, space=space))
+    staged = await run_in_threadpool(lambda: store.stage(space=space))
+    try:
+        upload = await stage_upload(mesh, format, settings, staged, model)
+        response.headers["Location"] = f"/v1/meshes/{upload.mesh_id}"
+        known = await run_in_threadpool(lambda: store.get(upload.mesh_id, space=space))
+        if known is not None:
+            metrics.store_meshes_uploaded.labels("existing").inc()
+            response.status_code = 200
+            return known
+        # the worker parses the staged file and writes the prepared entry into the store
+        reply = await pool.run(Job("stats", upload.mesh_id, upload.fmt, None, None, fault, upload.model,
+                                   space=space, stored=True, path=str(upload.path)))
+        assert isinstance(reply, Stats)
+        info = MeshInfo(id=upload.mesh_id, format=upload.fmt, model=upload.model, bytes=upload.size,
+                        **reply.stats.model_dump())
+        await run_in_threadpool(lambda: store.put_file(info, upload.path, space=space))
+    finally:
+        staged.unlink(missing_ok=True)
     metrics.store_meshes_uploaded.labels("new").inc()
     metrics.store_bytes.set(store.total_bytes)
     return info
@@ -120,6 +126,7 @@ async def render_mesh(
     `Prefer: respond-async`: 202 and a job to poll."""
     info = await _info(store, mesh_id, space)
     request = finalize(params or RenderRequest.model_validate({}), accept=accept, settings=settings, loc=("body",))
-    return await render_or_accept(pool, jobs, Job("render", mesh_id, info.format, None, request, fault, info.model),
+    return await render_or_accept(pool, jobs, Job("render", mesh_id, info.format, None, request, fault, info.model,
+                                                           space=space, stored=True),
                                   prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
                                   instance=http.url.path, load=lambda: store.read(mesh_id, space=space), space=space)

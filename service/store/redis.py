@@ -4,9 +4,13 @@ Selected by ``INKMESH_MESH_STORE=redis://[user:password@]host:port/db`` (``redis
 TLS, ``unix:///path/to/socket?db=0`` for a socket). One Redis hash per mesh::
 
     inkmesh:mesh:<id>            info -> the MeshInfo JSON    data -> the uploaded bytes
+                                 prep -> n, prep_bytes, prep:0 .. prep:<n-1>: the prepared
+                                 mesh (renderer.prepared_io) in pieces of PREP_PIECE bytes
+                                 (under Redis's 512 MB value limit), optional
     inkmesh:mesh:k-<hash>:<id>   the same in one API key's private space (service.store.spaces)
 
-One key per entry, so Redis evicts a mesh whole; the same bytes uploaded by two keys are two
+One key per entry, so Redis evicts a mesh whole, its prepared mesh with it (and the TTL is
+the entry's); the same bytes uploaded by two keys are two
 entries. With a per-key cap (``max_space_bytes``, INKMESH_STORE_KEY_MAX_BYTES) each space
 also keeps ``inkmesh:space:k-<hash>:lru`` (a sorted set: id -> last use) and
 ``inkmesh:space:k-<hash>:bytes`` (a hash: id -> size); past the cap its least recently used
@@ -28,10 +32,13 @@ costs a request at most that long.
 from __future__ import annotations
 
 import logging
+import mmap
+import tempfile
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from pathlib import Path
 from urllib.parse import urlsplit
 
 import redis
@@ -41,6 +48,7 @@ from redis.retry import Retry
 from api_schemas.meshes import MeshInfo
 from renderer.errors import LimitExceeded
 from service.errors import NotFound, StoreUnavailable
+from service.files import Chunk, temporary_path
 from service.store.spaces import space_dir
 
 log = logging.getLogger("inkmesh.store")
@@ -49,6 +57,8 @@ KEY_PREFIX = "inkmesh:mesh:"
 CONNECT_TIMEOUT_S = 1.0
 SOCKET_TIMEOUT_S = 5.0
 STATS_EVERY_S = 5.0
+PREP_PIECE = 64 * 2**20
+_Field = bytes | bytearray | memoryview | str | int | float  # what redis-py sends as a hash field or value
 
 
 def redacted(url: str) -> str:
@@ -66,8 +76,10 @@ class RedisMeshStore:
     ``ttl_s`` : int, seconds; 0 keeps entries until Redis evicts them (``maxmemory``).
     """
 
-    def __init__(self, url: str, *, ttl_s: int, retry_after_s: int, max_space_bytes: int | None = None) -> None:
+    def __init__(self, url: str, *, ttl_s: int, retry_after_s: int, max_space_bytes: int | None = None,
+                 staging_dir: Path | None = None, check_policy: bool = True) -> None:
         self.url = redacted(url)
+        self.staging_dir = staging_dir or Path(tempfile.gettempdir())
         self.ttl_s = ttl_s
         self.max_space_bytes = max_space_bytes
         self.retry_after_s = retry_after_s
@@ -81,7 +93,8 @@ class RedisMeshStore:
         self._stats_lock = threading.Lock()
         self._used_bytes = 0
         self._stats_at = float("-inf")
-        self._check_policy()
+        if check_policy:
+            self._check_policy()
 
     @property
     def total_bytes(self) -> int:
@@ -114,21 +127,48 @@ class RedisMeshStore:
         return data
 
     def put(self, info: MeshInfo, data: bytes, *, space: str | None = None) -> None:
+        self._put(info, memoryview(data), space)
+
+    def stage(self, *, space: str | None = None) -> Path:
+        """A new empty local temporary file for an upload to stream into (``staging_dir``)."""
+        self.staging_dir.mkdir(parents=True, exist_ok=True)
+        return temporary_path(self.staging_dir, "upload")
+
+    def put_file(self, info: MeshInfo, path: Path, *, space: str | None = None) -> None:
+        """Store the file at ``path`` (sent from a read-only mapping, not read into memory),
+        then delete it."""
+        try:
+            with path.open("rb") as f:
+                if f.seek(0, 2) == 0:
+                    self._put(info, memoryview(b""), space)
+                    return
+                with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as mapped, memoryview(mapped) as view:
+                    self._put(info, view, space)
+        finally:
+            path.unlink(missing_ok=True)
+
+    def _put(self, info: MeshInfo, data: memoryview, space: str | None) -> None:
         meta = info.model_dump_json()
         capped = self._capped(space)
-        if capped is not None and len(data) + len(meta) > capped:
-            raise LimitExceeded(f"mesh is {len(data):,} bytes; one API key's meshes may hold at most "
-                                f"{capped:,} bytes (INKMESH_STORE_KEY_MAX_BYTES)")
         key = entry_key(space, info.id)
+        size = data.nbytes + len(meta)
         with self._errors("store the mesh"):
+            prep = int(self._redis.hget(key, "prep_bytes") or 0)  # written by the worker that parsed it
+            if capped is not None and size + prep > capped:
+                self._drop_prepared(key)
+                prep = 0
+            if capped is not None and size > capped:
+                raise LimitExceeded(f"mesh is {data.nbytes:,} bytes; one API key's meshes may hold at most "
+                                    f"{capped:,} bytes (INKMESH_STORE_KEY_MAX_BYTES)")
             pipe = self._redis.pipeline(transaction=True)
-            pipe.hset(key, mapping={"info": meta, "data": data})
+            entry: dict[_Field, _Field] = {"info": meta, "data": data}  # a memoryview is sent as is, not copied
+            pipe.hset(key, mapping=entry)
             if self.ttl_s:
                 pipe.expire(key, self.ttl_s)
             if capped is not None:
                 lru, sizes = space_keys(space)
                 pipe.zadd(lru, {info.id: time.time()})
-                pipe.hset(sizes, info.id, len(data) + len(meta))
+                pipe.hset(sizes, info.id, size + prep)
                 if self.ttl_s:
                     pipe.expire(lru, self.ttl_s)
                     pipe.expire(sizes, self.ttl_s)
@@ -136,6 +176,58 @@ class RedisMeshStore:
             if capped is not None:
                 self._trim(space, capped)
         self._stats_at = float("-inf")
+
+    def read_prepared(self, mesh_id: str, *, space: str | None = None) -> bytes | None:
+        """The entry's prepared mesh (its pieces joined), or None; a use of the entry."""
+        key = entry_key(space, mesh_id)
+        count = self._fetch(mesh_id, "prep", space)
+        if count is None:
+            return None
+        with self._errors("read the prepared mesh"):
+            pieces = self._redis.hmget(key, [f"prep:{i}" for i in range(int(count))])
+        if not all(isinstance(p, bytes) for p in pieces):  # replaced or evicted meanwhile
+            return None
+        return b"".join(p for p in pieces if isinstance(p, bytes))
+
+    def write_prepared(self, mesh_id: str, chunks: Iterable[Chunk], *, space: str | None = None,
+                       must_exist: bool = True) -> bool:
+        """Store the entry's prepared mesh in pieces, replacing an older one. With
+        ``must_exist`` (a render's lazy write) only into an entry that is there, so nothing
+        resurrects an evicted mesh; without (an upload, whose ``put`` comes next) the key
+        gets the entry's TTL. False when the entry is gone or changed meanwhile."""
+        blob = memoryview(b"".join(chunks))
+        pieces: dict[_Field, _Field] = {f"prep:{i}": blob[i * PREP_PIECE:(i + 1) * PREP_PIECE]
+                  for i in range(-(-blob.nbytes // PREP_PIECE))}
+        key = entry_key(space, mesh_id)
+        capped = self._capped(space)
+        with self._errors("store the prepared mesh"), self._redis.pipeline(transaction=True) as pipe:
+            try:
+                pipe.watch(key)  # type: ignore[no-untyped-call]
+                old = pipe.hmget(key, ["prep", "prep_bytes", "info"])
+                if must_exist and old[2] is None:
+                    return False
+                pipe.multi()
+                if old[0] is not None:
+                    pipe.hdel(key, *[f"prep:{i}" for i in range(int(old[0]))])
+                mapping: dict[_Field, _Field] = {**pieces, "prep": len(pieces), "prep_bytes": blob.nbytes}
+                pipe.hset(key, mapping=mapping)
+                if self.ttl_s and not must_exist:
+                    pipe.expire(key, self.ttl_s)
+                if capped is not None and must_exist:
+                    pipe.hincrby(space_keys(space)[1], mesh_id, blob.nbytes - int(old[1] or 0))
+                pipe.execute()
+            except redis.WatchError:
+                return False
+        if capped is not None and must_exist:
+            with self._errors("store the prepared mesh"):
+                self._trim(space, capped)
+        self._stats_at = float("-inf")
+        return True
+
+    def _drop_prepared(self, key: str) -> None:
+        count = self._redis.hget(key, "prep")
+        if count is not None:
+            self._redis.hdel(key, "prep", "prep_bytes", *[f"prep:{i}" for i in range(int(count))])
 
     def delete(self, mesh_id: str, *, space: str | None = None) -> bool:
         with self._errors("delete the mesh"):
