@@ -167,3 +167,39 @@ def test_mesh_info_lists_the_assets_materials_parts_and_textures(client: httpx.C
     assert zipped["format"] == "zip" and zipped["material_boundary_edges"] > 0
     again = client.get(f"/v1/meshes/{info['id']}").json()
     assert again["materials"] == info["materials"] and again["parts"] == info["parts"]
+
+
+def test_an_upload_stores_its_prepared_mesh_beside_it(client: httpx.Client, server: LiveServer) -> None:
+    from renderer.prepared_io import decode
+
+    mesh_id = upload(client, unique_cube("prepared")).json()["id"]
+    prep = server.settings.store_dir / f"{mesh_id}.prep"
+    assert decode(prep.read_bytes(), key=mesh_id).mesh.faces.shape == (12, 3)
+    assert client.post(f"/v1/meshes/{mesh_id}/render", json=SMALL).status_code == 200
+
+
+def test_an_upload_leaves_no_staged_file_behind(client: httpx.Client, server: LiveServer) -> None:
+    upload(client, unique_cube("staged"))
+    assert_problem(upload(client, b"", "empty.obj"), 400, "mesh file is empty")
+    assert not list(server.settings.store_dir.rglob("*.tmp"))
+
+
+def test_an_upload_over_the_body_limit_is_413_and_leaves_nothing(tight_server: LiveServer) -> None:
+    store = tight_server.settings.store_dir
+    before = sorted(p.name for p in store.rglob("*"))
+    with tight_server.client() as client:
+        big = CUBE + b"# " + b"x" * (300 * 2**10) + b"\n"
+        assert_problem(upload(client, big), 413, "the upload limit is 262,144 bytes (INKMESH_MAX_UPLOAD_BYTES)")
+        head = b'--x\r\nContent-Disposition: form-data; name="mesh"; filename="m.obj"\r\n\r\n'
+        body = iter([head, *[b"# " + b"x" * (2**16) + b"\n"] * 5, b"\r\n--x--\r\n"])  # chunked: no length
+        chunked = client.post("/v1/meshes", content=body, headers={"content-type": "multipart/form-data; boundary=x"})
+        assert_problem(chunked, 413, "INKMESH_MAX_UPLOAD_BYTES")
+        assert_still_serves(client)
+    assert sorted(p.name for p in store.rglob("*")) == before
+
+
+def test_a_store_too_small_for_the_prepared_mesh_keeps_the_mesh_and_renders(tight_server: LiveServer) -> None:
+    with tight_server.client() as client:  # 3,000 bytes hold the cube's file, not its prepared mesh
+        mesh_id = upload(client, unique_cube("no room")).json()["id"]
+        assert not (tight_server.settings.store_dir / f"{mesh_id}.prep").exists()
+        assert client.post(f"/v1/meshes/{mesh_id}/render", json=SMALL).status_code == 200
