@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from renderer import errors as renderer_errors
 from renderer.errors import InkmeshError, RenderError
-from service.errors import ServiceError
+from service.errors import NotFound, ServiceError
 from service.logs import job_fields
 from service.pool.process import WorkerProcess
 from service.pool.protocol import Failed, Job, Reply
@@ -44,7 +44,10 @@ class Slot:
 
 
 def error_of(reply: Failed) -> Exception:
-    """The exception a worker reported, rebuilt from its class name in renderer.errors."""
+    """The exception a worker reported, rebuilt from its class name in renderer.errors (or
+    NotFound: a stored mesh that left the store before the worker read it)."""
+    if reply.error == "NotFound":
+        return NotFound(reply.message)
     cls = getattr(renderer_errors, reply.error, None)
     if isinstance(cls, type) and issubclass(cls, InkmeshError) and not issubclass(cls, ServiceError):
         return cls(reply.message)

@@ -193,7 +193,11 @@ class Worker:
             stored = shared.load(job.mesh_id, job.space)
             if stored is not None and len(stored.mesh.faces) <= self.renderer.max_faces:
                 return self.renderer.adopt(stored)
-        data = job.data if job.data is not None or job.path is None else Path(job.path).read_bytes()
+        data = job.data
+        if data is None and job.path is not None:  # a staged upload
+            data = Path(job.path).read_bytes()
+        elif data is None and shared is not None:  # a render by id: the pool sent no bytes
+            data = shared.read_mesh(job.mesh_id, job.space)
         if data is None:
             raise RenderError(f"worker {self.config.index} was sent no bytes for mesh {job.mesh_id}")
         prepared = self.renderer.load(data, job.fmt, model=job.model)

@@ -129,4 +129,6 @@ async def render_mesh(
     return await render_or_accept(pool, jobs, Job("render", mesh_id, info.format, None, request, fault, info.model,
                                                            space=space, stored=True),
                                   prefer=prefer, if_none_match=if_none_match, max_age_s=settings.cache_max_age_s,
-                                  instance=http.url.path, load=lambda: store.read(mesh_id, space=space), space=space)
+                                  instance=http.url.path, space=space,
+                                  # with prepared meshes shared, a worker that must parse reads the file itself
+                                  load=None if settings.store_prepared else lambda: store.read(mesh_id, space=space))

@@ -254,6 +254,14 @@ class DiskPrepared:
     def __init__(self, directory: Path) -> None:
         self.directory = directory
 
+    def read(self, mesh_id: str, *, space: str | None = None) -> bytes:
+        """The entry's mesh file; raises :class:`NotFound` when it is not there."""
+        try:
+            return (self.directory / space_dir(space) / f"{mesh_id}.mesh").read_bytes()
+        except FileNotFoundError as exc:
+            raise NotFound(f"mesh {mesh_id!r} left the store (evicted or deleted) before a worker "
+                           "could read it; upload it again") from exc
+
     def read_prepared(self, mesh_id: str, *, space: str | None = None) -> mmap.mmap | None:
         """The entry's ``.prep`` mapped read-only (shared with every worker reading it), or
         None. Writers only ever rename a whole file into place, so a mapping never changes."""

@@ -15,7 +15,11 @@ deleted with it:
   mismatch, truncated, another mesh's) is logged and ignored, never served: the worker
   parses the mesh and writes a new entry over it.
 
-The store is a cache here: any failure reading or writing it is logged and the worker
+With sharing on, a render by id carries no mesh bytes: a worker that must parse reads the
+file from the store itself (:meth:`SharedMeshes.read_mesh`), so the API process neither reads
+it nor pipes it to a worker that will not need it.
+
+The prepared entry is a cache: any failure reading or writing it is logged and the worker
 parses, as it did before this existed.
 """
 
@@ -45,6 +49,8 @@ class SharedPrepared:
 
 
 class PreparedBackend(Protocol):
+    def read(self, mesh_id: str, *, space: str | None = None) -> bytes: ...
+
     def read_prepared(self, mesh_id: str, *, space: str | None = None) -> prepared_io.Buffer | None: ...
 
     def write_prepared(self, mesh_id: str, chunks: list[Chunk], *, space: str | None = None,
@@ -78,6 +84,11 @@ class SharedMeshes:
         log.info("prepared mesh %s: loaded from the store in %.1f ms", mesh_id,
                  (time.perf_counter() - started) * 1000)
         return prepared
+
+    def read_mesh(self, mesh_id: str, space: str | None) -> bytes:
+        """The stored mesh file, for a worker that must parse it; raises
+        :class:`~service.errors.NotFound` when the entry left the store."""
+        return self.backend.read(mesh_id, space=space)
 
     def save(self, prepared: PreparedMesh, space: str | None, *, must_exist: bool) -> None:
         """Write ``prepared``'s entry (see the module docstring for ``must_exist``)."""

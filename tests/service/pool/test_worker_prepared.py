@@ -103,11 +103,9 @@ def test_an_entry_that_does_not_verify_is_logged_ignored_and_written_again(
     assert reply.body == parsed_png
     assert f"{how} entry ignored" in caplog.text
     assert prepared_io.decode(prep.read_bytes(), key=mesh_id).mesh.content_hash == mesh_id  # rewritten
-    damage(prep, how)  # and without the bytes, a damaged entry is never served
-    workers[1].renderer.forget(mesh_id)
-    failed = workers[1].handle(Job("render", mesh_id, "obj", None, REQUEST, stored=True))
-    assert isinstance(failed, Failed) and "was sent no bytes" in failed.message
-    render_fresh(workers[1], mesh_id, data)  # leaves a good entry for the other tests
+    damage(prep, how)  # a render by id carries no bytes: the worker reads the stored file instead
+    assert render_fresh(workers[1], mesh_id, None).body == parsed_png
+    assert prepared_io.decode(prep.read_bytes(), key=mesh_id).mesh.content_hash == mesh_id
 
 
 def test_a_prepared_entry_the_store_dropped_is_recomputed_and_written_again(
@@ -126,6 +124,12 @@ def test_a_mesh_evicted_from_the_store_still_renders_and_is_not_brought_back(
     reply = render_fresh(workers[1], mesh_id, data)
     assert reply.body[:8] == b"\x89PNG\r\n\x1a\n"
     assert not (store_dir / f"{mesh_id}.prep").exists()
+
+
+def test_a_mesh_gone_from_the_store_before_the_worker_read_it_is_not_found(workers: tuple[Worker, Worker]) -> None:
+    reply = workers[1].handle(Job("render", "ab" * 32, "obj", None, REQUEST, stored=True))
+    assert isinstance(reply, Failed) and reply.error == "NotFound"
+    assert "left the store (evicted or deleted) before a worker could read it; upload it again" in reply.message
 
 
 def test_meshes_outside_the_store_and_workers_without_sharing_write_nothing(
