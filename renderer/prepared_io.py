@@ -16,7 +16,8 @@ it does not parse and compute again. Layout, little-endian::
 The header holds ``schema`` (a digest of the field names and types of every class written:
 adding, removing or retyping a field makes older entries stale without anyone remembering to
 bump a number), ``key`` (the mesh's content hash), ``data_bytes`` (the array region's length),
-``arrays`` (dtype, shape, offset in the region, length and crc32 of each) and ``tree``: the object as JSON in which
+``arrays`` (dtype, shape, offset in the region, length, and the crc32 of each ``BLOCK``
+bytes of it: blocks are checked on all cores at once, zlib releasing the GIL) and ``tree``: the object as JSON in which
 an array is ``{"$a": index}``, an enum ``{"$e": class, "v": value}``, a dataclass
 ``{"$d": class, "f": {field: value}}`` and a tuple a JSON list. Only the classes in
 ``_CLASSES`` are ever built, through their constructors (a dataclass's own checks run), so an
@@ -38,9 +39,10 @@ import enum
 import hashlib
 import json
 import mmap
+import os
 import struct
 import zlib
-from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Literal, cast
 
 import numpy as np
@@ -54,6 +56,8 @@ from renderer.prepared import PreparedMesh
 MAGIC = b"INKPREP\0"
 FORMAT_VERSION = 1
 ALIGN = 64
+BLOCK = 4 * 2**20  # bytes per checksum
+_PARALLEL_BYTES = 4 * BLOCK  # below this, checksums run in the calling thread
 _PREFIX = struct.Struct("<8sIIII")
 _CLASSES: dict[str, type] = {c.__name__: c for c in (
     PreparedMesh, Mesh, MeshFeatures, Material, Texture, Sampler, AlphaMode, Wrap, Filter)}
@@ -92,9 +96,9 @@ def encode(prepared: PreparedMesh) -> list[memoryview]:
     contiguous = [np.ascontiguousarray(a) for a in arrays]
     specs: list[dict[str, Any]] = []
     offset = 0  # from the start of the array region
-    for a in contiguous:
+    for a, crcs in zip(contiguous, block_checksums([_raw(a) for a in contiguous]), strict=True):
         specs.append({"dtype": a.dtype.str, "shape": list(a.shape), "offset": offset, "nbytes": a.nbytes,
-                      "crc32": zlib.crc32(_raw(a))})
+                      "crc32": crcs})
         offset = _aligned(offset + a.nbytes)
     header = json.dumps({"schema": schema_digest(), "key": prepared.mesh.content_hash, "data_bytes": offset,
                          "arrays": specs, "tree": tree}, separators=(",", ":"), sort_keys=True).encode()
@@ -145,7 +149,7 @@ def decode(buffer: Buffer, *, key: str | None = None) -> PreparedMesh:
     start = _aligned(_PREFIX.size + length)
     if view.nbytes != start + data_bytes:
         raise EntryRejected("corrupt", f"entry is {view.nbytes:,} bytes, its header says {start + data_bytes:,}")
-    arrays = list(_arrays(view[start:], specs))
+    arrays = _arrays(view[start:], specs)
     try:
         prepared = _decode_value(tree, arrays)
     except (TypeError, ValueError, KeyError, IndexError) as exc:
@@ -164,8 +168,25 @@ def _aligned(n: int) -> int:
     return -(-n // ALIGN) * ALIGN
 
 
-def _arrays(view: memoryview, specs: list[dict[str, Any]]) -> Iterator[np.ndarray]:
-    """Each array of the entry, checked against its crc32, as a read-only view."""
+def block_checksums(views: list[memoryview]) -> list[list[int]]:
+    """Per view, the crc32 of each ``BLOCK`` bytes of it (none for an empty view); on a
+    thread per core when there is enough to check."""
+    blocks = [(i, v[o:o + BLOCK]) for i, v in enumerate(views) for o in range(0, v.nbytes, BLOCK)]
+    total = sum(v.nbytes for v in views)
+    if total < _PARALLEL_BYTES:
+        crcs = [zlib.crc32(block) for _, block in blocks]
+    else:
+        with ThreadPoolExecutor(min(len(blocks), os.cpu_count() or 1)) as pool:
+            crcs = list(pool.map(lambda item: zlib.crc32(item[1]), blocks))
+    out: list[list[int]] = [[] for _ in views]
+    for (i, _), crc in zip(blocks, crcs, strict=True):
+        out[i].append(crc)
+    return out
+
+
+def _arrays(view: memoryview, specs: list[dict[str, Any]]) -> list[np.ndarray]:
+    """Each array of the entry, checked against its block checksums, as a read-only view."""
+    placed: list[tuple[np.dtype[Any], tuple[int, ...], memoryview]] = []
     for i, spec in enumerate(specs):
         try:
             dtype = np.dtype(spec["dtype"])
@@ -175,12 +196,16 @@ def _arrays(view: memoryview, specs: list[dict[str, Any]]) -> Iterator[np.ndarra
             raise EntryRejected("corrupt", f"array {i} is described badly: {exc}") from exc
         if dtype.hasobject or nbytes != dtype.itemsize * int(np.prod(shape)) or offset + nbytes > view.nbytes:
             raise EntryRejected("corrupt", f"array {i} ({spec['dtype']} {list(shape)}) does not fit the entry")
-        data = view[offset:offset + nbytes]
-        if zlib.crc32(data) != spec["crc32"]:
-            raise EntryRejected("corrupt", f"array {i} ({spec['dtype']} {list(shape)}) fails its checksum")
+        placed.append((dtype, shape, view[offset:offset + nbytes]))
+    for i, (spec, crcs) in enumerate(zip(specs, block_checksums([p[2] for p in placed]), strict=True)):
+        if crcs != spec["crc32"]:
+            raise EntryRejected("corrupt", f"array {i} ({spec['dtype']} {spec['shape']}) fails its checksum")
+    arrays = []
+    for dtype, shape, data in placed:
         array = np.frombuffer(data, dtype=dtype).reshape(shape)
         array.flags.writeable = False
-        yield array
+        arrays.append(array)
+    return arrays
 
 
 def _encode_value(value: Any, arrays: list[np.ndarray]) -> Any:

@@ -204,3 +204,18 @@ def test_a_value_of_an_unknown_type_refuses_to_encode(cube_entry: tuple[Prepared
     odd = dataclasses.replace(prepared, has_colors=[True])  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="cannot hold a list"):
         encode(odd)
+
+
+def test_checksums_in_blocks_on_threads_catch_a_flip_in_any_block(meshes_dir: Path,
+                                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(prepared_io, "BLOCK", 4096)
+    monkeypatch.setattr(prepared_io, "_PARALLEL_BYTES", 0)  # the thread pool even for this small mesh
+    prepared = built((meshes_dir / "teapot.obj").read_bytes(), "teapot.obj")
+    blob = entry(prepared)
+    assert_identical(prepared, decode(blob))
+    length = struct.unpack_from("<I", blob, 12)[0]
+    start = -(-(24 + length) // prepared_io.ALIGN) * prepared_io.ALIGN
+    spec = max(json.loads(blob[24:24 + length])["arrays"], key=lambda s: s["nbytes"])
+    assert len(spec["crc32"]) == -(-spec["nbytes"] // 4096) > 3
+    with pytest.raises(EntryRejected, match="fails its checksum"):
+        decode(corrupted(blob, start + spec["offset"] + spec["nbytes"] - 5))  # in its last block
