@@ -76,7 +76,7 @@ class Settings(BaseSettings):
     store_prepared: bool = Field(default=True, description="Share prepared meshes (parsed arrays and "
                                  "features) through the mesh store: written once at upload, read by "
                                  "any worker that does not hold the mesh instead of parsing it again. "
-                                 "Counts in the store's size (about 8x a binary PLY's bytes).")
+                                 "Counts in the store's size (about 150 bytes per triangle).")
     store_max_bytes: int = Field(default=2 * 2**30, ge=1, description="Mesh-store size cap, bytes; the "
                                  "least recently used meshes are evicted past it.")
     poison_ttl_s: int = Field(default=600, ge=0, description="A job (mesh id and params) that crashed two "

@@ -369,3 +369,40 @@ def test_a_job_accepted_by_one_replica_is_polled_and_cancelled_on_the_other(
         time.sleep(1.0)
         later = ca.get(location).json()
         assert later["state"] == "cancelled" and later["progress"]["done"] < 36
+
+
+def test_a_replicas_worker_reads_the_prepared_mesh_from_redis_and_rewrites_a_bad_one(
+        fresh: RedisServer, replicas: tuple[LiveServer, LiveServer]) -> None:
+    from renderer.prepared_io import decode
+
+    a, b = replicas
+    with a.client() as ca, b.client() as cb, redis.Redis(port=fresh.port) as r:
+        mesh_id = upload(ca, CUBE + b"# prepared\n").json()["id"]
+        key = KEY_PREFIX + mesh_id
+
+        def prepared() -> bytes:
+            count = int(r.hget(key, "prep") or 0)
+            return b"".join(r.hget(key, f"prep:{i}") or b"" for i in range(count))
+
+        assert decode(prepared(), key=mesh_id).mesh.faces.shape == (12, 3)  # written by A's upload
+        assert r.ttl(key) > 0
+        from_a = ca.post(f"/v1/meshes/{mesh_id}/render", json=SMALL)
+        from_b = cb.post(f"/v1/meshes/{mesh_id}/render", json=SMALL)  # B's worker never held it
+        assert from_b.status_code == 200 and from_b.content == from_a.content
+        r.hset(key, "prep:0", b"not a prepared mesh")
+        crashed = cb.post(f"/v1/meshes/{mesh_id}/render", json={"output": {"width": 8, "height": 8}},
+                          headers={"X-Inkmesh-Fault": "crash"})
+        assert crashed.status_code == 500  # B's worker died twice: the one now starting holds nothing
+        end = time.monotonic() + 60
+        while cb.get("/readyz").status_code != 200 and time.monotonic() < end:
+            time.sleep(0.1)
+        fresh_b = cb.post(f"/v1/meshes/{mesh_id}/render", json=SMALL)
+        assert fresh_b.status_code == 200 and fresh_b.content == from_a.content  # the bad entry was not drawn
+        while time.monotonic() < end:  # written again after the reply
+            try:
+                assert decode(prepared(), key=mesh_id).mesh.faces.shape == (12, 3)
+                break
+            except ValueError:
+                time.sleep(0.1)
+        else:
+            raise AssertionError("the rejected prepared entry was not written again")
