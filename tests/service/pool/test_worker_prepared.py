@@ -14,7 +14,9 @@ import pytest
 from api_schemas.request import RenderRequest
 from renderer import prepared_io
 from renderer.mesh import content_hash
+from service.errors import NotFound
 from service.pool.protocol import Failed, Job, Rendered, Stats, WorkerConfig
+from service.pool.slots import error_of
 from service.pool.worker import Worker, mesh_stats
 from service.store.disk import DiskMeshStore
 from service.store.prepared import SharedPrepared
@@ -130,6 +132,7 @@ def test_a_mesh_gone_from_the_store_before_the_worker_read_it_is_not_found(worke
     reply = workers[1].handle(Job("render", "ab" * 32, "obj", None, REQUEST, stored=True))
     assert isinstance(reply, Failed) and reply.error == "NotFound"
     assert "left the store (evicted or deleted) before a worker could read it; upload it again" in reply.message
+    assert isinstance(error_of(reply), NotFound)  # the pool answers it as a 404
 
 
 def test_meshes_outside_the_store_and_workers_without_sharing_write_nothing(
