@@ -238,6 +238,8 @@ def renderable(params: Any) -> Any:
     if isinstance(params.get("camera"), dict):
         _camera(params["camera"])
     if isinstance(output, dict):
+        if params.get("preset") == "plotter":  # its paper is an SVG's: known before the layout is picked
+            output["format"] = "svg"
         _views(params)
         _hatch(params)
         _plotter(params)
