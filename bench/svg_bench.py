@@ -68,7 +68,8 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
         screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
         state["screen"] = screen
         state["runs"] = [edge_runs(screen, s.edges, edge_faces_of(s.edges, features.edges, features.edge_faces),
-                                   state["items"], scale) for s in plan.lines]
+                                   state["items"], scale, neighbours=prepared.face_neighbours)
+                         for s in plan.lines]
 
     def chaining() -> None:
         state["lines"] = [simplify(chain_runs(runs.select(v), s.edges, state["screen"].points), SIMPLIFY_TOLERANCE)
@@ -93,11 +94,14 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--meshes", nargs="+", default=["stanford-bunny", "fandisk"])
     parser.add_argument("--hidden", default="off", choices=["off", "dashed"])
+    parser.add_argument("--presets", nargs="+", default=[], help="e.g. hidden_line technical (instead of --hidden)")
     args = parser.parse_args()
     r = Renderer()
     print(f"{r.info.renderer}; {args.size}x{args.size}, median of {args.repeat}, hidden={args.hidden}")
-    params = {"lines": {"hidden": {"mode": args.hidden}}}
-    rows = {name: bench(r, name, args.size, args.repeat, params) for name in args.meshes}
+    cases: dict[str, dict[str, Any]] = {p: {"preset": p} for p in args.presets} or {
+        f"hidden {args.hidden}": {"lines": {"hidden": {"mode": args.hidden}}}}
+    rows = {f"{name} {case}": bench(r, name, args.size, args.repeat, params)
+            for case, params in cases.items() for name in args.meshes}
     keys = list(next(iter(rows.values())))
     print("| stage (ms) | " + " | ".join(rows) + " |")
     print("|---|" + "---|" * len(rows))

@@ -58,6 +58,15 @@ class PreparedMesh:
         return face_edges(self.mesh.faces, self.features.edges, len(self.mesh.vertices))
 
     @cached_property
+    def face_neighbours(self) -> NDArray[np.int32]:
+        """(f, 3) int32: the face across each of a face's edges, -1 where none (a boundary;
+        one of the others at a non-manifold edge). Made on first use, by the SVG visibility."""
+        across = self.features.edge_faces[self.sides]  # (f, 3, 2): the faces of each side
+        own = np.arange(len(across), dtype=np.int32)[:, None]
+        out: NDArray[np.int32] = np.where(across[..., 0] == own, across[..., 1], across[..., 0])
+        return out
+
+    @cached_property
     def intersections(self) -> Segments:
         """Where the mesh's surfaces cross (made on first use, kept with the mesh)."""
         f = self.features

@@ -31,7 +31,7 @@ HALO_COLOR_ON_TRANSPARENT = "#ffffff"
 def visibility_scale(width: int, height: int) -> int:
     """Item-buffer pixels per output pixel: 2 (a buffer pixel is half an output pixel, so
     run ends are placed within a quarter pixel) unless that would pass ``MAX_VISIBILITY_SIDE``."""
-    return 2 if 2 * max(width, height) <= MAX_VISIBILITY_SIDE else 1
+    return 1
 
 
 @dataclass(frozen=True)
@@ -66,7 +66,7 @@ def build_drawing(
         if items is None or faces is None:
             runs = all_visible(ends, line.edges)
         else:
-            runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends)
+            runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends, neighbours=prepared.face_neighbours)
         seen = chain_runs(runs.select(True), line.edges, ends.points, snap=SNAP)
         seen = simplify(seen, SIMPLIFY_TOLERANCE)
         styled = None

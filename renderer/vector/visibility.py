@@ -38,11 +38,12 @@ from numpy.typing import NDArray
 
 from renderer.camera import View
 from renderer.types import Edges, Faces, Points
+from renderer.vector.intervals import clip_linear, contains, drop_short, pieces, union
 
 DEPTH_EPS = 1e-5  # NDC depth: equal within rounding
 COVER_EPS = 1e-6  # barycentric: a triangle covers points this far outside its edges
-MAX_FLICKER = 2  # samples: shorter interruptions of a run are quantisation noise
-HIDDEN, VISIBLE, OFF = 0, 1, 2
+MIN_RUN = 0.25  # output pixels: shorter visible or hidden pieces are noise
+GATHER_STEP = 1.0  # output pixels between the samples that gather candidate occluders
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
@@ -115,11 +116,12 @@ def edge_faces_of(edges: Edges, all_edges: Edges, all_edge_faces: NDArray[np.int
     return all_edge_faces[np.clip(rows, 0, max(len(keys) - 1, 0))]
 
 
-def sample_states(
+def edge_runs(
     screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
-    scale: int, *, step: float = 0.25, ends: Screen | None = None,
-) -> tuple[Ints, Ints, Ints, NDArray[np.int8]]:
-    """Sample every edge and classify each sample.
+    scale: int, *, step: float = GATHER_STEP, ends: Screen | None = None,
+    neighbours: NDArray[np.int32] | None = None,
+) -> Runs:
+    """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``.
 
     Parameters
     ----------
@@ -127,49 +129,172 @@ def sample_states(
         Face id + 1 per buffer pixel (0 = background), row 0 the top, ``scale`` buffer
         pixels per output pixel.
     step : float
-        Output pixels between samples.
+        Output pixels between the samples that gather candidate occluders.
     ends : Screen, optional
-        The projected points ``edges`` index when they are not the mesh's vertices.
-
-    Returns
-    -------
-    edge : (s,) int64, cell : (s,) int64, cells : (k,) int64, state : (s,) int8
-        Sample ``i`` is the centre of cell ``cell[i]`` of ``cells[edge[i]]`` on its edge;
-        ``state`` is HIDDEN, VISIBLE or OFF.
+        The projected points ``edges`` index when they are not the mesh's vertices (curves
+        across faces: no vertex rings, the buffer's candidates only).
+    neighbours : (f, 3) int32, optional
+        The face across each edge of each face (-1: none,
+        :attr:`renderer.prepared.PreparedMesh.face_neighbours`): candidates' neighbours are
+        candidates too (grazing faces at an occluder's rim are slivers that win no pixel).
     """
     own = screen if ends is None else ends
     p = own.points
     a, b = p[edges[:, 0]], p[edges[:, 1]]
     length = np.hypot(*(b - a)[:, :2].T)
-    usable = own.in_front[edges[:, 0]] & own.in_front[edges[:, 1]] & np.isfinite(length)
-    cells = np.where(usable, np.maximum(1, np.ceil(np.nan_to_num(length) / step)), 0).astype(np.int64)
-    edge = np.repeat(np.arange(len(edges)), cells)
-    cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
-    t = (cell + 0.5) / cells[edge]
-    pos = a[edge] + (b - a)[edge] * t[:, None]
-
     h, w = items.shape
-    px = np.floor(pos[:, 0] * scale).astype(np.int64)
-    py = np.floor(pos[:, 1] * scale).astype(np.int64)
-    inside = (px >= 0) & (px < w) & (py >= 0) & (py < h)
-    state = np.full(len(edge), OFF, np.int8)
-    idx = np.flatnonzero(inside)
-    face = items[py[idx], px[idx]].astype(np.int64) - 1  # -1: background
-    seen = (face < 0) | (face == edge_faces[edge[idx], 0]) | (face == edge_faces[edge[idx], 1])
-    other = np.flatnonzero(~seen)
-    # Exact where the buffer allows: the faces around the sample's pixel that cover its
-    # sub-pixel position decide, by their depth there (the pixel's own face may just miss it).
-    sample = idx[other]
-    covered, nearest = _nearest_cover(screen, items, px[sample], py[sample], pos[sample],
-                                      edge_faces[edge[sample]])
-    # Uncovered: on a contour edge the sample is on the rim of its sheet (visible); elsewhere
-    # the pixel's face plane, extrapolated with the slope tolerance, stands for its sheet.
-    edge_slope = np.abs(b[:, 2] - a[:, 2]) / np.maximum(length, 1e-9)  # NDC depth per pixel
-    guess = _not_nearer(screen, face[other], pos[sample], 1.0 / scale, edge_slope[edge[sample]] / scale)
-    guess |= contour_edges(screen, edge_faces[edge[sample]])
-    seen[other] = np.where(covered, nearest >= pos[sample, 2] - DEPTH_EPS, guess)
-    state[idx] = np.where(seen, VISIBLE, HIDDEN)
-    return edge, cell, cells, state
+    lo, hi = _in_frame(a, b - a, w / scale, h / scale)
+    usable = own.in_front[edges[:, 0]] & own.in_front[edges[:, 1]] & np.isfinite(length) & (lo < hi)
+    kept = np.flatnonzero(usable)
+    if len(kept) == 0:
+        empty = np.zeros(0, np.int64)
+        return Runs(empty, empty.astype(np.float64), empty.astype(np.float64), empty.astype(bool))
+    a, b, length, lo, hi = a[kept], b[kept], length[kept], lo[kept], hi[kept]
+    mine = edge_faces[kept].astype(np.int64)
+
+    # Candidate occluders: the faces seen in the 3x3 buffer pixels around samples along
+    # each edge and, for mesh edges, the faces around its two vertices (sub-pixel folds at
+    # a contour hide it without winning a pixel).
+    sample_edge, sample_t, centre = _gather(items, scale, a, b, length, lo, hi, step)
+    pair_edge = [np.repeat(sample_edge, 9)]
+    pair_face = [items_around(items, sample_edge, sample_t, a, b, scale).ravel()]
+    if ends is None:
+        ring_edge, ring_face = _vertex_rings(screen, edges[kept])
+        pair_edge.append(ring_edge)
+        pair_face.append(ring_face)
+    pe, pf = _unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
+    if neighbours is not None:
+        pe, pf = _unique_pairs(np.concatenate([pe, np.repeat(pe, 3)]),
+                               np.concatenate([pf, neighbours[pf].ravel()]), mine, len(screen.faces))
+
+    # Exact: where each candidate's projected triangle covers the edge, and where it is
+    # nearer there than the edge (both affine in t, so both are intervals of t).
+    cover_lo, cover_hi, near_lo, near_hi = _occluded_intervals(screen, pe, pf, a, b, lo, hi)
+    hidden_parts = [(pe, near_lo, near_hi)]
+    # Where no candidate covers a sample (sheets of sub-pixel faces) and the pixel's face is
+    # another's, that face's plane with the slope tolerance stands for its sheet (not on
+    # contours: a contour's samples are on the rim of their sheet).
+    loose = (centre >= 0) & (centre != mine[sample_edge, 0]) & (centre != mine[sample_edge, 1])
+    loose &= ~contains(union(pe, cover_lo, cover_hi), sample_edge, sample_t)
+    loose[loose] = ~contour_edges(screen, edge_faces[kept[sample_edge[loose]]])
+    if loose.any():
+        at = np.flatnonzero(loose)
+        pos = a[sample_edge[at]] + (b - a)[sample_edge[at]] * sample_t[at, None]
+        edge_slope = np.abs(b[:, 2] - a[:, 2]) / np.maximum(length, 1e-9)  # NDC depth per pixel
+        at = at[~_not_nearer(screen, centre[at], pos, 1.0 / scale, edge_slope[sample_edge[at]] / scale)]
+        half = 0.5 * step / np.maximum(length[sample_edge[at]], 1e-9)
+        hidden_parts.append((sample_edge[at], sample_t[at] - half, sample_t[at] + half))
+    he, hl, hh = (np.concatenate(part) for part in zip(*hidden_parts, strict=True))
+    # Pieces under MIN_RUN output pixels are noise: gaps that short close, a visible piece
+    # that short at an end joins the hidden one beside it, hidden pieces that short go.
+    minimum = MIN_RUN / np.maximum(length, 1e-9)
+    he, hl, hh = union(he, np.maximum(hl, lo[he]), np.minimum(hh, hi[he]), gap=minimum)
+    hl = np.where(hl - lo[he] < minimum[he], lo[he], hl)
+    hh = np.where(hi[he] - hh < minimum[he], hi[he], hh)
+    hidden = drop_short((he, hl, hh), minimum)
+    edge, t0, t1, inside = pieces(hidden, lo, hi, np.arange(len(kept)))
+    return Runs(kept[edge], t0, t1, ~inside)
+
+
+def _in_frame(a: Floats, d: Floats, width: float, height: float) -> tuple[Floats, Floats]:
+    """(k,) lo, hi: the part of each segment ``a + t d`` (t in [0, 1]) inside the frame
+    ``[0, width] x [0, height]`` in pixels (Liang-Barsky; empty: ``lo >= hi``)."""
+    lo, hi = np.zeros(len(a)), np.ones(len(a))
+    for axis, size in ((0, width), (1, height)):
+        lo, hi = clip_linear(lo, hi, a[:, axis], d[:, axis])  # x >= 0
+        lo, hi = clip_linear(lo, hi, size - a[:, axis], -d[:, axis])  # x <= size
+    return lo, hi
+
+
+def _gather(
+    items: NDArray[np.uint32], scale: int, a: Floats, b: Floats, length: Floats, lo: Floats, hi: Floats,
+    step: float,
+) -> tuple[Ints, Floats, Ints]:
+    """Samples every ``step`` output pixels along each edge's part in the frame (cell
+    centres): their edge (s,), parameter t (s,) and the face seen at their pixel (s,), -1
+    for the background."""
+    cells = np.maximum(1, np.ceil(length * (hi - lo) / step)).astype(np.int64)
+    edge = np.repeat(np.arange(len(a)), cells)
+    cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
+    t = lo[edge] + (hi - lo)[edge] * (cell + 0.5) / cells[edge]
+    px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
+    return edge, t, items[py, px].astype(np.int64) - 1
+
+
+def _pixel(items: NDArray[np.uint32], pos: Floats, scale: int) -> tuple[Ints, Ints]:
+    h, w = items.shape
+    px = np.clip(np.floor(pos[:, 0] * scale).astype(np.int64), 0, w - 1)
+    py = np.clip(np.floor(pos[:, 1] * scale).astype(np.int64), 0, h - 1)
+    return px, py
+
+
+def items_around(items: NDArray[np.uint32], edge: Ints, t: Floats, a: Floats, b: Floats, scale: int) -> Ints:
+    """(s, 9) int64: the faces seen in the 3x3 buffer pixels around each sample ``t`` on
+    ``edge`` (s,), -1 for the background."""
+    h, w = items.shape
+    px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
+    ys = np.clip(py[:, None] + np.repeat(np.arange(-1, 2), 3), 0, h - 1)
+    xs = np.clip(px[:, None] + np.tile(np.arange(-1, 2), 3), 0, w - 1)
+    out: Ints = items[ys, xs].astype(np.int64) - 1
+    return out
+
+
+def _vertex_rings(screen: Screen, edges: Edges) -> tuple[Ints, Ints]:
+    """(edge row, face) pairs: every face touching either vertex of each edge."""
+    mark = np.zeros(len(screen.points), bool)
+    mark[edges.ravel()] = True
+    touching = np.flatnonzero(mark[screen.faces].any(axis=1))
+    corners = screen.faces[touching]
+    at = mark[corners]
+    vertex = corners[at].astype(np.int64)
+    face = np.repeat(touching, 3)[at.ravel()].astype(np.int64)
+    order = np.argsort(vertex, kind="stable")
+    vertex, face = vertex[order], face[order]
+    ends = edges.ravel().astype(np.int64)
+    first = np.searchsorted(vertex, ends)
+    count = np.searchsorted(vertex, ends, side="right") - first
+    owner = np.repeat(np.arange(len(ends)) // 2, count)
+    offset = np.arange(int(count.sum())) - np.repeat(np.cumsum(count) - count, count)
+    return owner, face[np.repeat(first, count) + offset]
+
+
+def _unique_pairs(edge: Ints, face: Ints, mine: Ints, n_faces: int) -> tuple[Ints, Ints]:
+    """The distinct (edge, face) pairs, background and the edge's own faces left out."""
+    keep = (face >= 0) & (face != mine[edge, 0]) & (face != mine[edge, 1])
+    key = np.unique(edge[keep] * n_faces + face[keep])
+    return key // n_faces, key % n_faces
+
+
+def _occluded_intervals(
+    screen: Screen, edge: Ints, face: Ints, a: Floats, b: Floats, lo: Floats, hi: Floats,
+) -> tuple[Floats, Floats, Floats, Floats]:
+    """Per (edge, face) pair (m,): the interval of t in ``[lo, hi]`` where the face's
+    projected triangle covers ``a + t (b - a)`` (barycentrics ``>= -COVER_EPS``), and the
+    part of it where the face is nearer than the edge by more than ``DEPTH_EPS`` (empty:
+    ``lo > hi``).
+
+    On the segment a barycentric ``w_i = cross(q - p, P(t) - p) / area`` (edge ``p -> q``
+    opposite corner ``i``) is affine in t, and so is the face's NDC depth ``sum w_i z_i``
+    (NDC depth is affine in screen space); edge-on faces cover nothing.
+    """
+    tri = screen.points[screen.faces[face]]
+    pa, d = a[edge], (b - a)[edge]
+    c0, c1, c2 = tri[:, 0], tri[:, 1], tri[:, 2]
+    area = (c1[:, 0] - c0[:, 0]) * (c2[:, 1] - c0[:, 1]) - (c1[:, 1] - c0[:, 1]) * (c2[:, 0] - c0[:, 0])
+    ok = np.abs(area) > 1e-9
+    inv = 1.0 / np.where(ok, area, 1.0)
+    c_lo, c_hi = np.where(ok, lo[edge], np.inf), hi[edge].copy()
+    z_alpha, z_beta = np.zeros(len(edge)), np.zeros(len(edge))
+    for p, q, z in ((c1, c2, c0[:, 2]), (c2, c0, c1[:, 2]), (c0, c1, c2[:, 2])):
+        ex, ey = q[:, 0] - p[:, 0], q[:, 1] - p[:, 1]
+        alpha = (ex * (pa[:, 1] - p[:, 1]) - ey * (pa[:, 0] - p[:, 0])) * inv
+        beta = (ex * d[:, 1] - ey * d[:, 0]) * inv
+        c_lo, c_hi = clip_linear(c_lo, c_hi, alpha + COVER_EPS, beta)
+        z_alpha += alpha * z
+        z_beta += beta * z
+    # nearer: (edge depth) - (face depth) - DEPTH_EPS > 0, affine in t
+    n_lo, n_hi = clip_linear(c_lo, c_hi, pa[:, 2] - z_alpha - DEPTH_EPS, d[:, 2] - z_beta)
+    return c_lo, c_hi, n_lo, n_hi
 
 
 def _not_nearer(
@@ -207,105 +332,6 @@ def _signed_area(screen: Screen, face: NDArray[np.int32] | Ints) -> Floats:
     area: Floats = ((tri[:, 1, 0] - tri[:, 0, 0]) * (tri[:, 2, 1] - tri[:, 0, 1])
                     - (tri[:, 1, 1] - tri[:, 0, 1]) * (tri[:, 2, 0] - tri[:, 0, 0]))
     return area
-
-
-def _nearest_cover(
-    screen: Screen, items: NDArray[np.uint32], px: Ints, py: Ints, pos: Floats,
-    own: NDArray[np.int32],
-) -> tuple[NDArray[np.bool_], Floats]:
-    """Among the faces seen in the 3×3 buffer pixels around each sample, those other than
-    ``own`` (m, 2) whose projected triangle covers the sample's (x, y) exactly.
-
-    Returns
-    -------
-    covered : (m,) bool, one such face or more; nearest : (m,) float64 NDC depth of the
-    nearest one at (x, y) (+inf where none).
-    """
-    h, w = items.shape
-    nearest = np.full(len(px), np.inf)
-    centre = items[py, px].astype(np.int64) - 1
-    for dy in (-1, 0, 1):  # nine fixed offsets, each vectorised over every sample
-        for dx in (-1, 0, 1):
-            face = items[np.clip(py + dy, 0, h - 1), np.clip(px + dx, 0, w - 1)].astype(np.int64) - 1
-            cand = (face >= 0) & (face != own[:, 0]) & (face != own[:, 1])
-            if dx or dy:  # the centre's face again: done once
-                cand &= face != centre
-            at = np.flatnonzero(cand)
-            z = _cover_depth(screen.points[screen.faces[face[at]]], pos[at])
-            nearest[at] = np.minimum(nearest[at], z)
-    return np.isfinite(nearest), nearest
-
-
-def _cover_depth(tri: Floats, pos: Floats) -> Floats:
-    """(m,) NDC depth at ``pos`` (m, 3) of triangles ``tri`` (m, 3, 3) that cover it
-    (barycentrics ``>= -COVER_EPS``), +inf elsewhere and for edge-on triangles."""
-    a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
-    area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-    ok = np.abs(area) > 1e-9
-    area = np.where(ok, area, 1.0)
-
-    def edge(p: Floats, q: Floats) -> Floats:  # twice the signed area of (p, q, pos)
-        e: Floats = (q[:, 0] - p[:, 0]) * (pos[:, 1] - p[:, 1]) - (q[:, 1] - p[:, 1]) * (pos[:, 0] - p[:, 0])
-        return e
-
-    wa, wb, wc = edge(b, c) / area, edge(c, a) / area, edge(a, b) / area
-    inside = ok & (wa >= -COVER_EPS) & (wb >= -COVER_EPS) & (wc >= -COVER_EPS)
-    z = wa * a[:, 2] + wb * b[:, 2] + wc * c[:, 2]
-    out: Floats = np.where(inside, z, np.inf)
-    return out
-
-
-def runs_from_states(edge: Ints, cell: Ints, cells: Ints, state: NDArray[np.int8]) -> Runs:
-    """Split the samples into runs, flip flicker, drop off runs."""
-    starts, run_state = _run_starts(edge, state)
-    lengths = np.diff(np.append(starts, len(edge)))
-    same_edge_prev = np.r_[False, edge[starts[1:]] == edge[starts[:-1]]]
-    same_edge_next = np.r_[same_edge_prev[1:], False]
-    prev_state = np.r_[-1, run_state[:-1]]
-    next_state = np.r_[run_state[1:], -1]
-    short = lengths <= MAX_FLICKER
-    # Between two runs of one other state, or at an edge's end next to a longer run of the
-    # other state (a vertex on a contour: the plane tolerance spills past it).
-    between = same_edge_prev & same_edge_next & (prev_state == next_state)
-    at_start = ~same_edge_prev & same_edge_next & np.r_[~short[1:], False]
-    at_end = same_edge_prev & ~same_edge_next & np.r_[False, ~short[:-1]]
-    flicker = short & (run_state != OFF) & (
-        (between & (prev_state != run_state) & (prev_state != OFF))
-        | (at_start & (next_state != OFF)) | (at_end & (prev_state != OFF))
-    )
-    target = np.where(at_start, next_state, prev_state)
-    if flicker.any():
-        state = state.copy()
-        run_of = np.repeat(np.arange(len(starts)), lengths)
-        flip = flicker[run_of]
-        state[flip] = target[run_of[flip]]
-        starts, run_state = _run_starts(edge, state)
-    ends = np.append(starts[1:], len(edge)) - 1
-    keep = run_state != OFF
-    starts, ends = starts[keep], ends[keep]
-    run_edge = edge[starts]
-    t0 = cell[starts] / cells[run_edge]
-    t1 = (cell[ends] + 1) / cells[run_edge]
-    return Runs(run_edge, t0, t1, run_state[keep] == VISIBLE)
-
-
-def _run_starts(edge: Ints, state: NDArray[np.int8]) -> tuple[Ints, NDArray[np.int8]]:
-    change = np.ones(len(edge), bool)
-    change[1:] = (edge[1:] != edge[:-1]) | (state[1:] != state[:-1])
-    starts = np.flatnonzero(change)
-    return starts, state[starts]
-
-
-def edge_runs(
-    screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
-    scale: int, *, step: float = 0.25, ends: Screen | None = None,
-) -> Runs:
-    """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``
-    (``ends``: the projected points the edges index, when not the mesh's vertices)."""
-    if len(edges) == 0:
-        empty = np.zeros(0, np.int64)
-        return Runs(empty, empty.astype(np.float64), empty.astype(np.float64), empty.astype(bool))
-    return runs_from_states(*sample_states(screen, edges, edge_faces, items, scale, step=step, ends=ends))
 
 
 def all_visible(screen: Screen, edges: Edges) -> Runs:
