@@ -47,8 +47,7 @@ def union(edge: Ints, lo: Floats, hi: Floats, *, gap: Floats | None = None) -> I
     start = np.ones(len(edge), bool)
     start[1:] = (edge[1:] != edge[:-1]) | (lo[1:] + 2.0 * edge[1:] > reach[:-1] + slack[1:])
     first = np.flatnonzero(start)
-    last = np.append(first[1:], len(edge)) - 1
-    return edge[first], lo[first], reach[last] - 2.0 * edge[first]
+    return edge[first], lo[first], np.maximum.reduceat(hi, first)
 
 
 def drop_short(intervals: Intervals, minimum: Floats) -> Intervals:

@@ -196,7 +196,8 @@ def snap_ends(seg: Ints, nodes: Floats, radius: float) -> tuple[Ints, Floats]:
 
     Visible runs of a contour that folds behind itself end inside edges, a fraction of a
     pixel from where the contour goes on (on another edge); joining those ends keeps the
-    contour one stroke. Segments whose two ends meet (shorter than ``radius``) are dropped.
+    contour one stroke. Segments whose two ends meet (shorter than ``radius``) are dropped,
+    and so is a segment joining the same two nodes as an earlier one.
     """
     deg = np.bincount(seg.ravel(), minlength=len(nodes))
     free = np.flatnonzero(deg == 1)
@@ -213,7 +214,11 @@ def snap_ends(seg: Ints, nodes: Floats, radius: float) -> tuple[Ints, Floats]:
     target = np.arange(len(nodes))
     target[free] = lowest[label]
     seg = target[seg]
-    return seg[seg[:, 0] != seg[:, 1]], nodes
+    seg = seg[seg[:, 0] != seg[:, 1]]
+    # Two segments between one pair of nodes (a fold of the line whose ends were joined)
+    # would draw one stroke out and back over itself: keep the first.
+    _, first = np.unique(np.sort(seg, axis=1), axis=0, return_index=True)
+    return seg[np.sort(first)], nodes
 
 
 def chain_runs(runs: Runs, edges: Edges, points: Floats, *, snap: float = 0.0) -> Polylines:

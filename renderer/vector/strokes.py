@@ -29,6 +29,7 @@ from renderer.vector.polylines import Polylines
 
 STEP = 1.0  # output pixels between points of a styled stroke
 CAP_STEPS = 8  # segments of a round cap's half circle
+MIN_PIECE = 1e-3  # pixels: shorter pieces are dropped
 NOISE_FREQUENCIES = (1.0, 2.1, 4.3)  # waves per wavelength of the sketch noise's octaves
 
 Floats = NDArray[np.float64]
@@ -73,7 +74,11 @@ def style_strokes(lines: Polylines, style: StrokeStyle, width: float, depth_rang
     piece = pieces(owner, keep)
     p, w, piece = p[keep], w[keep], piece[keep]
     sizes = np.bincount(piece, minlength=int(piece.max()) + 1 if len(piece) else 0)
-    ok = sizes >= 2
+    # a piece needs two points and a length: a zero-length one has no direction, so no caps
+    # in the triangles, where an SVG viewer would draw its caps as a dot
+    step = np.r_[0.0, np.linalg.norm(np.diff(p[:, :2], axis=0), axis=1)]
+    step[np.r_[True, piece[1:] != piece[:-1]]] = 0.0
+    ok = (sizes >= 2) & (np.bincount(piece, weights=step, minlength=len(sizes)) > MIN_PIECE)
     keep2 = ok[piece]
     p, w, piece = p[keep2], w[keep2], np.cumsum(ok)[piece[keep2]] - 1
     sizes = sizes[ok]
@@ -124,6 +129,13 @@ def normals(p: Floats, owner: Ints) -> Floats:
     prev = np.where(owner[prev] == owner, prev, np.arange(len(p)))
     nxt = np.where(owner[nxt] == owner, nxt, np.arange(len(p)))
     t = p[nxt, :2] - p[prev, :2]
+    # where the polyline turns back on itself the central difference vanishes: the incoming
+    # segment's direction (the outgoing one at a start) keeps the width there
+    here = np.arange(len(p))
+    incoming = p[here, :2] - p[prev, :2]
+    incoming = np.where((prev == here)[:, None], p[nxt, :2] - p[here, :2], incoming)
+    turned = np.linalg.norm(t, axis=1) < 0.5 * np.linalg.norm(incoming, axis=1)
+    t = np.where(turned[:, None], incoming, t)
     norm = np.linalg.norm(t, axis=1, keepdims=True)
     t = t / np.where(norm > 0, norm, 1.0)
     return np.stack([t[:, 1], -t[:, 0]], axis=1)  # y down: (ty, -tx) is the left side

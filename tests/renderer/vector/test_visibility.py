@@ -52,12 +52,17 @@ def _occluded(rays: Any, pts: np.ndarray, eye: np.ndarray, own: np.ndarray, eps:
 
 
 def agreement(scene: Any, name: str | bytes, params: dict[str, Any], *, max_edges: int = 1500,
-              slack_px: float = 0.0) -> dict[str, tuple[float, int]]:
+              slack_px: float = 0.0, nearest: bool = False) -> dict[str, tuple[float, int]]:
     """Per line type: the fraction of edge samples where the SVG agrees with a ray cast
     toward the eye (unoccluded: on the type's layer and not on the hidden layer; occluded:
     the reverse), and the sample count. With ``slack_px`` a disagreeing sample still agrees
     when a ray from a point that far away in the image plane (4 directions, same depth)
-    gives the SVG's answer: agreement to within that many pixels."""
+    gives the SVG's answer: agreement to within that many pixels.
+
+    ``nearest``: a sample within ``TOL_PX`` of both layers takes the answer of the nearer
+    one (its own line, not a neighbour's: on a zig-zag rim, visible and hidden pieces of
+    neighbouring edges lie within ``TOL_PX`` of each other, where the plain reading can
+    answer neither way)."""
     s = scene(name)
     request = RenderRequest.model_validate(params)
     result = s.renderer.render(s.prepared, request)
@@ -85,6 +90,11 @@ def agreement(scene: Any, name: str | bytes, params: dict[str, Any], *, max_edge
         px = project(prov, pts, request.output.width, request.output.height)
         on_visible = distance_to_segments(px, segments(layer_lines(g[kind]))) <= TOL_PX
         on_hidden = distance_to_segments(px, hidden) <= TOL_PX
+        if nearest:
+            d_visible = distance_to_segments(px, segments(layer_lines(g[kind])))
+            d_hidden = distance_to_segments(px, hidden)
+            on_visible &= ~on_hidden | (d_visible <= d_hidden)
+            on_hidden &= d_hidden < d_visible
         agree = np.where(occluded, ~on_visible & on_hidden, on_visible & ~on_hidden)
         if slack_px > 0 and not agree.all():
             bad = np.flatnonzero(~agree)
@@ -115,13 +125,20 @@ def test_cube_visibility_agrees_with_ray_casting(scene, camera: dict[str, Any]) 
         assert fraction >= 0.99, f"{kind}: {fraction:.2%} of {count} samples agree"
 
 
-@pytest.mark.parametrize("mesh,target", [("fandisk.obj", 0.97), ("stanford-bunny.obj", 0.97)])
-def test_shared_mesh_visibility_agrees_with_ray_casting(scene, mesh: str, target: float) -> None:  # type: ignore[no-untyped-def]
-    result = agreement(scene, mesh, _params(azimuth=30.0, elevation=20.0), max_edges=500, slack_px=0.5)
+@pytest.mark.parametrize("mesh,slack_px,nearest,target", [
+    ("fandisk.obj", 0.5, False, 0.99), ("stanford-bunny.obj", 0.5, False, 0.99),
+    # strict: no slack; a sample near both layers read by the nearer (issue 17: >= 90 %)
+    ("fandisk.obj", 0.0, True, 0.99), ("stanford-bunny.obj", 0.0, True, 0.90),
+])
+def test_shared_mesh_visibility_agrees_with_ray_casting(  # type: ignore[no-untyped-def]
+    scene, mesh: str, slack_px: float, nearest: bool, target: float,
+) -> None:
+    result = agreement(scene, mesh, _params(azimuth=30.0, elevation=20.0), max_edges=500,
+                       slack_px=slack_px, nearest=nearest)
     total = sum(f * n for f, n in result.values()) / sum(n for _, n in result.values())
     assert total >= target, f"{mesh}: {total:.2%} agree ({result})"
     for kind, (fraction, count) in result.items():
-        assert fraction >= target - 0.03, f"{mesh} {kind}: {fraction:.2%} of {count}"
+        assert fraction >= target - 0.05, f"{mesh} {kind}: {fraction:.2%} of {count}"
 
 
 def _sphere_svg(renderer, hidden: str = "dashed") -> tuple[Any, Any, dict[str, Any]]:  # type: ignore[no-untyped-def]
