@@ -22,6 +22,7 @@ from scipy.sparse.csgraph import connected_components  # type: ignore[import-unt
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
 from renderer.types import Edges
+from renderer.vector.distinct import distinct_inverse
 from renderer.vector.visibility import Runs
 
 Floats = NDArray[np.float64]
@@ -102,7 +103,7 @@ def run_segments(runs: Runs, edges: Edges, points: Floats) -> tuple[Ints, Floats
     ends = np.stack([np.where(runs.t0 <= 0.0, e[:, 0], n + 2 * r),
                      np.where(runs.t1 >= 1.0, e[:, 1], n + 2 * r + 1)], axis=1)
     pos = np.stack([a + (b - a) * runs.t0[:, None], a + (b - a) * runs.t1[:, None]], axis=1)
-    ids, seg = np.unique(ends.ravel(), return_inverse=True)
+    ids, seg = distinct_inverse(ends.ravel())
     nodes = np.empty((len(ids), 3))
     nodes[seg] = pos.reshape(-1, 3)
     return seg.reshape(-1, 2).astype(np.int64), nodes
@@ -217,7 +218,9 @@ def snap_ends(seg: Ints, nodes: Floats, radius: float) -> tuple[Ints, Floats]:
     seg = seg[seg[:, 0] != seg[:, 1]]
     # Two segments between one pair of nodes (a fold of the line whose ends were joined)
     # would draw one stroke out and back over itself: keep the first.
-    _, first = np.unique(np.sort(seg, axis=1), axis=0, return_index=True)
+    key = seg.min(axis=1) * len(nodes) + seg.max(axis=1)
+    order = np.argsort(key, kind="stable")
+    first = order[np.r_[True, key[order][1:] != key[order][:-1]]] if len(seg) else order
     return seg[np.sort(first)], nodes
 
 

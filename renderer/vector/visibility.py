@@ -38,10 +38,12 @@ from numpy.typing import NDArray
 
 from renderer.camera import View
 from renderer.types import Edges, Faces, Points
+from renderer.vector.distinct import distinct
 from renderer.vector.intervals import clip_linear, contains, drop_short, pieces, union
 
 DEPTH_EPS = 1e-5  # NDC depth: equal within rounding
-COVER_EPS = 1e-6  # barycentric: a triangle covers points this far outside its edges
+COVER_EPS = 1e-6  # barycentric: a triangle covers points this far inside its edges (an edge on an
+# occluder's border, as coincident outlines are, stays visible; gaps at shared borders close)
 MIN_RUN = 0.25  # output pixels: shorter visible or hidden pieces are noise
 GATHER_STEP = 1.0  # output pixels between the samples that gather candidate occluders
 
@@ -261,7 +263,7 @@ def _vertex_rings(screen: Screen, edges: Edges) -> tuple[Ints, Ints]:
 def _unique_pairs(edge: Ints, face: Ints, mine: Ints, n_faces: int) -> tuple[Ints, Ints]:
     """The distinct (edge, face) pairs, background and the edge's own faces left out."""
     keep = (face >= 0) & (face != mine[edge, 0]) & (face != mine[edge, 1])
-    key = np.unique(edge[keep] * n_faces + face[keep])
+    key = distinct(edge[keep] * n_faces + face[keep])
     return key // n_faces, key % n_faces
 
 
@@ -269,7 +271,7 @@ def _occluded_intervals(
     screen: Screen, edge: Ints, face: Ints, a: Floats, b: Floats, lo: Floats, hi: Floats,
 ) -> tuple[Floats, Floats, Floats, Floats]:
     """Per (edge, face) pair (m,): the interval of t in ``[lo, hi]`` where the face's
-    projected triangle covers ``a + t (b - a)`` (barycentrics ``>= -COVER_EPS``), and the
+    projected triangle covers ``a + t (b - a)`` (barycentrics ``>= COVER_EPS``), and the
     part of it where the face is nearer than the edge by more than ``DEPTH_EPS`` (empty:
     ``lo > hi``).
 
@@ -289,7 +291,7 @@ def _occluded_intervals(
         ex, ey = q[:, 0] - p[:, 0], q[:, 1] - p[:, 1]
         alpha = (ex * (pa[:, 1] - p[:, 1]) - ey * (pa[:, 0] - p[:, 0])) * inv
         beta = (ex * d[:, 1] - ey * d[:, 0]) * inv
-        c_lo, c_hi = clip_linear(c_lo, c_hi, alpha + COVER_EPS, beta)
+        c_lo, c_hi = clip_linear(c_lo, c_hi, alpha - COVER_EPS, beta)
         z_alpha += alpha * z
         z_beta += beta * z
     # nearer: (edge depth) - (face depth) - DEPTH_EPS > 0, affine in t

@@ -139,14 +139,19 @@ def _turning(lines: list[np.ndarray], min_points: int = 8) -> float:
 
 
 def test_bunny_smooth_contour_turns_less_than_half_the_object_space_outline(renderer, meshes_dir) -> None:  # type: ignore[no-untyped-def]
-    """The zig-zag of the object-space outline along mesh edges, measured as total turning;
-    the smooth contour still covers the outer outline (the fill mask's rim)."""
+    """The zig-zag of the object-space outline along mesh edges, measured as total turning
+    of the whole curves (``hidden.mode = show``: before visibility, which cuts both into
+    pieces of its own); the smooth contour still covers the outer outline (the fill mask's
+    rim)."""
     prepared = renderer.load((meshes_dir / BUNNY).read_bytes(), BUNNY)
     turning, lines = {}, {}
     for method in ("object_space", "smooth"):
+        whole = _request(method, "svg", size=512)
+        whole["lines"]["hidden"] = {"mode": "show"}
+        svg = renderer.render(prepared, RenderRequest.model_validate(whole)).svg()
+        turning[method] = _turning(layer_lines(layers(parse(svg))["silhouette"]))
         svg = renderer.render(prepared, RenderRequest.model_validate(_request(method, "svg", size=512))).svg()
         lines[method] = layer_lines(layers(parse(svg))["silhouette"])
-        turning[method] = _turning(lines[method])
     assert turning["smooth"] < 0.5 * turning["object_space"], turning
     mask = {"output": {"width": 512, "height": 512, "background": "transparent"}, "camera": _request("", "png")["camera"],
             "fill": {"mode": "flat"}, "lines": {**NO_OTHER, "silhouette": {"enabled": False}}}
