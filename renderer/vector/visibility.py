@@ -46,6 +46,7 @@ COVER_EPS = 1e-6  # barycentric: a triangle covers points this far inside its ed
 # occluder's border, as coincident outlines are, stays visible; gaps at shared borders close)
 MIN_RUN = 0.25  # output pixels: shorter visible or hidden pieces are noise
 GATHER_STEP = 1.0  # output pixels between the samples that gather candidate occluders
+RESOLVED_AREA = 1.5  # square output pixels: faces this large on average are resolved by the buffer
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
@@ -165,7 +166,11 @@ def edge_runs(
         pair_edge.append(ring_edge)
         pair_face.append(ring_face)
     pe, pf = _unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
-    if neighbours is not None:
+    # Mean area of a face seen, in output pixels: covered pixels over half the faces (the
+    # front ones, of a closed mesh). Where faces are about a pixel or less, the buffer's
+    # pixels already sample the sheets as finely as they are drawn: no neighbours added.
+    seen_area = 2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1))
+    if neighbours is not None and seen_area >= RESOLVED_AREA:
         pe, pf = _unique_pairs(np.concatenate([pe, np.repeat(pe, 3)]),
                                np.concatenate([pf, neighbours[pf].ravel()]), mine, len(screen.faces))
 

@@ -1,0 +1,160 @@
+"""The vector path's targets (issue 17 items 1 and 5, issue 14 item 9) in one table, this
+tree against a baseline tree, interleaved.
+
+    .venv/bin/python bench/vector_bench.py [--baseline DIR] [--rounds 5] [--size 1024]
+        [--cache /tmp/inkmesh-growth]
+
+Each code tree runs in its own process (this script with ``--child``, ``PYTHONPATH`` = the
+tree, as ``mesh_growth.py`` does); every case is warmed once per tree (mesh loaded, on the
+GPU, anything computed lazily made), then the rounds interleave trees and cases so
+background load hits each alike. Medians in ms; the ratios are the targets:
+
+  svg / png           SVG of a preset (``.svg()``) over the PNG of the same request
+                      (``.png()``): bunny and fandisk, hidden_line and technical (17.1: <= 1.0)
+  82k / bunny         the hidden_line SVG of the 82k-face noisy icosphere (``mesh_growth.py``'s
+                      level 6) over the bunny's (17.5: <= 3)
+  1.3M                the hidden_line SVG of the 1.3M-face one (level 8; 17.5: <= 1.5 s)
+  styled / bare       a stroke-styled toon frame over the bare Lambert frame, no encode
+                      (14.9: <= 2.5, ``lines_bench.py``'s row)
+  styled / unstyled   the stroke-styled SVG over the unstyled SVG (14.9: <= 1.2)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+MESHES = ROOT.parent / "shared" / "meshes"
+STYLED = {"lines": {"silhouette": {"stroke": {"taper": {"start": 24.0, "end": 24.0},
+                                              "thickness_by_depth": {"near": 1.4, "far": 0.5}}}}}
+# case -> (mesh, request params, what is timed)
+CASES: dict[str, tuple[str, dict[str, Any], str]] = {
+    **{f"{m} {p} {fmt}": (m, {"preset": p, "output": {"format": fmt}}, fmt)
+       for m in ("stanford-bunny", "fandisk") for p in ("hidden_line", "technical") for fmt in ("svg", "png")},
+    "icosphere6 hidden_line svg": ("icosphere6", {"preset": "hidden_line", "output": {"format": "svg"}}, "svg"),
+    "icosphere8 hidden_line svg": ("icosphere8", {"preset": "hidden_line", "output": {"format": "svg"}}, "svg"),
+    "bunny lambert frame": ("stanford-bunny", {"preset": "lambert", "output": {"antialias": 1}}, "frame"),
+    "bunny styled frame": ("stanford-bunny", {**STYLED, "output": {"antialias": 1}}, "frame"),
+    "bunny unstyled svg": ("stanford-bunny", {"output": {"format": "svg"}}, "svg"),
+    "bunny styled svg": ("stanford-bunny", {**STYLED, "output": {"format": "svg"}}, "svg"),
+}
+
+
+def mesh_path(name: str, cache: Path) -> Path:
+    if name.startswith("icosphere"):
+        sys.path.insert(0, str(Path(__file__).resolve().parent))
+        from mesh_growth import noisy_sphere
+
+        return noisy_sphere(int(name.removeprefix("icosphere")), cache)
+    return MESHES / f"{name}.obj"
+
+
+def child(size: int, cache: Path) -> None:
+    """Serve case names on stdin, one JSON reply (seconds) a line."""
+    from api_schemas.request import RenderRequest
+    from renderer import Renderer
+
+    renderer = Renderer(max_faces=20_000_000, max_bytes=2**31)
+    prepared: dict[str, Any] = {}
+    print(json.dumps({"ready": renderer.info.renderer}), flush=True)
+    for line in sys.stdin:
+        mesh, params, what = CASES[json.loads(line)]
+        if mesh not in prepared:
+            path = mesh_path(mesh, cache)
+            prepared[mesh] = renderer.load(path.read_bytes(), path.name)
+        request = RenderRequest.model_validate({**params, "output": {**params["output"], "width": size, "height": size}})
+        t = time.perf_counter()
+        result = renderer.render(prepared[mesh], request)
+        if what == "svg":
+            result.svg()
+        elif what == "png":
+            result.png()
+        print(json.dumps(time.perf_counter() - t), flush=True)
+
+
+class Tree:
+    """One code tree's child process."""
+
+    def __init__(self, label: str, tree: Path, size: int, cache: Path) -> None:
+        env = {**os.environ, "PYTHONPATH": str(tree)}
+        self.label = label
+        argv = [sys.executable, str(Path(__file__).resolve()), "--child", "--size", str(size), "--cache", str(cache)]
+        self.proc = subprocess.Popen(argv, cwd=tree, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        self.ready = self.ask()
+
+    def ask(self, case: str | None = None) -> Any:
+        assert self.proc.stdin is not None and self.proc.stdout is not None
+        if case is not None:
+            self.proc.stdin.write(json.dumps(case) + "\n")
+            self.proc.stdin.flush()
+        reply = self.proc.stdout.readline()
+        if not reply:
+            raise RuntimeError(f"{self.label}: the child process died")
+        return json.loads(reply)
+
+    def close(self) -> None:
+        assert self.proc.stdin is not None
+        self.proc.stdin.close()
+        self.proc.wait()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--size", type=int, default=1024)
+    parser.add_argument("--baseline", type=Path, help="a second code tree, timed interleaved")
+    parser.add_argument("--cache", type=Path, default=Path("/tmp/inkmesh-growth"))
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        child(args.size, args.cache)
+        return
+    for name in {m for m, _, _ in CASES.values()}:
+        mesh_path(name, args.cache)  # made once, outside the timed children
+    trees = [Tree("this tree", ROOT, args.size, args.cache)]
+    if args.baseline:
+        trees.insert(0, Tree("baseline", args.baseline.resolve(), args.size, args.cache))
+    for tree in trees:  # warm every case (loads, lazily computed features, JIT of shaders)
+        for case in CASES:
+            tree.ask(case)
+    times: dict[tuple[str, str], list[float]] = {(t.label, c): [] for t in trees for c in CASES}
+    for _ in range(args.rounds):
+        for case in CASES:
+            for tree in trees:
+                times[tree.label, case].append(tree.ask(case))
+    for tree in trees:
+        tree.close()
+    med = {key: 1000 * statistics.median(v) for key, v in times.items()}
+    labels = [t.label for t in trees]
+    print(f"{trees[0].ready['ready']}; {args.size}x{args.size}, median of {args.rounds} rounds (ms)\n")
+    print("| case | " + " | ".join(labels) + " |")
+    print("|---|" + "---:|" * len(labels))
+    for case in CASES:
+        print(f"| {case} | " + " | ".join(f"{med[label, case]:,.1f}" for label in labels) + " |")
+
+    def ratio(a: str, b: str) -> str:
+        return " | ".join(f"{med[label, a] / med[label, b]:.2f}x" for label in labels)
+
+    print("\n| target | " + " | ".join(labels) + " |")
+    print("|---|" + "---:|" * len(labels))
+    for m in ("stanford-bunny", "fandisk"):
+        for p in ("hidden_line", "technical"):
+            print(f"| 17.1 {m} {p} svg / png (<= 1.0) | {ratio(f'{m} {p} svg', f'{m} {p} png')} |")
+    print(f"| 17.5 82k / bunny hidden_line svg (<= 3) | "
+          f"{ratio('icosphere6 hidden_line svg', 'stanford-bunny hidden_line svg')} |")
+    print("| 17.5 1.3M hidden_line svg (<= 1,500 ms) | "
+          + " | ".join(f"{med[label, 'icosphere8 hidden_line svg']:,.0f} ms" for label in labels) + " |")
+    print(f"| 14.9 styled frame / bare lambert (<= 2.5) | {ratio('bunny styled frame', 'bunny lambert frame')} |")
+    print(f"| 14.9 styled svg / unstyled svg (<= 1.2) | {ratio('bunny styled svg', 'bunny unstyled svg')} |")
+
+
+if __name__ == "__main__":
+    main()
