@@ -24,13 +24,13 @@ from renderer.vector.visibility import Runs, Screen, all_visible, edge_faces_of,
 Floats = NDArray[np.float64]
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
 SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)
-MAX_VISIBILITY_SIDE = 8192  # item buffer pixels per side
 HALO_COLOR_ON_TRANSPARENT = "#ffffff"
 
 
 def visibility_scale(width: int, height: int) -> int:
-    """Item-buffer pixels per output pixel: 2 (a buffer pixel is half an output pixel, so
-    run ends are placed within a quarter pixel) unless that would pass ``MAX_VISIBILITY_SIDE``."""
+    """Item-buffer pixels per output pixel: 1. The buffer only proposes candidate occluders;
+    run ends are exact (:mod:`renderer.vector.visibility`), so a finer buffer buys nothing
+    but its cost (it was 2 while run ends were placed by sampling it)."""
     return 1
 
 

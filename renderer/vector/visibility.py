@@ -1,32 +1,29 @@
-"""Projected edges sampled against the item buffer: which parts of each edge are seen.
+"""Projected edges against the item buffer: which parts of each edge are seen, exactly.
 
-Each edge is projected to pixels and sampled every ``step`` output pixels (cell centres of
-``n = ceil(length / step)`` equal cells). At each sample the item buffer names the nearest
-face there. The sample is *visible* when
+The item buffer (one buffer pixel per output pixel) names the nearest face at each pixel;
+it only proposes *candidate occluders*, and the geometry decides:
 
-- no face is there (background; a silhouette sits on the rim of its own surface), or
-- the face is one of the edge's own faces, or
-- that face's plane, evaluated exactly at the sample's sub-pixel position, is not nearer than
-  the sample by more than a tolerance: the depth slopes of the plane and of the edge times
-  one buffer pixel, plus ``DEPTH_EPS``. The slope terms absorb the buffer's pixel
-  quantisation (a face seen at the pixel centre that just misses the sample, a silhouette
-  edge receding along its own rim).
+- candidates of an edge: the faces seen in the 3×3 buffer pixels around samples every
+  ``GATHER_STEP`` output pixels along it; for mesh edges, every face around its two
+  vertices (sub-pixel folds of a contour hide it without winning a pixel); where the buffer
+  resolves the faces (``RESOLVED_AREA``), the faces across the candidates' edges too (the
+  grazing faces at an occluder's rim are slivers that win no pixel);
+- per (edge, candidate) pair, the part of the edge that the candidate's projected triangle
+  covers (strictly inside, by ``COVER_EPS``: an edge on an occluder's border, as coincident
+  outlines are, stays visible) and where it is nearer than the edge by more than
+  ``DEPTH_EPS``. On the projected segment ``P(t) = a + t (b - a)`` the barycentrics and the
+  NDC depths of both are affine in t (a projective map keeps lines straight), so each
+  condition is a half-line of t and the occluded part an interval: no sampling;
+- an edge's hidden part is the union of its pairs' intervals. Where no candidate covers a
+  gather sample (sheets of sub-pixel faces) and the pixel shows another face, that face's
+  plane, with its slope over one buffer pixel as tolerance, stands for its sheet (not on
+  contour edges, whose samples lie on the rim of their sheet);
+- pieces shorter than ``MIN_RUN`` output pixels are noise: hidden gaps that short close,
+  visible ends that short join the hidden piece beside them, hidden pieces that short go.
 
-Where faces seen in the 3×3 pixels around the sample cover its exact position, the
-nearest of them (other than the edge's own) decides instead, with no slope tolerance:
-this is exact wherever faces are at least a buffer pixel wide. Where none does, a sample
-on a contour edge (boundary, or faces facing opposite ways on screen) is on its sheet's
-rim and visible; elsewhere the plane test above stands for the sheet of sub-pixel faces. A silhouette edge lies exactly on a depth
-discontinuity: its pixels show its own face, the background or a farther surface, all of
-which count as visible, so it is never dropped, and it is one edge, so never doubled.
-
-Samples off screen or behind the eye are *off* (drawn in neither layer). Consecutive samples
-of one edge with one state form a run; runs of at most ``MAX_FLICKER`` samples between two
-runs of the other state, or at an edge's end beside a longer run, are flipped (quantisation
-noise along contours and at contour vertices, under half a pixel).
-
-NDC depth is affine along a projected segment (a projective map keeps lines straight), so
-sample depths interpolate linearly in screen space, under perspective too.
+A silhouette edge lies on a depth discontinuity: its own faces never hide it and the
+faces beyond it are farther, so it is neither dropped nor doubled. Parts off screen or
+behind the eye are in neither state (no run).
 """
 
 from __future__ import annotations
