@@ -25,9 +25,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from api_schemas.lines import StrokeStyle
-from renderer.vector.polylines import Polylines
+from renderer.vector.polylines import Polylines, simplify
 
 STEP = 1.0  # output pixels between points of a styled stroke
+OUTLINE_TOLERANCE = 0.05  # output pixels: the written outlines are simplified this far
 CAP_STEPS = 8  # segments of a round cap's half circle
 MIN_PIECE = 1e-3  # pixels: shorter pieces are dropped
 NOISE_FREQUENCIES = (1.0, 2.1, 4.3)  # waves per wavelength of the sketch noise's octaves
@@ -87,6 +88,8 @@ def style_strokes(lines: Polylines, style: StrokeStyle, width: float, depth_rang
     is_closed = np.zeros(len(sizes), bool) if not whole or len(sizes) == 0 else closed_pieces(p, offsets)
     centre = Polylines(p, offsets, is_closed)
     outline, triangles = outline_of(centre, w, style.caps)
+    if not constant:  # what the SVG writes: points every STEP along both sides, most of them
+        outline = simplify(outline, OUTLINE_TOLERANCE)  # on straight runs
     return Outlines(centre, w, outline, triangles, constant)
 
 
