@@ -23,8 +23,9 @@ from typing import Any
 TESTS = Path(__file__).resolve().parents[1] / "tests"
 sys.path.extend(str(TESTS / p) for p in ("", "renderer", "renderer/vector"))  # after the renderer
 
-from renderer import Renderer  # noqa: E402
 from test_visibility import _params, agreement  # noqa: E402
+
+from renderer import Renderer  # noqa: E402
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
 
@@ -44,7 +45,7 @@ def main() -> None:
                 for label, kw in (("strict", {}), ("nearest", {"nearest": True}), ("slack", {"slack_px": 0.5}))}
         kinds = list(ways["strict"])
         for kind in [*kinds, "all"]:
-            def share(label: str, kind: str = kind) -> float:
+            def share(label: str, kind: str = kind, ways: dict[str, Any] = ways) -> float:
                 r = ways[label]
                 if kind == "all":
                     return sum(f * n for f, n in r.values()) / sum(n for _, n in r.values())
