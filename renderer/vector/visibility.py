@@ -132,11 +132,11 @@ def edge_runs(
         Output pixels between the samples that gather candidate occluders.
     ends : Screen, optional
         The projected points ``edges`` index when they are not the mesh's vertices (curves
-        across faces: no vertex rings, the buffer's candidates only).
+        across faces: no vertex rings); ``screen`` itself or None for mesh edges.
     neighbours : (f, 3) int32, optional
         The face across each edge of each face (-1: none,
-        :attr:`renderer.prepared.PreparedMesh.face_neighbours`): candidates' neighbours are
-        candidates too (grazing faces at an occluder's rim are slivers that win no pixel).
+        :attr:`renderer.prepared.PreparedMesh.face_neighbours`): the buffer's candidates'
+        neighbours are candidates too.
     """
     own = screen if ends is None else ends
     p = own.points
@@ -153,23 +153,26 @@ def edge_runs(
     mine = edge_faces[kept].astype(np.int64)
 
     # Candidate occluders: the faces seen in the 3x3 buffer pixels around samples along
-    # each edge and, for mesh edges, the faces around its two vertices (sub-pixel folds at
-    # a contour hide it without winning a pixel).
+    # each edge and the faces across their edges (grazing faces at an occluder's rim are
+    # slivers that win no pixel); for mesh edges, the faces around its two vertices
+    # (sub-pixel folds at a contour hide it without winning a pixel).
     sample_edge, sample_t, centre = _gather(items, scale, a, b, length, lo, hi, step)
     pair_edge = [np.repeat(sample_edge, 9)]
     pair_face = [items_around(items, sample_edge, sample_t, a, b, scale).ravel()]
-    if ends is None:
+    # Mean area of a face seen, in output pixels: covered pixels over half the faces (the
+    # front ones, of a closed mesh). Where faces are about a pixel or less, the buffer's
+    # pixels already sample the sheets as finely as they are drawn: no rings, no neighbours.
+    resolved = 2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1)) >= RESOLVED_AREA
+    pe, pf = _unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
+    if neighbours is not None and resolved:
+        pair_edge, pair_face = [pe, np.repeat(pe, 3)], [pf, neighbours[pf].ravel()]
+    else:
+        pair_edge, pair_face = [pe], [pf]
+    if (ends is None or ends is screen) and resolved:
         ring_edge, ring_face = _vertex_rings(screen, edges[kept])
         pair_edge.append(ring_edge)
         pair_face.append(ring_face)
     pe, pf = _unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
-    # Mean area of a face seen, in output pixels: covered pixels over half the faces (the
-    # front ones, of a closed mesh). Where faces are about a pixel or less, the buffer's
-    # pixels already sample the sheets as finely as they are drawn: no neighbours added.
-    seen_area = 2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1))
-    if neighbours is not None and seen_area >= RESOLVED_AREA:
-        pe, pf = _unique_pairs(np.concatenate([pe, np.repeat(pe, 3)]),
-                               np.concatenate([pf, neighbours[pf].ravel()]), mine, len(screen.faces))
 
     # Exact: where each candidate's projected triangle covers the edge, and where it is
     # nearer there than the edge (both affine in t, so both are intervals of t).
