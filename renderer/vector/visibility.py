@@ -4,10 +4,10 @@ The item buffer (one buffer pixel per output pixel) names the nearest face at ea
 it only proposes *candidate occluders*, and the geometry decides:
 
 - candidates of an edge: the faces seen in the 3×3 buffer pixels around samples every
-  ``GATHER_STEP`` output pixels along it; for mesh edges, every face around its two
-  vertices (sub-pixel folds of a contour hide it without winning a pixel); where the buffer
-  resolves the faces (``RESOLVED_AREA``), the faces across the candidates' edges too (the
-  grazing faces at an occluder's rim are slivers that win no pixel);
+  ``GATHER_STEP`` output pixels along it; where the buffer resolves the faces (their mean
+  seen area is ``RESOLVED_AREA`` or more), also the faces across those faces' edges (the
+  grazing faces at an occluder's rim are slivers that win no pixel) and, for mesh edges,
+  every face around its two vertices (sub-pixel folds of a contour hide it the same way);
 - per (edge, candidate) pair, the part of the edge that the candidate's projected triangle
   covers (strictly inside, by ``COVER_EPS``: an edge on an occluder's border, as coincident
   outlines are, stays visible) and where it is nearer than the edge by more than
