@@ -165,7 +165,7 @@ def edge_runs(
     resolved = 2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1)) >= RESOLVED_AREA
     pe, pf = _unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
     if neighbours is not None and resolved:
-        pair_edge, pair_face = [pe, np.repeat(pe, 3)], [pf, neighbours[pf].ravel()]
+        pair_edge, pair_face = [pe, np.repeat(pe, 3)], [pf, neighbours[pf].ravel().astype(np.int64)]
     else:
         pair_edge, pair_face = [pe], [pf]
     if (ends is None or ends is screen) and resolved:
