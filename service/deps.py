@@ -1,6 +1,8 @@
 """FastAPI dependencies, as ``Annotated`` aliases the routes put in their signatures.
 
-Everything comes from ``app.state``, filled by ``create_app`` and its lifespan; the
+Everything comes from ``app.state``, filled by ``create_app`` and its lifespan. Each getter
+is ``async`` although it never awaits: FastAPI runs a plain ``def`` dependency in its thread
+pool, a thread hop (two wake-ups) per dependency per request. The
 headers the render routes read are aliases here too, left out of the OpenAPI document
 (content negotiation and conditional requests are HTTP's, not the API's).
 """
@@ -21,41 +23,41 @@ from service.store import MeshStore
 FAULT_HEADER = "X-Inkmesh-Fault"
 
 
-def get_settings(request: Request) -> Settings:
+async def get_settings(request: Request) -> Settings:
     return cast(Settings, request.app.state.settings)
 
 
-def get_pool(request: Request) -> RenderPool:
+async def get_pool(request: Request) -> RenderPool:
     return cast(RenderPool, request.app.state.pool)
 
 
-def get_store(request: Request) -> MeshStore:
+async def get_store(request: Request) -> MeshStore:
     return cast(MeshStore, request.app.state.store)
 
 
-def get_jobs(request: Request) -> JobRunner:
+async def get_jobs(request: Request) -> JobRunner:
     return cast(JobRunner, request.app.state.jobs)
 
 
-def get_metrics(request: Request) -> Metrics:
+async def get_metrics(request: Request) -> Metrics:
     return cast(Metrics, request.app.state.metrics)
 
 
-def get_space(request: Request) -> str | None:
+async def get_space(request: Request) -> str | None:
     """The caller's mesh space: its API key's name, or None (keys off: one shared space)."""
     key = getattr(request.state, "api_key", None)
     return key.name if isinstance(key, ApiKey) else None
 
 
-def get_key(request: Request) -> ApiKey | None:
+async def get_key(request: Request) -> ApiKey | None:
     """The caller's API key (set by the ApiKeys middleware), None with keys off."""
     key = getattr(request.state, "api_key", None)
     return key if isinstance(key, ApiKey) else None
 
 
-def get_fault(request: Request) -> str | None:
+async def get_fault(request: Request) -> str | None:
     """The test-only fault header, honoured only with ``INKMESH_FAULT_INJECTION=true``."""
-    if not get_settings(request).fault_injection:
+    if not cast(Settings, request.app.state.settings).fault_injection:
         return None
     return request.headers.get(FAULT_HEADER)
 

@@ -24,6 +24,19 @@ def _cpu_count() -> int:
     return os.cpu_count() or 1
 
 
+def auto_llvmpipe_threads(cpus: int, workers: int) -> int:
+    """Rasterizer threads per worker when ``INKMESH_LLVMPIPE_THREADS`` is unset.
+
+    ``ceil(cpus / workers)``, so that busy workers together run about one rasterizer thread
+    per CPU instead of Mesa's default of one per CPU *each* (16 workers on 16 CPUs: 16
+    threads, not 256); but at least 2 where there are 2 CPUs, because a lone request on an
+    idle box rasterizes on all of its worker's threads (on 2 CPUs, one thread makes a
+    1024² toon frame of the bunny about 1.6x slower), and at most ``cpus``.
+    """
+    cpus, workers = max(1, cpus), max(1, workers)
+    return max(min(2, cpus), min(cpus, -(-cpus // workers)))
+
+
 def _store_dir() -> Path:
     return Path(tempfile.gettempdir()) / "inkmesh-meshes"
 
@@ -104,8 +117,8 @@ class Settings(BaseSettings):
                                    "context is pinned to (multi-GPU hosts); unset: the default.")
     llvmpipe_threads: int | None = Field(default=None, ge=1, le=64, description="Rasterizer threads per "
                                          "worker when the GL driver is Mesa's llvmpipe (sets "
-                                         "LP_NUM_THREADS in the worker); unset: Mesa's default, one "
-                                         "per CPU. 1 suits workers = CPU count under full load.")
+                                         "LP_NUM_THREADS in the worker); unset: ceil(CPUs / workers), "
+                                         "at least 2 (on 2 CPUs or more), at most the CPU count.")
     png_level: int = Field(default=1, ge=0, le=9, description="zlib level of PNG output (speed over size).")
     cors_origins: list[str] = Field(default_factory=list, description="Origins allowed by CORS, "
                                     'as JSON (`["https://app.example"]`); `["*"]` for any; '
@@ -126,3 +139,11 @@ class Settings(BaseSettings):
     fault_injection: bool = Field(default=False, description="Test only: honour the "
                                   "`X-Inkmesh-Fault` request header (crash, hang, sleep:S). "
                                   "Never enable in production.")
+
+    @property
+    def worker_llvmpipe_threads(self) -> int:
+        """LP_NUM_THREADS each worker gets: ``llvmpipe_threads``, else
+        :func:`auto_llvmpipe_threads` of this machine's CPUs and ``workers``."""
+        if self.llvmpipe_threads is not None:
+            return self.llvmpipe_threads
+        return auto_llvmpipe_threads(_cpu_count(), self.workers)

@@ -314,7 +314,7 @@ class RenderPool:
         s = self.settings
         return WorkerConfig(index=index, cache_size=s.worker_cache_size, max_faces=s.max_faces,
                             stencil_max_faces=s.stencil_max_faces, max_bytes=s.max_upload_bytes, memory_mb=s.worker_memory_mb,
-                            egl_device=s.egl_device, llvmpipe_threads=s.llvmpipe_threads, png_level=s.png_level,
+                            egl_device=s.egl_device, llvmpipe_threads=s.worker_llvmpipe_threads, png_level=s.png_level,
                             fault_injection=s.fault_injection, log_level=s.log_level, log_format=s.log_format,
                             max_svg_bytes=s.max_svg_bytes)
 

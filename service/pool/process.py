@@ -1,7 +1,9 @@
-"""One worker process as the pool sees it: the spawned process, its pipe, a reader thread.
+"""One worker process as the pool sees it: the spawned process, its pipe, its reply buffer,
+a reader thread.
 
-The reader thread blocks on the pipe and posts every message to the event loop; when the
-pipe closes (the worker exited, crashed or was killed) it reaps the process and posts its
+The reader thread blocks on the pipe and posts every message to the event loop, a
+rendered body already read back from the reply buffer (:mod:`service.pool.reply_buffer`)
+so the loop never touches it; when the pipe closes (the worker exited, crashed or was killed) it reaps the process and posts its
 exit code. All other state lives in the pool, on the loop thread.
 """
 
@@ -16,6 +18,7 @@ from multiprocessing.context import SpawnContext, SpawnProcess
 
 from service.pool import worker
 from service.pool.protocol import Cancel, Job, WorkerConfig
+from service.pool.reply_buffer import ReplyBuffer, ReplyBufferError
 
 log = logging.getLogger("inkmesh.pool")
 _REAP_TIMEOUT_S = 10.0
@@ -31,8 +34,10 @@ class WorkerProcess:
         self._on_exit = on_exit
         ctx: SpawnContext = multiprocessing.get_context("spawn")
         self._conn, child = ctx.Pipe(duplex=True)
+        self._buffer = ReplyBuffer.create()
         self._process: SpawnProcess = ctx.Process(
-            target=worker.main, args=(child, config), name=f"inkmesh-worker-{config.index}", daemon=True
+            target=worker.main, args=(child, config, self._buffer), name=f"inkmesh-worker-{config.index}",
+            daemon=True,
         )
         self._child = child
         self._reader = threading.Thread(target=self._read, name=f"inkmesh-reader-{config.index}", daemon=True)
@@ -42,7 +47,12 @@ class WorkerProcess:
         return self._process.pid
 
     def start(self) -> None:
-        self._process.start()
+        try:
+            self._process.start()
+        except BaseException:
+            if self._buffer is not None:
+                self._buffer.close()
+            raise
         self._child.close()  # only the worker holds its end now: its death is our EOF
         self._reader.start()
 
@@ -69,12 +79,21 @@ class WorkerProcess:
                 log.exception("worker %d sent an unreadable message", self.config.index)
                 self.kill()
                 break
+            if self._buffer is not None:
+                try:
+                    message = self._buffer.unpack(message)
+                except (ReplyBufferError, OSError) as exc:  # as broken as an unreadable message
+                    log.error("worker %d sent a reply its buffer does not hold: %s", self.config.index, exc)
+                    self.kill()
+                    break
             self._post(self._on_message, message)
         self._process.join(_REAP_TIMEOUT_S)
         if self._process.exitcode is None:  # closed its pipe but does not exit
             self._process.kill()
             self._process.join()
         self._conn.close()
+        if self._buffer is not None:  # the worker's descriptor died with it: the pages are freed
+            self._buffer.close()
         self._post(self._on_exit, self._process.exitcode)
 
     def _post(self, callback: Callable[[WorkerProcess, object], None] | Callable[[WorkerProcess, int | None], None],

@@ -6,6 +6,9 @@ worker -> API: :class:`Ready` or :class:`StartFailed` once, then per job any num
 :class:`Progress` (after each view of a multi-view job) and one reply: :class:`Rendered`,
 :class:`Stats` or :class:`Failed`.
 
+A :class:`Rendered` body usually travels beside the pipe, in the worker's reply buffer
+(:mod:`service.pool.reply_buffer`): the message then says only how long it is.
+
 Every reply carries ``held``, the mesh ids the worker's cache holds after the job, so the
 dispatcher's view of each worker is exact (a worker handles one job at a time).
 """
@@ -82,6 +85,7 @@ class Rendered:
     parsed: bool
     held: tuple[str, ...]
     headers: dict[str, str] = field(default_factory=dict)  # that belong to the bytes (a sprite's frames)
+    buffered: int | None = None  # body's length when it was sent in the reply buffer (body is then empty)
 
 
 @dataclass(frozen=True)

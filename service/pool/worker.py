@@ -38,6 +38,7 @@ from service.pool.protocol import (
     Stats,
     WorkerConfig,
 )
+from service.pool.reply_buffer import ReplyBuffer
 from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
 
@@ -45,8 +46,9 @@ log = logging.getLogger("inkmesh.worker")
 DEFAULT_CREASE_DEG = Crease().angle  # the angle MeshStats.crease_edges counts at
 
 
-def main(conn: Connection, config: WorkerConfig) -> None:
-    """Process entry point: start, announce, then answer jobs until ``None`` or EOF."""
+def main(conn: Connection, config: WorkerConfig, reply_buffer: ReplyBuffer | None = None) -> None:
+    """Process entry point: start, announce, then answer jobs until ``None`` or EOF; a
+    rendered body goes through ``reply_buffer`` when there is one."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the API process decides when we stop
     logs.configure(config.log_level, "json" if config.log_format == "json" else "text", worker=config.index)
     try:
@@ -64,7 +66,13 @@ def main(conn: Connection, config: WorkerConfig) -> None:
             break
         if isinstance(job, Cancel):  # came after its job had finished
             continue
-        conn.send(worker.handle(job, progress=_reporter(conn, worker)))
+        reply = worker.handle(job, progress=_reporter(conn, worker))
+        if reply_buffer is not None:
+            reply_buffer.trim()  # the pool read the last reply before it sent this job
+            reply = reply_buffer.pack(reply)
+            if job.fault == "reply_crash" and config.fault_injection:
+                inject("crash")  # test-only: the body is in the buffer, its message never sent
+        conn.send(reply)
         if worker.stopping:
             break
     worker.close()
@@ -203,7 +211,8 @@ def mesh_stats(prepared: PreparedMesh) -> MeshStats:
 
 def inject(fault: str) -> None:
     """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``
-    (``frame_sleep:S``, S seconds after each view, is :meth:`Worker._frames`'s)."""
+    (``frame_sleep:S``, S seconds after each view, is :meth:`Worker._frames`'s;
+    ``reply_crash``, SIGSEGV once the body is in the reply buffer, is :func:`main`'s)."""
     if fault == "crash":
         os.kill(os.getpid(), signal.SIGSEGV)
     elif fault == "hang":
