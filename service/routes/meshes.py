@@ -30,6 +30,7 @@ from service.jobs.respond import render_or_accept
 from service.logs import bind
 from service.pool.protocol import Job, Stats
 from service.store import MeshStore
+from service.store.disk import DiskMeshStore
 
 router = APIRouter(prefix="/v1/meshes", tags=["meshes"], route_class=JsonGuardedRoute)
 MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST /v1/meshes returned.")]
@@ -37,9 +38,13 @@ MeshId = Annotated[str, Path(pattern="^[0-9a-f]{64}$", description="The id POST 
 
 async def _info(store: MeshStore, mesh_id: str, space: str | None) -> MeshInfo:
     bind(mesh_id=mesh_id)
-    # In a thread: a shared (Redis) store is a network round trip, seconds during an outage.
+    # A shared (Redis) store is a network round trip, seconds during an outage: in a thread.
+    # The disk store answers from memory, sooner than a thread hop (two wake-ups) would.
     # Another API key's mesh is not in this space: the same 404, nothing says it exists.
-    info = await run_in_threadpool(lambda: store.get(mesh_id, space=space))
+    if isinstance(store, DiskMeshStore):
+        info = store.get(mesh_id, space=space)
+    else:
+        info = await run_in_threadpool(lambda: store.get(mesh_id, space=space))
     if info is None:
         raise NotFound(f"no mesh with id {mesh_id!r} in the store (never uploaded, deleted, or "
                        "evicted when the store was full); upload it with POST /v1/meshes")
