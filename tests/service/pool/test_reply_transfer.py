@@ -26,15 +26,17 @@ def local() -> Iterator[Renderer]:
     renderer.close()
 
 
-def memfds() -> int:
-    """Reply buffers open in this process (the live server's pool runs here)."""
-    count = 0
+def memfds() -> set[int]:
+    """Inodes of the reply buffers open in this process (the live servers' pools run here:
+    this module's and any other the session keeps)."""
+    found = set()
     for fd in os.listdir("/proc/self/fd"):
         try:
-            count += reply_buffer.NAME in os.readlink(f"/proc/self/fd/{fd}")
+            if reply_buffer.NAME in os.readlink(f"/proc/self/fd/{fd}"):
+                found.add(os.stat(f"/proc/self/fd/{fd}").st_ino)
         except FileNotFoundError:
             pass
-    return count
+    return found
 
 
 @pytest.mark.parametrize("params", [
@@ -61,9 +63,11 @@ def test_the_client_gets_the_bytes_an_in_process_render_encodes(
 def test_a_worker_dying_with_its_body_in_the_buffer_leaks_nothing(server: LiveServer, meshes_dir: Path) -> None:
     """The ``reply_crash`` fault: the body is written, the worker crashes before its message;
     the job is retried, crashes the next worker too (500), and both are replaced with fresh
-    buffers: one per worker open, nothing in /dev/shm, and the next render is whole."""
+    buffers: the old ones closed, as many open as before, nothing in /dev/shm, and the next
+    render is whole."""
     server.wait_ready()
-    assert memfds() == server.settings.workers
+    before = memfds()
+    assert len(before) >= server.settings.workers
     shm_before = set(os.listdir("/dev/shm")) if os.path.isdir("/dev/shm") else set()
     restarts = server.metric("inkmesh_worker_restarts_total", reason="crash")
     params = {"output": {"width": 96, "height": 80}}
@@ -73,7 +77,10 @@ def test_a_worker_dying_with_its_body_in_the_buffer_leaks_nothing(server: LiveSe
         assert_problem(r, 500, "crashed two workers", "SIGSEGV")
         server.wait_for("inkmesh_worker_restarts_total", restarts + 2, reason="crash")
         server.wait_ready()
-        assert memfds() == server.settings.workers
+        after = memfds()
+        # the crashed workers' buffers are closed (the retry may have crashed the same slot's
+        # respawned worker: then one old buffer is gone and the one between was closed too)
+        assert len(after) == len(before) and before - after
         if os.path.isdir("/dev/shm"):
             assert set(os.listdir("/dev/shm")) <= shm_before
         assert_still_serves(client)
