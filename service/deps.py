@@ -2,9 +2,9 @@
 
 Everything comes from ``app.state``, filled by ``create_app`` and its lifespan. Each getter
 is ``async`` although it never awaits: FastAPI runs a plain ``def`` dependency in its thread
-pool, a thread hop (two wake-ups) per dependency per request. The
-headers the render routes read are aliases here too, left out of the OpenAPI document
-(content negotiation and conditional requests are HTTP's, not the API's).
+pool, a thread hop (two wake-ups) per dependency per request. The headers the render routes
+read are aliases here too, left out of the OpenAPI document (content negotiation and
+conditional requests are HTTP's, not the API's).
 """
 
 from __future__ import annotations

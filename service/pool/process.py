@@ -3,8 +3,9 @@ a reader thread.
 
 The reader thread blocks on the pipe and posts every message to the event loop, a
 rendered body already read back from the reply buffer (:mod:`service.pool.reply_buffer`)
-so the loop never touches it; when the pipe closes (the worker exited, crashed or was killed) it reaps the process and posts its
-exit code. All other state lives in the pool, on the loop thread.
+so the loop never touches it; when the pipe closes (the worker exited, crashed or was
+killed) it reaps the process, closes the buffer and posts its exit code. All other state
+lives in the pool, on the loop thread.
 """
 
 from __future__ import annotations
