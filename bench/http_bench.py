@@ -7,8 +7,8 @@ pair again from another code tree, e.g. ``git archive main``), uploads fandisk a
 bunny to each once and warms every worker; the baseline of every row is the same render
 in this process (:class:`renderer.Renderer`, render + PNG encode at the service's level).
 
-* latency (issue 17, item 3): ``runs`` rounds, each one of every path in turn, so that
-  background load hits all alike: fandisk toon 256² and bunny toon 1024² in process and
+* latency (issue 17, item 3): ``runs`` rounds, each one of every path in a shuffled order,
+  so that background load hits all alike and no path always follows the same one: fandisk toon 256² and bunny toon 1024² in process and
   by id on each server; for fandisk also the bare round trip (``GET /healthz``) and the
   route without a render (the same POST answered 304 by ``If-None-Match``: JSON parse,
   validation, store lookup, ETag), which split the overhead into HTTP, route and pool.
@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import random
 import socket
 import statistics
 import subprocess
@@ -202,8 +203,12 @@ def main() -> None:
             paths[f"{first} | {tree}, 1 worker: 304, no render"] = (lambda t=t: t.not_modified(first)), t
         lat: dict[str, list[float]] = {name: [] for name in paths}
         cpu: dict[str, list[tuple[float, float]]] = {name: [] for name in paths}
+        rng = random.Random(0)
         for _ in range(args.runs):
-            for name, (fn, target) in paths.items():
+            order = list(paths)
+            rng.shuffle(order)  # no path always right after another (the one before leaves caches, wake-ups)
+            for name in order:
+                fn, target = paths[name]
                 before = target.cpu() if target else (time.process_time(), 0.0)
                 lat[name].append(timed(fn))
                 after = target.cpu() if target else (time.process_time(), 0.0)
