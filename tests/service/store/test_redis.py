@@ -274,9 +274,10 @@ def test_another_keys_mesh_is_404_with_the_redis_store(fresh: RedisServer, keyed
 
 @pytest.fixture(scope="module")
 def limited_replicas(redis_server: RedisServer, tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[LiveServer, LiveServer]]:
-    """Two keyed replicas on one Redis: alice 3 requests per 2 s, bob one render at a time."""
+    """Two keyed replicas on one Redis: alice 3 requests per 10 s (slow refill: a loaded box's
+    slow requests must not earn a token back before the fourth), bob one render at a time."""
     directory = tmp_path_factory.mktemp("limited-redis")
-    path = keys_file(directory, {"alice": {"rate_per_s": 1.5, "burst": 3}, "bob": {"max_concurrent": 1}})
+    path = keys_file(directory, {"alice": {"rate_per_s": 0.3, "burst": 3}, "bob": {"max_concurrent": 1}})
     servers = [start_server(base_settings(directory / name, workers=1, mesh_store=redis_server.url,
                                           api_keys_file=path)) for name in "ab"]
     yield servers[0], servers[1]
@@ -291,7 +292,7 @@ def test_the_budget_and_the_render_cap_are_shared_through_redis(
         assert [c.get("/v1/presets").status_code for c in (on_a, on_b, on_a)] == [200, 200, 200]
         refused = on_b.get("/v1/presets")
         assert_problem(refused, 429, "request budget")
-        assert refused.headers["ratelimit-policy"] == '"requests";q=3;w=2'
+        assert refused.headers["ratelimit-policy"] == '"requests";q=3;w=10'
         time.sleep(int(refused.headers["retry-after"]) + 0.1)
         assert on_b.get("/v1/presets").status_code == 200
     with keyed(a, "bob") as on_a, keyed(b, "bob") as on_b, ThreadPoolExecutor(1) as executor:
