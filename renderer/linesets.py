@@ -73,5 +73,6 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, light: NDArray[n
                                  CONTOUR_PULL * prepared.edge_length)
         out.append(LineSet.of("silhouette", silhouette, contour))
     elif silhouette is not None:
-        out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view, prepared.manifold)))
+        out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view,
+                                                                     test=prepared.facing)))
     return out

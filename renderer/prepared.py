@@ -13,6 +13,7 @@ from renderer.features import MeshFeatures, compute_features, diffuse_normals, m
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
 from renderer.segments import Segments
+from renderer.silhouettes import FacingTest
 from renderer.types import Edges, Points
 
 
@@ -62,6 +63,12 @@ class PreparedMesh:
         """Where the mesh's surfaces cross (made on first use, kept with the mesh)."""
         f = self.features
         return intersection_segments(self.mesh.vertices, self.mesh.faces, f.face_normals, f.edge_faces)
+
+    @cached_property
+    def facing(self) -> FacingTest:
+        """The per-frame front-facing and silhouette test's view-independent part (made on
+        first use, by the object-space silhouettes)."""
+        return FacingTest.of(self.features, self.centroids, self.manifold)
 
     @cached_property
     def edge_length(self) -> float:

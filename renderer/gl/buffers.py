@@ -16,8 +16,10 @@ from renderer.types import Edges, Faces, Points
 class GpuMesh:
     """Buffers of one mesh in one context.
 
-    ``surface``: (3f, 6) float32 positions + corner normals, one vertex per triangle corner
-    (so hard edges keep their own normals). ``points``: (n, 3) float32 positions, indexed by
+    ``surface``: (u, 6) float32 positions + corner normals, drawn through ``surface_index``
+    (3f,) int32, one index per triangle corner in face order: corners with the same vertex
+    and the same shading normal share one entry, so hard edges keep their own normals and
+    llvmpipe shades each shared vertex once (a soup shades every corner). ``points``: (n, 3) float32 positions, indexed by
     per-request edge index buffers for lines. ``smooth_vao``: the faces indexed over
     ``points`` with smooth per-vertex normals (inverted hull, silhouette passes), made on
     first use.
@@ -30,13 +32,17 @@ class GpuMesh:
         self.ctx = ctx
         self._look = look  # the mesh whose appearance (colors, UVs, materials) may be drawn
         self._appearance: GpuAppearance | None = None
-        self.surface = ctx.buffer(_soup(vertices, faces, corner_normals))
+        surface, index = _indexed_soup(vertices, faces, corner_normals)
+        self.surface = ctx.buffer(surface)
+        self.surface_index = ctx.buffer(index)
+        self._indices: dict[int, moderngl.Buffer] = {self.surface.glo: self.surface_index}
+        self._soups: dict[int, moderngl.Buffer] = {}  # surface glo -> its soup (wire texture)
         self.points = ctx.buffer(np.ascontiguousarray(vertices, dtype=np.float32).tobytes())
         self.face_count = len(faces)
         self.faces = faces
         self.vertices = vertices
-        self.nbytes = self.surface.size + self.points.size
-        self._surface_vaos: dict[tuple[int, int], moderngl.VertexArray] = {}
+        self.nbytes = self.surface.size + self.surface_index.size + self.points.size
+        self._surface_vaos: dict[tuple[int, int, bool], moderngl.VertexArray] = {}
         self._smoothed: LRU[int, moderngl.Buffer] = LRU(2, on_evict=self._release_soup)
         # a slider over crease angles must not pile up index buffers: 16 edge sets at most
         self._line_cache: LRU[tuple[object, ...], tuple[moderngl.VertexArray, moderngl.Buffer]] = LRU(
@@ -46,17 +52,37 @@ class GpuMesh:
         self._smooth: tuple[moderngl.Buffer, moderngl.Buffer] | None = None
         self._smooth_vaos: dict[int, moderngl.VertexArray] = {}
 
-    def surface_vao(self, program: moderngl.Program, surface: moderngl.Buffer | None = None) -> moderngl.VertexArray:
-        """A VAO binding ``surface`` (default: the crease-split soup) to ``program`` (cached)."""
+    def surface_vao(self, program: moderngl.Program, surface: moderngl.Buffer | None = None, *,
+                    corners: bool = False) -> moderngl.VertexArray:
+        """A VAO drawing ``surface`` (default: the crease-split one) with ``program`` (cached):
+        indexed, triangle ``i`` from corners ``3i..3i+2``, so ``gl_PrimitiveID`` is the face.
+
+        ``corners``: ``program`` takes the corner from ``gl_VertexID % 3`` (the 1D-texture
+        wireframe's barycentrics), which only a soup gives: it draws a (3f, 6) copy of the
+        surface, one vertex per corner (made on first use)."""
         surface = surface or self.surface
-        key = (program.glo, surface.glo)
+        key = (program.glo, surface.glo, corners)
         vao = self._surface_vaos.get(key)
         if vao is None:
             names = [n for n in ("in_position", "in_normal") if n in program]
             layout = "3f 3f" if len(names) == 2 else "3f 12x"
-            vao = self.ctx.vertex_array(program, [(surface, layout, *names)])
+            if corners:
+                vao = self.ctx.vertex_array(program, [(self._corner_soup(surface), layout, *names)])
+            else:
+                vao = self.ctx.vertex_array(program, [(surface, layout, *names)],
+                                            index_buffer=self._indices[surface.glo], index_element_size=4)
             self._surface_vaos[key] = vao
         return vao
+
+    def _corner_soup(self, surface: moderngl.Buffer) -> moderngl.Buffer:
+        """The (3f, 6) soup of the indexed ``surface``, read back and expanded once."""
+        soup = self._soups.get(surface.glo)
+        if soup is None:
+            records = np.frombuffer(surface.read(), dtype=np.float32).reshape(-1, 6)
+            index = np.frombuffer(self._indices[surface.glo].read(), dtype=np.int32)
+            soup = self._soups[surface.glo] = self.ctx.buffer(np.take(records, index, axis=0))
+            self.nbytes += soup.size
+        return soup
 
     def smoothed_surface(self, level: int, corner_normals: Callable[[], np.ndarray]) -> moderngl.Buffer:
         """The soup with smoothed shading normals of ``level`` (``corner_normals()`` on first use)."""
@@ -64,7 +90,10 @@ class GpuMesh:
             return self.surface
 
         def make() -> moderngl.Buffer:
-            return self.ctx.buffer(_soup(self.vertices, self.faces, corner_normals()))
+            surface, index = _indexed_soup(self.vertices, self.faces, corner_normals())
+            buffer = self.ctx.buffer(surface)
+            self._indices[buffer.glo] = self.ctx.buffer(index)
+            return buffer
 
         return self._smoothed.get_or_make(level, make)
 
@@ -150,6 +179,10 @@ class GpuMesh:
     def _release_soup(self, buffer: moderngl.Buffer) -> None:
         for key in [k for k in self._surface_vaos if k[1] == buffer.glo]:
             self._surface_vaos.pop(key).release()
+        self._indices.pop(buffer.glo).release()
+        soup = self._soups.pop(buffer.glo, None)
+        if soup is not None:
+            soup.release()
         buffer.release()
 
     def release(self) -> None:
@@ -163,17 +196,37 @@ class GpuMesh:
         if self._smooth is not None:
             for buffer in self._smooth:
                 buffer.release()
+        for soup in self._soups.values():
+            soup.release()
         self.surface.release()
+        self.surface_index.release()
         self.points.release()
 
 
-def _soup(vertices: Points, faces: Faces, corner_normals: np.ndarray) -> np.ndarray:
-    """(3f, 6) float32: each corner's position and shading normal, filled in place (no
-    stacked float64 temporaries, no bytes copy before the upload)."""
-    soup = np.empty((3 * len(faces), 6), dtype=np.float32)
-    soup[:, :3] = np.take(vertices, faces.ravel(), axis=0)  # 2-3x faster than fancy indexing
-    soup[:, 3:] = corner_normals.reshape(-1, 3)
-    return soup
+def _indexed_soup(vertices: Points, faces: Faces, corner_normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The surface as (u, 6) float32 position + shading normal records and (3f,) int32
+    indices, corner ``3i + k`` of face ``i`` at index ``3i + k``: drawn indexed, every corner
+    gets the same vertex attributes as in a (3f, 6) soup, so the same pixels.
+
+    Records ``0..n-1`` are the mesh's vertices, each with the normal of one of its corners;
+    a corner whose normal has exactly those bits (every corner of a smooth vertex) indexes
+    its vertex's record, any other corner (across a crease) a record of its own after them.
+    """
+    flat = faces.ravel()
+    normals = corner_normals.reshape(-1, 3)
+    reference = np.zeros(len(vertices), dtype=np.int64)
+    reference[flat] = np.arange(len(flat))  # one corner of each vertex (whichever lands last)
+    bits = normals.view(np.int32)
+    own = np.take(bits, reference, axis=0)
+    differ = np.flatnonzero((np.take(own, flat, axis=0) != bits).any(axis=1))
+    index = flat.astype(np.int32)
+    index[differ] = len(vertices) + np.arange(len(differ), dtype=np.int32)
+    surface = np.empty((len(vertices) + len(differ), 6), dtype=np.float32)
+    surface[:len(vertices), :3] = vertices
+    surface[:len(vertices), 3:] = np.take(normals, reference, axis=0)
+    surface[len(vertices):, :3] = np.take(vertices, np.take(flat, differ), axis=0)
+    surface[len(vertices):, 3:] = np.take(normals, differ, axis=0)
+    return surface, index
 
 
 def _release_pair(pair: tuple[moderngl.VertexArray, moderngl.Buffer]) -> None:

@@ -63,7 +63,9 @@ def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light
                     release += bind_wire_texture(t.ctx, masked, wire)
             look.draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing), masked=masked)
         else:
-            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface)).render(moderngl.TRIANGLES)
+            # the wire texture reads the corner from gl_VertexID: a soup
+            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface),
+                              corners=wire is not None).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
 
