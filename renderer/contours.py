@@ -35,29 +35,45 @@ def face_edges(faces: Faces, edges: Edges, n_vertices: int) -> NDArray[np.int32]
 
 
 def zero_set(vertices: Points, features: MeshFeatures, sides: NDArray[np.int32],
-             g: NDArray[np.float64]) -> Segments:
+             g: NDArray[np.float64], faces: Faces | None = None) -> Segments:
     """The zero set of ``g`` (n,) per vertex, linear over each face.
 
-    ``sides``: :func:`face_edges` of the mesh. Returns one segment per crossed face, its
-    points on the crossed edges (one point per edge, shared by the faces on it), ``faces``
-    the crossed face and ``-1``.
+    ``sides``: :func:`face_edges` of the mesh; ``faces``: its (f, 3) faces (without them,
+    the crossed faces are found from the edges, slower). Returns one segment per crossed
+    face, its points on the crossed edges (one point per edge, in edge order, shared by the
+    faces on it), ``faces`` the crossed face and ``-1``.
     """
     e = features.edges
-    g0, g1 = g[e[:, 0]], g[e[:, 1]]
-    cross = (g0 >= 0) != (g1 >= 0)
-    crossing = np.flatnonzero(cross)
-    t = (g0[crossing] / (g0[crossing] - g1[crossing]))[:, None]  # g0 != g1 where signs differ
+    positive = g >= 0
+    if faces is None:
+        faces = _corners(sides, e)
+    # side k of a face runs from corner k to corner k + 1: crossed where their signs differ
+    s0, s1, s2 = (np.take(positive, faces[:, k]) for k in range(3))
+    h0, h1 = s0 != s1, s1 != s2
+    face = np.flatnonzero(h0 | h1)  # the sign changes around a triangle are 0 or 2
+    # the two crossed sides of each crossed face, in side order: (0, 1), (0, 2) or (1, 2)
+    first = np.where(h0[face], 0, 1)
+    second = np.where(s2[face] != s0[face], 2, 1)
+    ends = np.stack([sides[face, first], sides[face, second]], axis=1)
+    # every crossed edge lies on a crossed face: the crossed edges are those faces' sides
+    crossing, seg = np.unique(ends, return_inverse=True)
+    g0, g1 = g[e[crossing, 0]], g[e[crossing, 1]]
+    t = (g0 / (g0 - g1))[:, None]  # g0 != g1 where signs differ
     a, b = vertices[e[crossing, 0]].astype(np.float64), vertices[e[crossing, 1]].astype(np.float64)
     points = (a + (b - a) * t).astype(np.float32)
-    point_of = np.full(len(e), -1, np.int64)
-    point_of[crossing] = np.arange(len(crossing))
-    hits = cross[sides]  # (f, 3)
-    face = np.flatnonzero(hits.sum(axis=1) == 2)
-    # the two crossed sides of each such face, in side order (a stable sort puts them first)
-    pick = np.argsort(~hits[face], axis=1, kind="stable")[:, :2]
-    seg = point_of[np.take_along_axis(sides[face], pick, axis=1)]
-    faces = np.stack([face, np.full(len(face), -1)], axis=1).astype(np.int32)
-    return Segments(points, seg.astype(np.int32), faces)
+    pairs = np.stack([face, np.full(len(face), -1)], axis=1).astype(np.int32)
+    return Segments(points, seg.reshape(-1, 2).astype(np.int32), pairs)
+
+
+def _corners(sides: NDArray[np.int32], edges: Edges) -> Faces:
+    """(f, 3) int32 faces from their sides: corner k + 1 is the vertex sides k and k + 1
+    share."""
+    rows = [edges[sides[:, k]] for k in range(3)]
+    out = np.empty((len(sides), 3), dtype=np.int32)
+    for k in range(3):
+        (a, b), (c, d) = rows[k - 1].T, rows[k].T
+        out[:, k] = np.where((a == c) | (a == d), a, b)
+    return out
 
 
 def view_scalar(vertices: Points, normals: NDArray[np.float32], view: View) -> NDArray[np.float64]:
@@ -73,7 +89,7 @@ def view_scalar(vertices: Points, normals: NDArray[np.float32], view: View) -> N
 
 
 def smooth_contour(vertices: Points, features: MeshFeatures, sides: NDArray[np.int32], view: View,
-                   pull: float) -> Segments:
+                   pull: float, faces: Faces | None = None) -> Segments:
     """The interpolated contour ``n · v = 0`` of the mesh seen through ``view``, its points
     moved ``pull`` mesh units toward the eye along their eye rays (:func:`toward_eye`).
 
@@ -82,7 +98,7 @@ def smooth_contour(vertices: Points, features: MeshFeatures, sides: NDArray[np.i
     both pipelines (PNG depth buffer, SVG item buffer) where the rim alone hides it, and is
     still hidden by any surface farther in front. Each point projects to the same pixel.
     """
-    contour = zero_set(vertices, features, sides, view_scalar(vertices, features.vertex_normals, view))
+    contour = zero_set(vertices, features, sides, view_scalar(vertices, features.vertex_normals, view), faces)
     return Segments(toward_eye(contour.points, view, pull), contour.edges, contour.faces)
 
 
@@ -100,7 +116,7 @@ def toward_eye(points: Points, view: View, distance: float) -> Points:
 
 
 def light_contour(vertices: Points, features: MeshFeatures, sides: NDArray[np.int32],
-                  light: NDArray[np.float64]) -> Segments:
+                  light: NDArray[np.float64], faces: Faces | None = None) -> Segments:
     """The interpolated terminator ``n · l = 0`` for the unit direction ``light`` (3,) toward
     the light, in mesh coordinates. It lies on the surface, so it is not pulled."""
-    return zero_set(vertices, features, sides, features.vertex_normals.astype(np.float64) @ light)
+    return zero_set(vertices, features, sides, features.vertex_normals.astype(np.float64) @ light, faces)

@@ -66,11 +66,11 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, light: NDArray[n
         out.append(LineSet.of("intersection", lines.intersection, prepared.intersections, ("intersection",)))
     if lines.light_contour.enabled:
         world = view.view[:3, :3].T @ light.astype(np.float64)  # the view's rotation is orthonormal
-        terminator = light_contour(prepared.mesh.vertices, features, prepared.sides, world)
+        terminator = light_contour(prepared.mesh.vertices, features, prepared.sides, world, prepared.mesh.faces)
         out.append(LineSet.of("light_contour", lines.light_contour, terminator))
     if isinstance(silhouette, Smooth):
         contour = smooth_contour(prepared.mesh.vertices, features, prepared.sides, view,
-                                 CONTOUR_PULL * prepared.edge_length)
+                                 CONTOUR_PULL * prepared.edge_length, prepared.mesh.faces)
         out.append(LineSet.of("silhouette", silhouette, contour))
     elif silhouette is not None:
         out.append(LineSet("silhouette", silhouette, silhouette_edges(features, prepared.centroids, view,

@@ -219,3 +219,29 @@ def test_sphere_light_contour_is_the_great_circle_facing_away_from_the_light(ren
     image = renderer.render(renderer.load(uv_sphere_obj(48, 96), "obj"), RenderRequest.model_validate(png)).image
     ink = np.argwhere(dark(image, 128))[:, ::-1] + 0.5
     assert cKDTree(truth).query(ink)[0].max() < 2.0  # the PNG draws it there too, and nothing else
+
+
+def test_zero_set_of_a_random_field_puts_one_point_per_crossed_edge_and_one_segment_per_crossed_face(
+        meshes_dir: Any) -> None:
+    mesh = load_mesh((meshes_dir / BUNNY).read_bytes(), BUNNY)
+    features = compute_features(mesh)
+    sides = face_edges(mesh.faces, features.edges, len(mesh.vertices))
+    g = np.random.default_rng(3).normal(size=len(mesh.vertices)) + 0.2
+    seg = zero_set(mesh.vertices, features, sides, g, mesh.faces)
+    # oracle, per face by its corners: a sign change between corners k and k + 1 crosses
+    # side k at t = g_a / (g_a - g_b) from its lower vertex a
+    corner = g[mesh.faces] >= 0
+    crossed = corner != np.roll(corner, -1, axis=1)
+    want_faces = np.flatnonzero(crossed.any(axis=1))
+    assert np.array_equal(seg.faces[:, 0], want_faces) and (seg.faces[:, 1] == -1).all()
+    e = features.edges
+    want_edges = np.unique(sides[crossed])
+    a, b = e[want_edges, 0], e[want_edges, 1]
+    t = g[a] / (g[a] - g[b])
+    want_points = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * t[:, None]
+    assert np.allclose(seg.points, want_points, atol=1e-6)
+    assert np.array_equal(np.sort(seg.edges, axis=1),
+                          np.sort(np.searchsorted(want_edges, sides[want_faces][crossed[want_faces]]).reshape(-1, 2), axis=1))
+    # the faces' own corners or the ones found from their sides: the same segments
+    again = zero_set(mesh.vertices, features, sides, g)
+    assert np.array_equal(again.points, seg.points) and np.array_equal(again.edges, seg.edges)
