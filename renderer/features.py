@@ -6,15 +6,15 @@ thresholds such as :func:`crease_edges` run.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TypeVar
+from collections.abc import Callable
+from typing import ClassVar, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.sparse import coo_matrix, identity  # type: ignore[import-untyped]
 
 from renderer.mesh import Mesh
-from renderer.triangles import edge_cross
+from renderer.triangles import BLOCK, edge_cross, row_norms
 from renderer.types import Edges, Faces, Mask, Normals
 
 SMOOTH_ANGLE_DEG = 60.0  # shading normals split at creases sharper than this
@@ -26,9 +26,8 @@ _EASY_COS = float(np.cos(np.radians(SMOOTH_ANGLE_DEG / 2 - 1.0)))
 _T = TypeVar("_T", bound=np.generic)
 
 
-@dataclass(frozen=True, eq=False)
 class MeshFeatures:
-    """View-independent features of one mesh; every array is read-only.
+    """View-independent features of one mesh; every array is read-only, the object frozen.
 
     Attributes
     ----------
@@ -45,20 +44,48 @@ class MeshFeatures:
     dihedral_deg : (m,) float32
         Angle between the two face normals, degrees (0 = flat); NaN unless manifold.
     vertex_normals : (n, 3) float32
-        Area-weighted smooth normals, unit.
+        Area-weighted smooth normals, unit. Lazy: given as a function, made on first use
+        (smooth contours, back-face and texture silhouettes, normal smoothing need them;
+        toon, hidden lines and SVG do not).
     corner_normals : (f, 3, 3) float32
         Shading normal at each triangle corner: the area-weighted mean of the faces around
         that vertex whose normal is within ``SMOOTH_ANGLE_DEG`` of this face's, unit.
     """
 
+    # the attributes, in the order above: what a serializer stores (vertex_normals made if lazy)
+    FIELDS: ClassVar[tuple[str, ...]] = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas",
+                                         "dihedral_deg", "vertex_normals", "corner_normals")
+    __slots__ = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas", "dihedral_deg",
+                 "corner_normals", "_vertex_normals")
     edges: Edges
     edge_faces: NDArray[np.int32]
     edge_face_count: NDArray[np.int32]
     face_normals: Normals
     face_areas: NDArray[np.float32]
     dihedral_deg: NDArray[np.float32]
-    vertex_normals: Normals
     corner_normals: NDArray[np.float32]
+    _vertex_normals: Normals | Callable[[], Normals]
+
+    def __init__(self, *, edges: Edges, edge_faces: NDArray[np.int32], edge_face_count: NDArray[np.int32],
+                 face_normals: Normals, face_areas: NDArray[np.float32], dihedral_deg: NDArray[np.float32],
+                 vertex_normals: Normals | Callable[[], Normals], corner_normals: NDArray[np.float32]) -> None:
+        fields = {"edges": edges, "edge_faces": edge_faces, "edge_face_count": edge_face_count,
+                  "face_normals": face_normals, "face_areas": face_areas, "dihedral_deg": dihedral_deg,
+                  "corner_normals": corner_normals, "_vertex_normals": vertex_normals}
+        for name, value in fields.items():
+            object.__setattr__(self, name, value)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"MeshFeatures is frozen: cannot set {name!r}")
+
+    @property
+    def vertex_normals(self) -> Normals:
+        """(n, 3) float32 unit area-weighted smooth normals (made on first use)."""
+        normals = self._vertex_normals
+        if callable(normals):
+            normals = normals()
+            object.__setattr__(self, "_vertex_normals", normals)
+        return normals
 
     @property
     def manifold(self) -> Mask:
@@ -139,33 +166,50 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
     """Edges, faces per edge, dihedral angles and normals of ``mesh``. Vectorised, no loops."""
     faces, n_vertices = mesh.faces, len(mesh.vertices)
     cross = edge_cross(mesh.vertices, faces)  # |cross| = 2 * area
-    twice_area = np.linalg.norm(cross, axis=1)
+    twice_area = row_norms(cross)
     face_normals = cross / np.where(twice_area > 0, twice_area, 1.0)[:, None]
     edges, edge_faces, counts = _edges(faces, n_vertices)
 
     # dihedral = acos(n0 . n1) on manifold edges; rounding can push |cos| past 1
     dihedral = np.full(len(edges), np.nan, dtype=np.float32)
-    two = counts == 2
-    ef = edge_faces[two]
-    cos = np.einsum("ij,ij->i", np.take(face_normals, ef[:, 0], axis=0), np.take(face_normals, ef[:, 1], axis=0))
-    dihedral[two] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    two = np.flatnonzero(counts == 2)
+    for start in range(0, len(two), BLOCK):  # blocks: small temporaries, reused
+        at = two[start:start + BLOCK]
+        ef = np.take(edge_faces, at, axis=0)
+        cos = np.einsum("ij,ij->i", np.take(face_normals, ef[:, 0], axis=0), np.take(face_normals, ef[:, 1], axis=0))
+        dihedral[at] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
 
     starts, valence, incident = _vertex_corners(faces, n_vertices)
-    # where the faces cancel (a doubled sheet) use the vertex's first face; unused vertices: +z
-    first = face_normals[incident[np.minimum(starts, len(incident) - 1)] // 3]
-    first_face = np.where(valence[:, None] > 0, first, (0.0, 0.0, 1.0))
-    vertex_normals = _unit(_sum_per_vertex(faces, cross, n_vertices), fallback=first_face)
     corner = _corner_normals(faces, cross, twice_area, face_normals, starts, valence, incident)
+    # where the faces cancel (a doubled sheet) a vertex takes its first face's normal
+    first_face = incident[np.minimum(starts, len(incident) - 1)] // 3
+    first_face[valence == 0] = -1  # unused vertices (none in a loaded Mesh): +z
+    normals32 = _frozen(face_normals.astype(np.float32))
     return MeshFeatures(
         edges=_frozen(edges),
         edge_faces=_frozen(edge_faces),
         edge_face_count=_frozen(counts),
-        face_normals=_frozen(face_normals.astype(np.float32)),
+        face_normals=normals32,
         face_areas=_frozen((0.5 * twice_area).astype(np.float32)),
         dihedral_deg=_frozen(dihedral),
-        vertex_normals=_frozen(vertex_normals.astype(np.float32)),
+        vertex_normals=lambda: _vertex_normals(mesh, normals32, first_face),
         corner_normals=_frozen(corner.reshape(-1, 3, 3)),
     )
+
+
+def _vertex_normals(mesh: Mesh, face_normals: Normals, first_face: NDArray[np.int64]) -> Normals:
+    """(n, 3) float32 unit sums of the cross products of each vertex's faces; a vertex
+    whose faces cancel takes the normal of its ``first_face`` (-1: none, +z).
+
+    The float64 cross products are made again (the same bits as the load's), so the lazy
+    normals are those an eager computation gave; a face normal in float32 is the float64
+    one rounded, so the fallback rounds to the same bits.
+    """
+    cross = edge_cross(mesh.vertices, mesh.faces)
+    fallback = np.where((first_face >= 0)[:, None], face_normals[np.maximum(first_face, 0)].astype(np.float64),
+                        (0.0, 0.0, 1.0))
+    normals = _unit(_sum_per_vertex(mesh.faces, cross, len(mesh.vertices)), fallback=fallback)
+    return _frozen(normals.astype(np.float32))
 
 
 def _edges(
@@ -178,16 +222,30 @@ def _edges(
     ``i``), found with two ``minimum.reduceat`` passes.
     """
     a, b = faces.ravel(), faces[:, [1, 2, 0]].ravel()  # half-edges a->b; face i: 3i..3i+2
-    lo, hi = np.minimum(a, b).astype(np.int64), np.maximum(a, b).astype(np.int64)
-    key = lo * n_vertices + hi  # integer order of keys = lexicographic order of (v0, v1)
+    # key = lo * n + hi: integer order of keys = lexicographic order of (v0, v1); built in
+    # place (on a many-million-face mesh fresh memory costs more than the arithmetic)
+    key = np.minimum(a, b).astype(np.int64)
+    key *= n_vertices
+    key += np.maximum(a, b)
+    del b
     order = np.argsort(key)
-    sorted_key = key[order]
-    first = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
-    counts = np.diff(np.r_[first, len(key)]).astype(np.int32)
+    sorted_key = np.take(key, order)
+    del key
+    starts = np.empty(len(sorted_key), dtype=bool)
+    starts[:1] = True
+    np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
+    first = np.flatnonzero(starts)
+    del starts
+    counts = np.empty(len(first), dtype=np.int32)
+    np.subtract(first[1:], first[:-1], out=counts[:-1], casting="unsafe")
+    counts[-1:] = len(sorted_key) - first[-1:]
+    edge_faces = np.empty((len(first), 2), dtype=np.int32)
     lowest = np.minimum.reduceat(order, first)  # the lowest half-edge of each edge
     # the second lowest: the highest of two; one face: -1; more (rare): the lowest once the
     # lowest is masked, over the half-edges of those edges only
-    second = np.where(counts == 2, np.maximum.reduceat(order, first) // 3, -1)
+    second = np.maximum.reduceat(order, first)
+    second //= 3
+    second[counts != 2] = -1
     busy = np.flatnonzero(counts > 2)
     if len(busy):
         size = counts[busy]
@@ -195,9 +253,17 @@ def _edges(
         members = order[at]
         rest = np.where(members == np.repeat(lowest[busy], size), np.iinfo(order.dtype).max, members)
         second[busy] = np.minimum.reduceat(rest, np.cumsum(size) - size) // 3
-    edge_faces = np.stack([lowest // 3, second], axis=1).astype(np.int32)
-    unique = sorted_key[first]
-    edges = np.stack([unique // n_vertices, unique % n_vertices], axis=1).astype(np.int32)
+    del order
+    lowest //= 3
+    edge_faces[:, 0] = lowest
+    edge_faces[:, 1] = second
+    del lowest, second
+    unique = np.take(sorted_key, first)
+    del sorted_key, first
+    edges = np.empty((len(unique), 2), dtype=np.int32)
+    edges[:, 1] = unique % n_vertices
+    unique //= n_vertices
+    edges[:, 0] = unique
     return edges, edge_faces, counts
 
 

@@ -37,7 +37,7 @@ from renderer.assets.scene import (
 from renderer.assets.trimesh_look import PlainLook
 from renderer.assets.upload import Upload, open_upload
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.triangles import edge_cross
+from renderer.triangles import twice_areas
 from renderer.types import Faces, Mask, Points
 
 # normalised name -> (trimesh file_type, name for messages); 3MF needs trimesh's lxml extra
@@ -326,18 +326,22 @@ def _merge_and_clean(
         )
     # exact merge: rows of float32 bit patterns are equal iff positions are equal
     unique, inverse = merge_rows(v32.view(np.int32))
-    v32, faces = np.take(v32, unique, axis=0), np.take(inverse, faces)
+    # int32 ids from here on (fewer than 2^31 vertices: the face limit is far below)
+    v32, faces = np.take(v32, unique, axis=0), np.take(inverse.astype(np.int32), faces)
     # twice the area: |(b - a) x (c - a)|, compared to the mesh's scale
-    twice_area = np.linalg.norm(edge_cross(v32, faces), axis=1)
+    twice_area = twice_areas(v32, faces)
     extent = float(np.ptp(v32, axis=0).max())
     keep = twice_area > _AREA_RTOL * extent**2
     if not keep.any():
         raise MeshError(f"all {len(faces):,} faces have zero area")
-    faces = faces[keep]
+    if not keep.all():  # most meshes keep every face: no copy
+        faces = faces[keep]
     used = np.zeros(len(v32), dtype=bool)
     used[faces.ravel()] = True
-    remap = np.cumsum(used) - 1
-    return np.ascontiguousarray(v32[used]), np.take(remap, faces).astype(np.int32), keep
+    if used.all():
+        return v32, np.ascontiguousarray(faces), keep
+    remap = (np.cumsum(used) - 1).astype(np.int32)
+    return np.ascontiguousarray(v32[used]), np.take(remap, faces), keep
 
 
 def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:

@@ -145,8 +145,26 @@ def test_blocked_smoothing_matches_one_block(monkeypatch: pytest.MonkeyPatch) ->
 
 def test_features_are_read_only() -> None:
     _, feats = features_of(cube_obj())
-    for name in MeshFeatures.__dataclass_fields__:
+    for name in MeshFeatures.FIELDS:
         assert not getattr(feats, name).flags.writeable, name
+    with pytest.raises(AttributeError, match="frozen"):
+        feats.edges = feats.edges  # type: ignore[misc]
+
+
+def test_vertex_normals_made_on_first_use_are_the_area_weighted_sums(meshes_dir: Path) -> None:
+    mesh, feats = features_of((meshes_dir / "stanford-bunny.obj").read_bytes())
+    assert callable(feats._vertex_normals)  # not made by compute_features
+    # oracle: float64 sum of (b - a) x (c - a) over each vertex's faces, normalised
+    v = mesh.vertices.astype(np.float64)[mesh.faces]
+    cross = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    sums = np.zeros((len(mesh.vertices), 3))
+    for k in range(3):
+        np.add.at(sums, mesh.faces[:, k], cross)
+    want = sums / np.linalg.norm(sums, axis=1, keepdims=True)
+    got = feats.vertex_normals
+    assert got.dtype == np.float32 and got.shape == (len(mesh.vertices), 3) and not got.flags.writeable
+    assert np.abs(got - want).max() < 1e-5
+    assert feats.vertex_normals is got  # made once
 
 
 def test_spot_is_closed_after_merging(meshes_dir: Path) -> None:
