@@ -274,7 +274,11 @@ def _vertex_corners(
     valence[v]]`` (corner ``3i + k`` is on face ``i``), in corner order."""
     flat = faces.ravel()
     # sorting unique keys (vertex, corner position) = a stable sort by vertex, but ~4x faster
-    incident = np.argsort(flat.astype(np.int64) * len(flat) + np.arange(len(flat)))
+    key = flat.astype(np.int64)
+    key *= len(flat)
+    key += np.arange(len(flat))
+    incident = np.argsort(key)
+    del key
     valence = np.bincount(flat, minlength=n_vertices)
     starts = np.cumsum(valence) - valence
     return starts, valence, incident
@@ -317,29 +321,37 @@ def _corner_normals(
     cross_t[:, :-1] = cross.T
     corner_vertex = faces.ravel()
     incident_face = incident // 3
-    used = np.flatnonzero(valence > 0)
-    # the sum over all faces at each vertex, added in the order the pair path adds them (the
-    # same bits): what every corner of an easy vertex takes
-    pair_cross = [np.take(row, incident_face) for row in cross_t]
-    per_vertex = np.zeros((len(valence), 3))
-    if len(used):
-        for k, column in enumerate(pair_cross):
-            per_vertex[used, k] = np.add.reduceat(column, starts[used])
-    smooth_unit = _unit(per_vertex, fallback=np.array([0.0, 0.0, 1.0])).astype(np.float32)
-    # the least cos(face normal, that sum) over each vertex's faces, in CSR order
-    cos_vertex = np.zeros(len(incident), dtype=np.float32)
-    for k, column in enumerate(pair_cross):
-        cos_vertex += column * np.repeat(smooth_unit[:, k], valence)
-    cos_vertex /= np.maximum(np.take(twice_area.astype(np.float32), incident_face),
-                             np.float32(1e-30))
+    area32 = twice_area.astype(np.float32)
+    smooth_unit = np.empty((len(valence), 3), dtype=np.float32)
     least = np.full(len(valence), -1.0, dtype=np.float32)
-    least[used] = np.minimum.reduceat(cos_vertex, starts[used])
+    for v0, v1 in _vertex_blocks(starts, valence):  # blocks of vertices: small temporaries
+        c0, c1 = int(starts[v0]), int(starts[v1 - 1] + valence[v1 - 1])
+        block_face = incident_face[c0:c1]
+        block_valence = valence[v0:v1]
+        used = np.flatnonzero(block_valence > 0)
+        local = starts[v0:v1][used] - c0
+        # the sum over all faces at each vertex, added in the order the pair path adds them
+        # (the same bits): what every corner of an easy vertex takes
+        pair_cross = [np.take(row, block_face) for row in cross_t]
+        per_vertex = np.zeros((v1 - v0, 3))
+        if len(used):
+            for k, column in enumerate(pair_cross):
+                per_vertex[used, k] = np.add.reduceat(column, local)
+        unit = _unit(per_vertex, fallback=np.array([0.0, 0.0, 1.0])).astype(np.float32)
+        smooth_unit[v0:v1] = unit
+        # the least cos(face normal, that sum) over each vertex's faces, in CSR order
+        cos_vertex = np.zeros(c1 - c0, dtype=np.float32)
+        for k, column in enumerate(pair_cross):
+            cos_vertex += column * np.repeat(unit[:, k], block_valence)
+        cos_vertex /= np.maximum(np.take(area32, block_face), np.float32(1e-30))
+        if len(used):
+            least[v0 + used] = np.minimum.reduceat(cos_vertex, local)
     easy = (least >= _EASY_COS) & (valence <= MAX_SMOOTH_VALENCE)
     out = np.take(smooth_unit, corner_vertex, axis=0)  # other corners: overwritten below
-    flat = valence[corner_vertex] > MAX_SMOOTH_VALENCE  # huge fans: shaded flat
+    flat = np.take(valence > MAX_SMOOTH_VALENCE, corner_vertex)  # huge fans: shaded flat
     if flat.any():
         out[flat] = normals_t.T[np.flatnonzero(flat) // 3]
-    smooth = np.flatnonzero(~(flat | easy[corner_vertex]))
+    smooth = np.flatnonzero(~(flat | np.take(easy, corner_vertex)))
     if not len(smooth):  # a smooth scan: every vertex was easy
         return out
     corner_face = np.repeat(np.arange(n_faces), 3)
@@ -361,6 +373,18 @@ def _corner_normals(
         summed = np.stack([np.add.reduceat(np.take(row, chosen), offset) for row in cross_t], 1)
         out[corners] = _unit(summed.astype(np.float64), fallback=face_normals[corner_face[corners]])
     return out
+
+
+def _vertex_blocks(starts: NDArray[np.int64], valence: NDArray[np.int64]) -> list[tuple[int, int]]:
+    """Ranges ``[v0, v1)`` of vertices covering all of them, each with about ``3 * BLOCK``
+    corners (at least one vertex)."""
+    n = len(valence)
+    if n == 0:
+        return []
+    ends = starts + valence
+    cuts = np.searchsorted(ends, np.arange(3 * BLOCK, int(ends[-1]), 3 * BLOCK), side="right")
+    bounds = np.unique(np.r_[0, cuts, n])
+    return [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
 
 
 def _unit(v: NDArray[np.float64], *, fallback: NDArray[np.float64]) -> NDArray[np.float64]:
