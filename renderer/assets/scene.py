@@ -62,11 +62,16 @@ class Appearance:
 
     def select(self, keep: Mask) -> Appearance:
         """The faces where ``keep`` is True; materials and parts left without faces are dropped."""
-        material_ids, materials = _compact(self.face_material[keep], self.materials)
-        part_ids, parts = _compact(self.face_part[keep], self.parts)
+        every = bool(keep.all())  # the common case: no copies of per-face arrays
+
+        def kept(array: NDArray[_G]) -> NDArray[_G]:
+            return read_only(array if every else array[keep])
+
+        material_ids, materials = _compact(kept(self.face_material), self.materials)
+        part_ids, parts = _compact(kept(self.face_part), self.parts)
         return Appearance(
-            corner_uv=None if self.corner_uv is None else read_only(self.corner_uv[keep]),
-            corner_color=None if self.corner_color is None else read_only(self.corner_color[keep]),
+            corner_uv=None if self.corner_uv is None else kept(self.corner_uv),
+            corner_color=None if self.corner_color is None else kept(self.corner_color),
             face_material=material_ids,
             face_part=part_ids,
             materials=materials,
@@ -108,7 +113,7 @@ def bake(scene: trimesh.Scene, look: Look) -> Baked:
             placed.apply_transform(transform)  # may reverse each face's corners (mirroring)
         corners = np.asarray(placed.faces, dtype=np.int64)
         vertices.append(np.asarray(placed.vertices, dtype=np.float64))
-        faces.append(corners + offset)
+        faces.append(corners + offset if offset else corners)  # the first: no copy
         offset += len(placed.vertices)
         uv, color, note = _corner_looks(geometry, corners, str(name))
         warnings += note
