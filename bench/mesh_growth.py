@@ -1,7 +1,7 @@
 """Cost growth with mesh size (issue 17, item 5): first load, toon PNG, hidden_line SVG.
 
     .venv/bin/python bench/mesh_growth.py [--levels 5 6 7 8 9] [--rounds 3] [--size 1024]
-        [--baseline DIR] [--cache /tmp/inkmesh-growth]
+        [--baseline DIR] [--cache /tmp/inkmesh-growth] [--child-env NAME=VALUE ...]
 
 The meshes are icospheres (subdivision 5..9: 20,480 .. 5,242,880 faces) whose vertices move
 radially at random by up to 15 % of the mean edge length (scan-like noise, as the smoothing
@@ -19,6 +19,9 @@ mesh: the cached mesh is forgotten, then
   hidden SVG   the hidden_line preset as SVG
 
 Medians over the rounds, in ms. The box is shared: read the growth and the ratios.
+
+``--child-env NAME=VALUE`` sets an environment variable in every tree's process alike (e.g.
+``NUMPY_MADVISE_HUGEPAGE=0``: see bench/README.md on fresh memory on this VM).
 """
 
 from __future__ import annotations
@@ -94,8 +97,8 @@ def child() -> None:
 class Tree:
     """One code tree's child process."""
 
-    def __init__(self, label: str, tree: Path, size: int) -> None:
-        env = {**os.environ, "PYTHONPATH": str(tree), "GROWTH_SIZE": str(size)}
+    def __init__(self, label: str, tree: Path, size: int, extra_env: dict[str, str]) -> None:
+        env = {**os.environ, **extra_env, "PYTHONPATH": str(tree), "GROWTH_SIZE": str(size)}
         self.label = label
         self.proc = subprocess.Popen([sys.executable, str(Path(__file__).resolve()), "--child"], cwd=tree,
                                      env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
@@ -125,15 +128,18 @@ def main() -> None:
     parser.add_argument("--size", type=int, default=1024)
     parser.add_argument("--baseline", type=Path, help="a second code tree, timed interleaved")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/inkmesh-growth"))
+    parser.add_argument("--child-env", action="append", default=[], metavar="NAME=VALUE",
+                        help="an environment variable for every tree's process")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child()
         return
     meshes = {level: noisy_sphere(level, args.cache) for level in args.levels}
-    trees = [Tree("this tree", ROOT, args.size)]
+    extra_env = dict(item.split("=", 1) for item in args.child_env)
+    trees = [Tree("this tree", ROOT, args.size, extra_env)]
     if args.baseline:
-        trees.insert(0, Tree("baseline", args.baseline.resolve(), args.size))
+        trees.insert(0, Tree("baseline", args.baseline.resolve(), args.size, extra_env))
     times: dict[tuple[str, int], list[dict[str, Any]]] = {(t.label, lv): [] for t in trees for lv in meshes}
     for _ in range(args.rounds):
         for level, path in meshes.items():
@@ -141,7 +147,8 @@ def main() -> None:
                 times[tree.label, level].append(tree.ask_line(json.dumps(str(path))))
     for tree in trees:
         tree.close()
-    print(f"\n## Growth with mesh size, {args.size}x{args.size}, median of {args.rounds} rounds (ms)\n")
+    env_note = f", child env {' '.join(args.child_env)}" if args.child_env else ""
+    print(f"\n## Growth with mesh size, {args.size}x{args.size}, median of {args.rounds} rounds (ms){env_note}\n")
     header = "| faces | " + " | ".join(f"{c} ({t.label})" if len(trees) > 1 else c
                                         for c in COLUMNS for t in trees)
     print(header + (" | load ratio |" if len(trees) > 1 else " |"))
