@@ -14,6 +14,7 @@ from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
 from renderer.segments import Segments
 from renderer.silhouettes import FacingTest
+from renderer.triangles import BLOCK
 from renderer.types import Edges, Points
 
 
@@ -83,10 +84,13 @@ def face_centroids(mesh: Mesh) -> Points:
     (float32 sums in corner order, then / 3) from contiguous columns, without the (f, 3, 3)
     gather."""
     out = np.empty((len(mesh.faces), 3), dtype=np.float32)
-    corners = [np.ascontiguousarray(mesh.faces[:, k]) for k in range(3)]
-    for i in range(3):
-        column = np.ascontiguousarray(mesh.vertices[:, i])
-        out[:, i] = (np.take(column, corners[0]) + np.take(column, corners[1]) + np.take(column, corners[2])) / 3
+    columns = [np.ascontiguousarray(mesh.vertices[:, i]) for i in range(3)]
+    for start in range(0, len(mesh.faces), BLOCK):  # blocks: small temporaries, reused
+        block = mesh.faces[start:start + BLOCK]
+        corners = [np.ascontiguousarray(block[:, k]) for k in range(3)]
+        for i, column in enumerate(columns):
+            out[start:start + BLOCK, i] = (np.take(column, corners[0]) + np.take(column, corners[1])
+                                           + np.take(column, corners[2])) / 3
     return out
 
 

@@ -7,7 +7,6 @@ from numpy.typing import NDArray
 
 from renderer.types import Points
 
-
 BLOCK = 1 << 17  # faces per block of the per-face passes: temporaries stay small and reused
 
 
