@@ -359,19 +359,24 @@ def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.i
     u = rows.astype(np.int64) & 0xFFFFFFFF  # the bit patterns as unsigned 32-bit values
     h = ((u[:, 0] << 32) | u[:, 1]) ^ (u[:, 2] * np.int64(-7046029254386353131))  # wraps: fine
     order = np.argsort(h)
-    sorted_rows, sorted_h = np.take(rows, order, axis=0), h[order]
-    new_row = np.r_[True, (sorted_rows[1:] != sorted_rows[:-1]).any(axis=1)]
-    if (new_row[1:] & (sorted_h[1:] == sorted_h[:-1])).any():  # a collision (never seen)
+    sorted_h = np.take(h, order)
+    same = np.flatnonzero(sorted_h[1:] == sorted_h[:-1])  # sorted row i + 1 hashes as row i
+    # rows compared only where hashes are equal: there, different rows are a collision
+    if len(same) and (np.take(rows, order[same], axis=0) != np.take(rows, order[same + 1], axis=0)).any():
         unique, inverse = trimesh.grouping.unique_rows(rows, keep_order=True)  # type: ignore[no-untyped-call]
         return np.asarray(unique, dtype=np.int64), np.asarray(inverse, dtype=np.int64)
-    starts = np.flatnonzero(new_row)
-    first = np.minimum.reduceat(order, starts)  # each group's first occurrence
-    rank = np.argsort(first)  # groups in order of first occurrence
-    position = np.empty_like(rank)
-    position[rank] = np.arange(len(rank))
+    new_row = np.ones(len(rows), dtype=bool)
+    new_row[same + 1] = False
+    first = np.minimum.reduceat(order, np.flatnonzero(new_row))  # each group's first occurrence
+    # groups in order of first occurrence (argsort of the distinct ``first``), by a scatter
+    group_at = np.full(len(rows), -1, dtype=np.int64)
+    group_at[first] = np.arange(len(first))
+    kept = group_at >= 0
+    position = np.empty(len(first), dtype=np.int64)
+    position[group_at[kept]] = np.arange(len(first))
     inverse = np.empty(len(rows), dtype=np.int64)
     inverse[order] = position[np.cumsum(new_row) - 1]
-    return first[rank].astype(np.int64), inverse
+    return np.flatnonzero(kept).astype(np.int64), inverse
 
 
 def _vertices(count: int) -> str:

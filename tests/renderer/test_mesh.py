@@ -197,6 +197,14 @@ def test_merge_rows_gives_trimeshs_unique_rows_in_first_occurrence_order() -> No
     assert merge_rows(rows[:0])[0].shape == (0,)
 
 
+def test_merge_rows_of_distinct_rows_is_the_identity() -> None:
+    rng = np.random.default_rng(5)
+    rows = rng.permutation(np.arange(30000, dtype=np.int32).reshape(-1, 3))  # rows all differ
+    unique, inverse = merge_rows(rows)
+    assert unique.dtype == np.int64 and np.array_equal(unique, np.arange(10000))
+    assert np.array_equal(inverse, np.arange(10000))
+
+
 def test_merge_rows_keeps_rows_apart_whose_hashes_collide() -> None:
     # merge_rows hashes (x << 32 | y) ^ (z * K): these two rows differ and hash alike
     k = -7046029254386353131 & (2**64 - 1)
