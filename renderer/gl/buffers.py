@@ -13,6 +13,9 @@ from renderer.mesh import Mesh
 from renderer.types import Edges, Faces, Points
 
 
+_CORNER_BLOCK = 1 << 18  # corners per block while finding the ones a shared record cannot serve
+
+
 class GpuMesh:
     """Buffers of one mesh in one context.
 
@@ -218,7 +221,12 @@ def _indexed_soup(vertices: Points, faces: Faces, corner_normals: np.ndarray) ->
     reference[flat] = np.arange(len(flat))  # one corner of each vertex (whichever lands last)
     bits = normals.view(np.int32)
     own = np.take(bits, reference, axis=0)
-    differ = np.flatnonzero((np.take(own, flat, axis=0) != bits).any(axis=1))
+    split = []
+    for start in range(0, len(flat), _CORNER_BLOCK):  # blocks: small temporaries, reused
+        stop = start + _CORNER_BLOCK
+        block = np.take(own, flat[start:stop], axis=0) != bits[start:stop]
+        split.append(start + np.flatnonzero(block[:, 0] | block[:, 1] | block[:, 2]))
+    differ = np.concatenate(split) if split else np.zeros(0, dtype=np.int64)
     index = flat.astype(np.int32)
     index[differ] = len(vertices) + np.arange(len(differ), dtype=np.int32)
     surface = np.empty((len(vertices) + len(differ), 6), dtype=np.float32)
