@@ -12,7 +12,6 @@ from renderer.lru import LRU
 from renderer.mesh import Mesh
 from renderer.types import Edges, Faces, Points
 
-
 _CORNER_BLOCK = 1 << 18  # corners per block while finding the ones a shared record cannot serve
 
 
