@@ -1,4 +1,4 @@
-"""A mesh on the GPU: triangle soup with shading normals, and the shared line vertex buffer."""
+"""A mesh on the GPU: the indexed surface with shading normals, and the shared line vertex buffer."""
 
 from __future__ import annotations
 
