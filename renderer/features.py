@@ -167,7 +167,11 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
     faces, n_vertices = mesh.faces, len(mesh.vertices)
     cross = edge_cross(mesh.vertices, faces)  # |cross| = 2 * area
     twice_area = row_norms(cross)
-    face_normals = cross / np.where(twice_area > 0, twice_area, 1.0)[:, None]
+    face_normals = np.empty_like(cross)
+    for start in range(0, len(cross), BLOCK):  # blocks: small temporaries, reused
+        area = twice_area[start:start + BLOCK]
+        np.divide(cross[start:start + BLOCK], np.where(area > 0, area, 1.0)[:, None],
+                  out=face_normals[start:start + BLOCK])
     edges, edge_faces, counts = _edges(faces, n_vertices)
 
     # dihedral = acos(n0 . n1) on manifold edges; rounding can push |cos| past 1
