@@ -229,3 +229,24 @@ def test_per_vertex_smoothing_gives_the_pair_paths_bits(monkeypatch: pytest.Monk
     fast = compute_features(mesh).corner_normals
     monkeypatch.setattr(features_module, "_EASY_COS", 2.0)  # no vertex is easy: pairs only
     assert compute_features(mesh).corner_normals.tobytes() == fast.tobytes()
+
+
+@pytest.mark.parametrize("name", ["fandisk.obj", "stanford-bunny.obj"])
+def test_features_in_tiny_blocks_have_the_bits_of_one_block(
+        monkeypatch: pytest.MonkeyPatch, meshes_dir: Path, name: str) -> None:
+    import renderer.prepared as prepared_module
+    import renderer.triangles as triangles_module
+
+    data = (meshes_dir / name).read_bytes()
+    whole_mesh = load_mesh(data, name)
+    whole = compute_features(whole_mesh)
+    centroids = prepared_module.face_centroids(whole_mesh)
+    for module in (triangles_module, features_module, prepared_module):
+        monkeypatch.setattr(module, "BLOCK", 7)  # blocks of 7 faces (21 corners per vertex block)
+    mesh = load_mesh(data, name)
+    assert mesh.vertices.tobytes() == whole_mesh.vertices.tobytes()
+    assert mesh.faces.tobytes() == whole_mesh.faces.tobytes()
+    blocked = compute_features(mesh)
+    for field in MeshFeatures.FIELDS:
+        assert getattr(blocked, field).tobytes() == getattr(whole, field).tobytes(), field
+    assert prepared_module.face_centroids(mesh).tobytes() == centroids.tobytes()

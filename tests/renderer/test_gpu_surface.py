@@ -36,3 +36,14 @@ def test_indexed_surface_splits_the_corners_of_a_hard_cube_edge() -> None:
     assert 24 <= len(surface) < 36
     assert len({(tuple(p), tuple(n)) for p, n in zip(surface[:, :3], surface[:, 3:], strict=True)}) >= 24
     assert np.array_equal(surface[index, 3:], corner.reshape(-1, 3))
+
+
+def test_indexed_surface_in_tiny_blocks_is_the_same(meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import renderer.gl.buffers as buffers_module
+
+    mesh = load_mesh((meshes_dir / "fandisk.obj").read_bytes(), "obj")
+    corner = compute_features(mesh).corner_normals
+    surface, index = _indexed_soup(mesh.vertices, mesh.faces, corner)
+    monkeypatch.setattr(buffers_module, "_CORNER_BLOCK", 5)
+    small_surface, small_index = _indexed_soup(mesh.vertices, mesh.faces, corner)
+    assert small_surface.tobytes() == surface.tobytes() and small_index.tobytes() == index.tobytes()
