@@ -6,15 +6,15 @@ thresholds such as :func:`crease_edges` run.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TypeVar
+from collections.abc import Callable
+from typing import ClassVar, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.sparse import coo_matrix, identity  # type: ignore[import-untyped]
 
 from renderer.mesh import Mesh
-from renderer.triangles import edge_cross
+from renderer.triangles import BLOCK, edge_cross, row_norms
 from renderer.types import Edges, Faces, Mask, Normals
 
 SMOOTH_ANGLE_DEG = 60.0  # shading normals split at creases sharper than this
@@ -26,9 +26,8 @@ _EASY_COS = float(np.cos(np.radians(SMOOTH_ANGLE_DEG / 2 - 1.0)))
 _T = TypeVar("_T", bound=np.generic)
 
 
-@dataclass(frozen=True, eq=False)
 class MeshFeatures:
-    """View-independent features of one mesh; every array is read-only.
+    """View-independent features of one mesh; every array is read-only, the object frozen.
 
     Attributes
     ----------
@@ -45,20 +44,48 @@ class MeshFeatures:
     dihedral_deg : (m,) float32
         Angle between the two face normals, degrees (0 = flat); NaN unless manifold.
     vertex_normals : (n, 3) float32
-        Area-weighted smooth normals, unit.
+        Area-weighted smooth normals, unit. Lazy: given as a function, made on first use
+        (smooth contours, back-face and texture silhouettes, normal smoothing need them;
+        toon, hidden lines and SVG do not).
     corner_normals : (f, 3, 3) float32
         Shading normal at each triangle corner: the area-weighted mean of the faces around
         that vertex whose normal is within ``SMOOTH_ANGLE_DEG`` of this face's, unit.
     """
 
+    # the attributes, in the order above: what a serializer stores (vertex_normals made if lazy)
+    FIELDS: ClassVar[tuple[str, ...]] = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas",
+                                         "dihedral_deg", "vertex_normals", "corner_normals")
+    __slots__ = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas", "dihedral_deg",
+                 "corner_normals", "_vertex_normals")
     edges: Edges
     edge_faces: NDArray[np.int32]
     edge_face_count: NDArray[np.int32]
     face_normals: Normals
     face_areas: NDArray[np.float32]
     dihedral_deg: NDArray[np.float32]
-    vertex_normals: Normals
     corner_normals: NDArray[np.float32]
+    _vertex_normals: Normals | Callable[[], Normals]
+
+    def __init__(self, *, edges: Edges, edge_faces: NDArray[np.int32], edge_face_count: NDArray[np.int32],
+                 face_normals: Normals, face_areas: NDArray[np.float32], dihedral_deg: NDArray[np.float32],
+                 vertex_normals: Normals | Callable[[], Normals], corner_normals: NDArray[np.float32]) -> None:
+        fields = {"edges": edges, "edge_faces": edge_faces, "edge_face_count": edge_face_count,
+                  "face_normals": face_normals, "face_areas": face_areas, "dihedral_deg": dihedral_deg,
+                  "corner_normals": corner_normals, "_vertex_normals": vertex_normals}
+        for name, value in fields.items():
+            object.__setattr__(self, name, value)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"MeshFeatures is frozen: cannot set {name!r}")
+
+    @property
+    def vertex_normals(self) -> Normals:
+        """(n, 3) float32 unit area-weighted smooth normals (made on first use)."""
+        normals = self._vertex_normals
+        if callable(normals):
+            normals = normals()
+            object.__setattr__(self, "_vertex_normals", normals)
+        return normals
 
     @property
     def manifold(self) -> Mask:
@@ -139,33 +166,54 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
     """Edges, faces per edge, dihedral angles and normals of ``mesh``. Vectorised, no loops."""
     faces, n_vertices = mesh.faces, len(mesh.vertices)
     cross = edge_cross(mesh.vertices, faces)  # |cross| = 2 * area
-    twice_area = np.linalg.norm(cross, axis=1)
-    face_normals = cross / np.where(twice_area > 0, twice_area, 1.0)[:, None]
+    twice_area = row_norms(cross)
+    face_normals = np.empty_like(cross)
+    for start in range(0, len(cross), BLOCK):  # blocks: small temporaries, reused
+        area = twice_area[start:start + BLOCK]
+        np.divide(cross[start:start + BLOCK], np.where(area > 0, area, 1.0)[:, None],
+                  out=face_normals[start:start + BLOCK])
     edges, edge_faces, counts = _edges(faces, n_vertices)
 
     # dihedral = acos(n0 . n1) on manifold edges; rounding can push |cos| past 1
     dihedral = np.full(len(edges), np.nan, dtype=np.float32)
-    two = counts == 2
-    ef = edge_faces[two]
-    cos = np.einsum("ij,ij->i", np.take(face_normals, ef[:, 0], axis=0), np.take(face_normals, ef[:, 1], axis=0))
-    dihedral[two] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    two = np.flatnonzero(counts == 2)
+    for start in range(0, len(two), BLOCK):  # blocks: small temporaries, reused
+        at = two[start:start + BLOCK]
+        ef = np.take(edge_faces, at, axis=0)
+        cos = np.einsum("ij,ij->i", np.take(face_normals, ef[:, 0], axis=0), np.take(face_normals, ef[:, 1], axis=0))
+        dihedral[at] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
 
     starts, valence, incident = _vertex_corners(faces, n_vertices)
-    # where the faces cancel (a doubled sheet) use the vertex's first face; unused vertices: +z
-    first = face_normals[incident[np.minimum(starts, len(incident) - 1)] // 3]
-    first_face = np.where(valence[:, None] > 0, first, (0.0, 0.0, 1.0))
-    vertex_normals = _unit(_sum_per_vertex(faces, cross, n_vertices), fallback=first_face)
     corner = _corner_normals(faces, cross, twice_area, face_normals, starts, valence, incident)
+    # where the faces cancel (a doubled sheet) a vertex takes its first face's normal
+    first_face = incident[np.minimum(starts, len(incident) - 1)] // 3
+    first_face[valence == 0] = -1  # unused vertices (none in a loaded Mesh): +z
+    normals32 = _frozen(face_normals.astype(np.float32))
     return MeshFeatures(
         edges=_frozen(edges),
         edge_faces=_frozen(edge_faces),
         edge_face_count=_frozen(counts),
-        face_normals=_frozen(face_normals.astype(np.float32)),
+        face_normals=normals32,
         face_areas=_frozen((0.5 * twice_area).astype(np.float32)),
         dihedral_deg=_frozen(dihedral),
-        vertex_normals=_frozen(vertex_normals.astype(np.float32)),
+        vertex_normals=lambda: _vertex_normals(mesh, normals32, first_face),
         corner_normals=_frozen(corner.reshape(-1, 3, 3)),
     )
+
+
+def _vertex_normals(mesh: Mesh, face_normals: Normals, first_face: NDArray[np.int64]) -> Normals:
+    """(n, 3) float32 unit sums of the cross products of each vertex's faces; a vertex
+    whose faces cancel takes the normal of its ``first_face`` (-1: none, +z).
+
+    The float64 cross products are made again (the same bits as the load's), so the lazy
+    normals are those an eager computation gave; a face normal in float32 is the float64
+    one rounded, so the fallback rounds to the same bits.
+    """
+    cross = edge_cross(mesh.vertices, mesh.faces)
+    fallback = np.where((first_face >= 0)[:, None], face_normals[np.maximum(first_face, 0)].astype(np.float64),
+                        (0.0, 0.0, 1.0))
+    normals = _unit(_sum_per_vertex(mesh.faces, cross, len(mesh.vertices)), fallback=fallback)
+    return _frozen(normals.astype(np.float32))
 
 
 def _edges(
@@ -178,16 +226,30 @@ def _edges(
     ``i``), found with two ``minimum.reduceat`` passes.
     """
     a, b = faces.ravel(), faces[:, [1, 2, 0]].ravel()  # half-edges a->b; face i: 3i..3i+2
-    lo, hi = np.minimum(a, b).astype(np.int64), np.maximum(a, b).astype(np.int64)
-    key = lo * n_vertices + hi  # integer order of keys = lexicographic order of (v0, v1)
+    # key = lo * n + hi: integer order of keys = lexicographic order of (v0, v1); built in
+    # place (on a many-million-face mesh fresh memory costs more than the arithmetic)
+    key = np.minimum(a, b).astype(np.int64)
+    key *= n_vertices
+    key += np.maximum(a, b)
+    del b
     order = np.argsort(key)
-    sorted_key = key[order]
-    first = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
-    counts = np.diff(np.r_[first, len(key)]).astype(np.int32)
+    sorted_key = np.take(key, order)
+    del key
+    starts = np.empty(len(sorted_key), dtype=bool)
+    starts[:1] = True
+    np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
+    first = np.flatnonzero(starts)
+    del starts
+    counts = np.empty(len(first), dtype=np.int32)
+    np.subtract(first[1:], first[:-1], out=counts[:-1], casting="unsafe")
+    counts[-1:] = len(sorted_key) - first[-1:]
+    edge_faces = np.empty((len(first), 2), dtype=np.int32)
     lowest = np.minimum.reduceat(order, first)  # the lowest half-edge of each edge
     # the second lowest: the highest of two; one face: -1; more (rare): the lowest once the
     # lowest is masked, over the half-edges of those edges only
-    second = np.where(counts == 2, np.maximum.reduceat(order, first) // 3, -1)
+    second = np.maximum.reduceat(order, first)
+    second //= 3
+    second[counts != 2] = -1
     busy = np.flatnonzero(counts > 2)
     if len(busy):
         size = counts[busy]
@@ -195,9 +257,17 @@ def _edges(
         members = order[at]
         rest = np.where(members == np.repeat(lowest[busy], size), np.iinfo(order.dtype).max, members)
         second[busy] = np.minimum.reduceat(rest, np.cumsum(size) - size) // 3
-    edge_faces = np.stack([lowest // 3, second], axis=1).astype(np.int32)
-    unique = sorted_key[first]
-    edges = np.stack([unique // n_vertices, unique % n_vertices], axis=1).astype(np.int32)
+    del order
+    lowest //= 3
+    edge_faces[:, 0] = lowest
+    edge_faces[:, 1] = second
+    del lowest, second
+    unique = np.take(sorted_key, first)
+    del sorted_key, first
+    edges = np.empty((len(unique), 2), dtype=np.int32)
+    edges[:, 1] = unique % n_vertices
+    unique //= n_vertices
+    edges[:, 0] = unique
     return edges, edge_faces, counts
 
 
@@ -208,7 +278,11 @@ def _vertex_corners(
     valence[v]]`` (corner ``3i + k`` is on face ``i``), in corner order."""
     flat = faces.ravel()
     # sorting unique keys (vertex, corner position) = a stable sort by vertex, but ~4x faster
-    incident = np.argsort(flat.astype(np.int64) * len(flat) + np.arange(len(flat)))
+    key = flat.astype(np.int64)
+    key *= len(flat)
+    key += np.arange(len(flat))
+    incident = np.argsort(key)
+    del key
     valence = np.bincount(flat, minlength=n_vertices)
     starts = np.cumsum(valence) - valence
     return starts, valence, incident
@@ -251,29 +325,37 @@ def _corner_normals(
     cross_t[:, :-1] = cross.T
     corner_vertex = faces.ravel()
     incident_face = incident // 3
-    used = np.flatnonzero(valence > 0)
-    # the sum over all faces at each vertex, added in the order the pair path adds them (the
-    # same bits): what every corner of an easy vertex takes
-    pair_cross = [np.take(row, incident_face) for row in cross_t]
-    per_vertex = np.zeros((len(valence), 3))
-    if len(used):
-        for k, column in enumerate(pair_cross):
-            per_vertex[used, k] = np.add.reduceat(column, starts[used])
-    smooth_unit = _unit(per_vertex, fallback=np.array([0.0, 0.0, 1.0])).astype(np.float32)
-    # the least cos(face normal, that sum) over each vertex's faces, in CSR order
-    cos_vertex = np.zeros(len(incident), dtype=np.float32)
-    for k, column in enumerate(pair_cross):
-        cos_vertex += column * np.repeat(smooth_unit[:, k], valence)
-    cos_vertex /= np.maximum(np.take(twice_area.astype(np.float32), incident_face),
-                             np.float32(1e-30))
+    area32 = twice_area.astype(np.float32)
+    smooth_unit = np.empty((len(valence), 3), dtype=np.float32)
     least = np.full(len(valence), -1.0, dtype=np.float32)
-    least[used] = np.minimum.reduceat(cos_vertex, starts[used])
+    for v0, v1 in _vertex_blocks(starts, valence):  # blocks of vertices: small temporaries
+        c0, c1 = int(starts[v0]), int(starts[v1 - 1] + valence[v1 - 1])
+        block_face = incident_face[c0:c1]
+        block_valence = valence[v0:v1]
+        used = np.flatnonzero(block_valence > 0)
+        local = starts[v0:v1][used] - c0
+        # the sum over all faces at each vertex, added in the order the pair path adds them
+        # (the same bits): what every corner of an easy vertex takes
+        pair_cross = [np.take(row, block_face) for row in cross_t]
+        per_vertex = np.zeros((v1 - v0, 3))
+        if len(used):
+            for k, column in enumerate(pair_cross):
+                per_vertex[used, k] = np.add.reduceat(column, local)
+        unit = _unit(per_vertex, fallback=np.array([0.0, 0.0, 1.0])).astype(np.float32)
+        smooth_unit[v0:v1] = unit
+        # the least cos(face normal, that sum) over each vertex's faces, in CSR order
+        cos_vertex = np.zeros(c1 - c0, dtype=np.float32)
+        for k, column in enumerate(pair_cross):
+            cos_vertex += column * np.repeat(unit[:, k], block_valence)
+        cos_vertex /= np.maximum(np.take(area32, block_face), np.float32(1e-30))
+        if len(used):
+            least[v0 + used] = np.minimum.reduceat(cos_vertex, local)
     easy = (least >= _EASY_COS) & (valence <= MAX_SMOOTH_VALENCE)
     out = np.take(smooth_unit, corner_vertex, axis=0)  # other corners: overwritten below
-    flat = valence[corner_vertex] > MAX_SMOOTH_VALENCE  # huge fans: shaded flat
+    flat = np.take(valence > MAX_SMOOTH_VALENCE, corner_vertex)  # huge fans: shaded flat
     if flat.any():
         out[flat] = normals_t.T[np.flatnonzero(flat) // 3]
-    smooth = np.flatnonzero(~(flat | easy[corner_vertex]))
+    smooth = np.flatnonzero(~(flat | np.take(easy, corner_vertex)))
     if not len(smooth):  # a smooth scan: every vertex was easy
         return out
     corner_face = np.repeat(np.arange(n_faces), 3)
@@ -295,6 +377,18 @@ def _corner_normals(
         summed = np.stack([np.add.reduceat(np.take(row, chosen), offset) for row in cross_t], 1)
         out[corners] = _unit(summed.astype(np.float64), fallback=face_normals[corner_face[corners]])
     return out
+
+
+def _vertex_blocks(starts: NDArray[np.int64], valence: NDArray[np.int64]) -> list[tuple[int, int]]:
+    """Ranges ``[v0, v1)`` of vertices covering all of them, each with about ``3 * BLOCK``
+    corners (at least one vertex)."""
+    n = len(valence)
+    if n == 0:
+        return []
+    ends = starts + valence
+    cuts = np.searchsorted(ends, np.arange(3 * BLOCK, int(ends[-1]), 3 * BLOCK), side="right")
+    bounds = np.unique(np.r_[0, cuts, n])
+    return [(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
 
 
 def _unit(v: NDArray[np.float64], *, fallback: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -38,7 +38,7 @@ from renderer.assets.threemf import attach_3mf_colors
 from renderer.assets.trimesh_look import PlainLook
 from renderer.assets.upload import Upload, open_upload
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.triangles import edge_cross
+from renderer.triangles import twice_areas
 from renderer.types import Faces, Mask, Points
 
 # normalised name -> (trimesh file_type, name for messages); 3MF needs trimesh's lxml extra
@@ -337,18 +337,22 @@ def _merge_and_clean(
         )
     # exact merge: rows of float32 bit patterns are equal iff positions are equal
     unique, inverse = merge_rows(v32.view(np.int32))
-    v32, faces = np.take(v32, unique, axis=0), np.take(inverse, faces)
+    # int32 ids from here on (fewer than 2^31 vertices: the face limit is far below)
+    v32, faces = np.take(v32, unique, axis=0), np.take(inverse.astype(np.int32), faces)
     # twice the area: |(b - a) x (c - a)|, compared to the mesh's scale
-    twice_area = np.linalg.norm(edge_cross(v32, faces), axis=1)
+    twice_area = twice_areas(v32, faces)
     extent = float(np.ptp(v32, axis=0).max())
     keep = twice_area > _AREA_RTOL * extent**2
     if not keep.any():
         raise MeshError(f"all {len(faces):,} faces have zero area")
-    faces = faces[keep]
+    if not keep.all():  # most meshes keep every face: no copy
+        faces = faces[keep]
     used = np.zeros(len(v32), dtype=bool)
     used[faces.ravel()] = True
-    remap = np.cumsum(used) - 1
-    return np.ascontiguousarray(v32[used]), np.take(remap, faces).astype(np.int32), keep
+    if used.all():
+        return v32, np.ascontiguousarray(faces), keep
+    remap = (np.cumsum(used) - 1).astype(np.int32)
+    return np.ascontiguousarray(v32[used]), np.take(remap, faces), keep
 
 
 def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
@@ -366,19 +370,24 @@ def merge_rows(rows: NDArray[np.int32]) -> tuple[NDArray[np.int64], NDArray[np.i
     u = rows.astype(np.int64) & 0xFFFFFFFF  # the bit patterns as unsigned 32-bit values
     h = ((u[:, 0] << 32) | u[:, 1]) ^ (u[:, 2] * np.int64(-7046029254386353131))  # wraps: fine
     order = np.argsort(h)
-    sorted_rows, sorted_h = np.take(rows, order, axis=0), h[order]
-    new_row = np.r_[True, (sorted_rows[1:] != sorted_rows[:-1]).any(axis=1)]
-    if (new_row[1:] & (sorted_h[1:] == sorted_h[:-1])).any():  # a collision (never seen)
+    sorted_h = np.take(h, order)
+    same = np.flatnonzero(sorted_h[1:] == sorted_h[:-1])  # sorted row i + 1 hashes as row i
+    # rows compared only where hashes are equal: there, different rows are a collision
+    if len(same) and (np.take(rows, order[same], axis=0) != np.take(rows, order[same + 1], axis=0)).any():
         unique, inverse = trimesh.grouping.unique_rows(rows, keep_order=True)  # type: ignore[no-untyped-call]
         return np.asarray(unique, dtype=np.int64), np.asarray(inverse, dtype=np.int64)
-    starts = np.flatnonzero(new_row)
-    first = np.minimum.reduceat(order, starts)  # each group's first occurrence
-    rank = np.argsort(first)  # groups in order of first occurrence
-    position = np.empty_like(rank)
-    position[rank] = np.arange(len(rank))
+    new_row = np.ones(len(rows), dtype=bool)
+    new_row[same + 1] = False
+    first = np.minimum.reduceat(order, np.flatnonzero(new_row))  # each group's first occurrence
+    # groups in order of first occurrence (argsort of the distinct ``first``), by a scatter
+    group_at = np.full(len(rows), -1, dtype=np.int64)
+    group_at[first] = np.arange(len(first))
+    kept = group_at >= 0
+    position = np.empty(len(first), dtype=np.int64)
+    position[group_at[kept]] = np.arange(len(first))
     inverse = np.empty(len(rows), dtype=np.int64)
     inverse[order] = position[np.cumsum(new_row) - 1]
-    return first[rank].astype(np.int64), inverse
+    return np.flatnonzero(kept).astype(np.int64), inverse
 
 
 def _vertices(count: int) -> str:

@@ -13,6 +13,8 @@ from renderer.features import MeshFeatures, compute_features, diffuse_normals, m
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
 from renderer.segments import Segments
+from renderer.silhouettes import FacingTest
+from renderer.triangles import BLOCK
 from renderer.types import Edges, Points
 
 
@@ -73,6 +75,12 @@ class PreparedMesh:
         return intersection_segments(self.mesh.vertices, self.mesh.faces, f.face_normals, f.edge_faces)
 
     @cached_property
+    def facing(self) -> FacingTest:
+        """The per-frame front-facing and silhouette test's view-independent part (made on
+        first use, by the object-space silhouettes)."""
+        return FacingTest.of(self.features, self.centroids, self.manifold)
+
+    @cached_property
     def edge_length(self) -> float:
         """Mean edge length, mesh units (made on first use)."""
         e = self.features.edges
@@ -85,10 +93,13 @@ def face_centroids(mesh: Mesh) -> Points:
     (float32 sums in corner order, then / 3) from contiguous columns, without the (f, 3, 3)
     gather."""
     out = np.empty((len(mesh.faces), 3), dtype=np.float32)
-    corners = [np.ascontiguousarray(mesh.faces[:, k]) for k in range(3)]
-    for i in range(3):
-        column = np.ascontiguousarray(mesh.vertices[:, i])
-        out[:, i] = (np.take(column, corners[0]) + np.take(column, corners[1]) + np.take(column, corners[2])) / 3
+    columns = [np.ascontiguousarray(mesh.vertices[:, i]) for i in range(3)]
+    for start in range(0, len(mesh.faces), BLOCK):  # blocks: small temporaries, reused
+        block = mesh.faces[start:start + BLOCK]
+        corners = [np.ascontiguousarray(block[:, k]) for k in range(3)]
+        for i, column in enumerate(columns):
+            out[start:start + BLOCK, i] = (np.take(column, corners[0]) + np.take(column, corners[1])
+                                           + np.take(column, corners[2])) / 3
     return out
 
 

@@ -99,7 +99,9 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             soup = surface_buffer(t, prepared, surface)
             t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
         else:
-            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface)).render(moderngl.TRIANGLES)
+            # the wire texture reads the corner from gl_VertexID: a soup
+            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface),
+                              corners=wire is not None).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
 
