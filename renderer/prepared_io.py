@@ -83,8 +83,26 @@ def schema_digest() -> str:
         if issubclass(cls, enum.Enum):
             parts.append(f"{name}:" + ",".join(f"{m.name}={m.value!r}" for m in cls))
         else:
-            parts.append(f"{name}:" + ",".join(f"{f.name}:{f.type}" for f in dataclasses.fields(cast(Any, cls))))
+            parts.append(f"{name}:" + ",".join(f"{field}:{kind}" for field, kind in _fields(cls)))
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:16]
+
+
+def _fields(cls: type) -> list[tuple[str, str]]:
+    """(name, annotated type) of what an entry stores of ``cls``: its dataclass fields, or the
+    attributes a class lists in ``FIELDS`` (MeshFeatures, whose lazy attribute is a property:
+    its getter's return type)."""
+    names: tuple[str, ...] | None = getattr(cls, "FIELDS", None)
+    if names is None:
+        return [(f.name, str(f.type)) for f in dataclasses.fields(cast(Any, cls))]
+    hints: dict[str, Any] = dict(getattr(cls, "__annotations__", {}))
+    out = []
+    for name in names:
+        kind = hints.get(name)
+        if kind is None:
+            getter = getattr(getattr(cls, name, None), "fget", None)
+            kind = getattr(getter, "__annotations__", {}).get("return", "?")
+        out.append((name, str(kind)))
+    return out
 
 
 def encode(prepared: PreparedMesh) -> list[memoryview]:
@@ -226,8 +244,7 @@ def _encode_value(value: Any, arrays: list[np.ndarray]) -> Any:
         fields = {"name": value.name, "pixels": value.pixels, "sampler": value.sampler,
                   "uv_transform": value.uv_transform}
     else:
-        fields = {f.name: getattr(value, f.name) for f in dataclasses.fields(cast(Any, value))
-                  if not f.name.startswith("_")}
+        fields = {name: getattr(value, name) for name, _ in _fields(type(value)) if not name.startswith("_")}
     return {"$d": name, "f": {k: _encode_value(v, arrays) for k, v in fields.items()}}
 
 

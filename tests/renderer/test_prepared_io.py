@@ -36,7 +36,7 @@ def entry(prepared: PreparedMesh) -> bytes:
 
 
 def assert_identical(a: Any, b: Any, where: str = "prepared") -> None:
-    """Every dataclass field of ``a`` and ``b``, recursively (an oracle that walks the
+    """Every dataclass field (or listed ``FIELDS`` attribute) of ``a`` and ``b``, recursively (an oracle that walks the
     objects, not the codec): arrays equal in dtype, shape and bytes, the rest ==."""
     if isinstance(a, np.ndarray):
         assert isinstance(b, np.ndarray) and (a.dtype, a.shape) == (b.dtype, b.shape), where
@@ -50,6 +50,10 @@ def assert_identical(a: Any, b: Any, where: str = "prepared") -> None:
                 assert_identical(a.pixels, b.pixels, f"{where}.pixels")
                 continue
             assert_identical(getattr(a, f.name), getattr(b, f.name), f"{where}.{f.name}")
+    elif hasattr(type(a), "FIELDS"):  # a slotted class that lists its attributes (MeshFeatures)
+        assert type(a) is type(b), where
+        for name in type(a).FIELDS:
+            assert_identical(getattr(a, name), getattr(b, name), f"{where}.{name}")
     elif isinstance(a, tuple):
         assert isinstance(b, tuple) and len(a) == len(b), where
         for i, (x, y) in enumerate(zip(a, b, strict=True)):
