@@ -37,7 +37,6 @@ import numpy as np
 
 from api_schemas.fill import FlatFill, GoochFill, LambertFill, ToonFill
 from api_schemas.lines import ImageSpace
-from renderer.camera import screen_box
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.gl.state import GLState, gl_state
 from renderer.plan import SilhouettePass, SurfacePlan
@@ -99,6 +98,31 @@ def gbuffer_in_fill(t: PassTarget, surface: SurfacePlan, sil: SilhouettePass | N
             and not surface.asset and surface.writes_depth)
 
 
+def _mesh_box(t: PassTarget, prepared: PreparedMesh, margin: int) -> tuple[int, int, int, int] | None:
+    """Framebuffer rectangle (x, y, w, h), GL's lower-left origin, holding every pixel the
+    mesh covers plus ``margin`` pixels; None (the whole frame) when a vertex lies behind the
+    eye.
+
+    The box of the projected vertices: with every vertex in front of the eye (w > 0) each
+    triangle projects inside its corners' box, clipped parts included. Tighter than the
+    projected bounding box (the bunny's 1024^2 frame: 46 % of the pixels instead of 76 %),
+    which is what the full-screen passes below cost by; one (n, 3) projection per call.
+    """
+    v = prepared.mesh.vertices
+    mvp = t.view.mvp
+    w = v @ mvp[3, :3].astype(np.float32) + np.float32(mvp[3, 3])
+    if len(v) == 0 or not (w > 1e-9).all():
+        return None
+    x = (v @ mvp[0, :3].astype(np.float32) + np.float32(mvp[0, 3])) / w
+    y = (v @ mvp[1, :3].astype(np.float32) + np.float32(mvp[1, 3])) / w
+    lo = (np.array([x.min(), y.min()], dtype=np.float64) * 0.5 + 0.5) * np.array(t.size)
+    hi = (np.array([x.max(), y.max()], dtype=np.float64) * 0.5 + 0.5) * np.array(t.size)
+    # float32 rounding is far below the one-pixel floor/ceil slack (margin >= 1)
+    x0, y0 = np.maximum(np.floor(lo).astype(int) - margin, 0)
+    x1, y1 = np.minimum(np.ceil(hi).astype(int) + margin, np.array(t.size))
+    return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))
+
+
 def _reach(sil: SilhouettePass) -> int:
     return int(math.ceil(sil.ink.width / 2 + 0.5))
 
@@ -113,7 +137,7 @@ def _depth_range(prepared: PreparedMesh, t: PassTarget) -> tuple[float, float]:
 def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass) -> None:
     """The G-buffer's background (w = -1) over everything later passes read: the crack box
     plus two pixels."""
-    clear_box = screen_box(t.view, prepared.mesh.bounds, t.size, 2 * _reach(sil) + 4)
+    clear_box = _mesh_box(t, prepared, 2 * _reach(sil) + 4)
     # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
     # after binding its framebuffer and reset to None after drawing.
     with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<")):
@@ -161,7 +185,7 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
     half = sil.ink.width / 2
     reach = _reach(sil)
     # Everything later passes read lies within the crack box plus two pixels.
-    crack_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 2)
+    crack_box = _mesh_box(t, prepared, 2 * reach + 2)
     if not gbuffer_drawn:
         g = programs["image_space_gbuffer"]
         write_matrix(g, "u_mvp", view.mvp)
@@ -195,6 +219,6 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
     uniform(ink, "u_color").value = sil.ink.rgba
     buffers.cracks.use(location=0)
     with t.state(GLState(depth_test=False, depth_write=False, blend=True)):
-        ctx.scissor = screen_box(view, prepared.mesh.bounds, t.size, reach + 1)
+        ctx.scissor = _mesh_box(t, prepared, reach + 1)
         _fullscreen(ctx, ink)
         ctx.scissor = None
