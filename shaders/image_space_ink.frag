@@ -3,7 +3,7 @@
 // segment x = q.x + 1/2, |y - q.y| <= 1/2 (above: the same, transposed); coverage is a
 // one-pixel ramp on the distance to the nearest one, as line_aa.glsl's strokes.
 // Pixels whose window holds no crack at all are dropped first, from mip level u_skip_level
-// (texels at least 2 u_reach + 1 pixels wide, so the window spans at most 2 x 2 of them).
+// (texels at least 2 u_reach pixels wide, so the window spans at most 2 x 2 of them).
 #include "line_aa.glsl"
 uniform sampler2D u_cracks;
 uniform float u_half_width;  // pixels
@@ -25,16 +25,19 @@ void main() {
                  + texelFetch(u_cracks, ivec2(b.x, a.y), u_skip_level).rg;
         if (any.r + any.g <= 0.0) discard;
     }
-    float best = 1e9;
+    // Squared distances, one square root at the end (sqrt is monotonic: the same minimum).
+    float best = 1e18;
     for (int y = lo.y; y <= hi.y; ++y) {
         for (int x = lo.x; x <= hi.x; ++x) {
             vec2 c = texelFetch(u_cracks, ivec2(x, y), 0).rg;
             vec2 d = vec2(x - p.x, y - p.y);
-            if (c.r > 0.5) best = min(best, length(vec2(abs(d.x + 0.5), max(abs(d.y) - 0.5, 0.0))));
-            if (c.g > 0.5) best = min(best, length(vec2(max(abs(d.x) - 0.5, 0.0), abs(d.y + 0.5))));
+            vec2 right = vec2(abs(d.x + 0.5), max(abs(d.y) - 0.5, 0.0));
+            vec2 up = vec2(max(abs(d.x) - 0.5, 0.0), abs(d.y + 0.5));
+            if (c.r > 0.5) best = min(best, dot(right, right));
+            if (c.g > 0.5) best = min(best, dot(up, up));
         }
     }
-    float coverage = stroke_coverage(best, u_half_width);
+    float coverage = stroke_coverage(sqrt(best), u_half_width);
     if (coverage <= 0.0) discard;
     out_color = vec4(u_color.rgb, u_color.a * coverage);
 }

@@ -67,6 +67,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_hatch_{space}_wire": ProgramSpec("hatch.vert", f"hatch_{space}.frag", defines=_WIRE_TEXTURE)
        for space in _HATCH},
     "lines": ProgramSpec("lines.vert", "lines.frag", "lines.geom"),
+    # the same without discard, for line passes that blend and write no depth or stencil
+    "lines_blend": ProgramSpec("lines.vert", "lines.frag", "lines.geom", defines=(("BLEND_ONLY", "1"),)),
     "lines_level": ProgramSpec("lines.vert", "lines_level.frag", "lines.geom"),  # hidden lines by level
     "peel": ProgramSpec("item.vert", "peel.frag"),
     "stroke": ProgramSpec("stroke.vert", "stroke.frag"),  # styled strokes from the vector drawing  # depth layers with face ids (occlusion levels)

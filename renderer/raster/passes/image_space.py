@@ -45,7 +45,8 @@ from renderer.raster.target import PassTarget
 
 _BUFFER_CACHE = 2  # sizes kept per context
 # The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
-# crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3).
+# crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3): widths up to
+# 7 px (reach 4).
 _SKIP_LEVELS = 3
 _GBUFFER_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
@@ -206,7 +207,9 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
         ctx.scissor = crack_box
         _fullscreen(ctx, c)
         ctx.scissor = None
-    skip = max(0, math.ceil(math.log2(2 * reach + 1)))
+    # Level L's texels are 2^L pixels wide; a window of 2 reach + 1 pixels spans at most two
+    # of them per axis once 2^L >= 2 reach (floor(x + 2 reach / 2^L) - floor(x) <= 1).
+    skip = max(0, math.ceil(math.log2(2 * reach)))
     if skip <= _SKIP_LEVELS:
         buffers.cracks.build_mipmaps(0, skip)
 

@@ -66,12 +66,15 @@ def back_face_edges(features: MeshFeatures, facing: np.ndarray, nv: np.ndarray) 
 def draw_backface_lines(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass,
                         offset: PolygonOffset) -> None:
     """Back-face edges as lines of ``sil.ink``, depth-tested ``<=`` and pulled toward the
-    viewer by ``offset`` (factor scaled by the line's reach, as the fill's push)."""
+    viewer by ``offset`` (factor scaled by the line's reach, as the fill's push).
+
+    Most of each line's quad lies behind the front faces: the program that never discards
+    (``lines_blend``) lets those fragments be rejected before shading."""
     nv = view_cosines(t.view, prepared.features.face_normals, prepared.centroids)
     edges = back_face_edges(prepared.features, nv > 0, nv)  # the sign is front_facing's test
     reach = sil.ink.width / 2 + 1
     with t.state(line_state("<=", polygon_offset=(-offset.factor * reach, -offset.units))):
-        draw_edges(t, edges, LineStroke.of(sil.ink))
+        draw_edges(t, edges, LineStroke.of(sil.ink), program="lines_blend")
 
 
 def draw_backface_fill(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass) -> None:
