@@ -2,16 +2,22 @@
 
 Beyond the lecture. Three steps, in buffers of the target's own framebuffer size:
 
-1. G-buffer: the surface into an RGBA32F texture, ``xyz`` the view-space *face* normal
+1. G-buffer: the surface into an RGBA16F texture, ``xyz`` the view-space *face* normal
    (from screen derivatives of the position, so crease-split shading normals play no part)
    and ``w`` the view depth as a fraction of the bounding-sphere diameter; the clear value
    ``w = -1`` marks the background.
 2. Cracks: between each pixel and its right and upper neighbours, a discontinuity is a
    depth jump over ``depth_threshold``, a normal turn over ``normal_threshold`` degrees, or
-   object against background. One RG8 texel per pixel flags the two cracks.
+   object against background. Two flags per pixel, packed 4 x 4 pixels to an R32UI word:
+   one fragment per word (a sixteenth of the fragments, each G-buffer texel fetched
+   25 / 16 times instead of 3), and the ink's window of up to 8 px spans at most 2 x 2
+   words, whose OR drops the pixels with no crack near (no mipmaps to build).
 3. Ink: each target pixel takes the distance to the nearest flagged crack (unit segments
    between pixels) within ``width / 2`` and blends ``color`` with a one-pixel ramp, so the
    line is centred on the discontinuity, ``width`` wide and antialiased.
+
+Steps 2 and 3 are scissored to the box of the mesh's projected vertices plus what each
+reads around it (:func:`_mesh_box`).
 
 Where the frame is single-sampled and the fill a flat, lambert, toon or gooch fill in a
 uniform color that writes depth, step 1 is the fill's own second output (``fill_<mode>_gbuf``
@@ -44,10 +50,7 @@ from renderer.prepared import PreparedMesh
 from renderer.raster.target import PassTarget
 
 _BUFFER_CACHE = 2  # sizes kept per context
-# The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
-# crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3): widths up to
-# 7 px (reach 4).
-_SKIP_LEVELS = 3
+_BLOCK = 4  # pixels per crack word, each way (image_space_cracks.frag)
 _GBUFFER_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 
@@ -58,17 +61,16 @@ class ImageBuffers:
     gbuffer: moderngl.Texture  # RGBA16F: view-space face normal, depth fraction (-1 = none)
     depth: moderngl.Renderbuffer
     g_fbo: moderngl.Framebuffer
-    cracks: moderngl.Texture  # RG8: crack to the right (r), crack above (g); mipmapped
+    cracks: moderngl.Texture  # R32UI, one texel per 4 x 4 pixels: 2 flags per pixel
     c_fbo: moderngl.Framebuffer
 
     @staticmethod
     def make(ctx: moderngl.Context, size: tuple[int, int]) -> ImageBuffers:
         gbuffer = ctx.texture(size, 4, dtype="f2")
         depth = ctx.depth_renderbuffer(size)
-        cracks = ctx.texture(size, 2, dtype="f1")
+        cracks = ctx.texture(_blocks(size), 1, dtype="u4")
         for texture in (gbuffer, cracks):
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        cracks.build_mipmaps(0, _SKIP_LEVELS)
         g_fbo = ctx.framebuffer(color_attachments=[gbuffer], depth_attachment=depth)
         c_fbo = ctx.framebuffer(color_attachments=[cracks])
         return ImageBuffers(gbuffer, depth, g_fbo, cracks, c_fbo)
@@ -77,6 +79,20 @@ class ImageBuffers:
         """Release (the caller has bound another framebuffer)."""
         for obj in (self.g_fbo, self.c_fbo, self.gbuffer, self.depth, self.cracks):
             obj.release()
+
+
+def _blocks(size: tuple[int, int]) -> tuple[int, int]:
+    """Crack words that cover ``size`` pixels."""
+    return (-(-size[0] // _BLOCK), -(-size[1] // _BLOCK))
+
+
+def _block_box(box: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
+    """The crack words holding the pixels of ``box`` (x, y, w, h); None stays None."""
+    if box is None:
+        return None
+    x, y, w, h = box
+    x0, y0 = x // _BLOCK, y // _BLOCK
+    return (x0, y0, -(-(x + w) // _BLOCK) - x0, -(-(y + h) // _BLOCK) - y0)
 
 
 def _image_buffers(t: PassTarget) -> ImageBuffers:
@@ -196,32 +212,37 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
         with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
             t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
 
-    # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
-    # the ink reads is of this frame).
+    # 2. Cracks, in the words over the mesh's screen box (the ink box plus the ink's reach:
+    # every flag the ink measures is of this frame; the other flags of a word it reads only
+    # keep a pixel from being dropped early).
     c = programs["image_space_cracks"]
     uniform(c, "u_gbuffer").value = 0
     uniform(c, "u_depth_threshold").value = style.depth_threshold
     uniform(c, "u_cos_normal").value = math.cos(math.radians(style.normal_threshold))
     buffers.gbuffer.use(location=0)
     with gl_state(ctx, buffers.c_fbo, GLState(depth_test=False)):
-        ctx.scissor = crack_box
+        ctx.scissor = _block_box(crack_box)
         _fullscreen(ctx, c)
         ctx.scissor = None
-    # Level L's texels are 2^L pixels wide; a window of 2 reach + 1 pixels spans at most two
-    # of them per axis once 2^L >= 2 reach (floor(x + 2 reach / 2^L) - floor(x) <= 1).
-    skip = max(0, math.ceil(math.log2(2 * reach)))
-    if skip <= _SKIP_LEVELS:
-        buffers.cracks.build_mipmaps(0, skip)
 
     # 3. Ink into the target.
     ink = programs["image_space_ink"]
     uniform(ink, "u_cracks").value = 0
     uniform(ink, "u_half_width").value = half
     uniform(ink, "u_reach").value = reach
-    uniform(ink, "u_skip_level").value = skip if skip <= _SKIP_LEVELS else -1
+    uniform(ink, "u_last").value = (t.size[0] - 1, t.size[1] - 1)
     uniform(ink, "u_color").value = sil.ink.rgba
     buffers.cracks.use(location=0)
+    ink_box = _mesh_box(t, prepared, reach + 1)
+    bx, by, columns, rows = _block_box(ink_box) or (0, 0, *_blocks(t.size))
+    uniform(ink, "u_block0").value = (bx, by)
+    uniform(ink, "u_columns").value = max(columns, 1)
+    uniform(ink, "u_span").value = -(-reach // _BLOCK)
+    uniform(ink, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
     with t.state(GLState(depth_test=False, depth_write=False, blend=True)):
-        ctx.scissor = _mesh_box(t, prepared, reach + 1)
-        _fullscreen(ctx, ink)
+        ctx.scissor = ink_box
+        if columns * rows > 0:
+            vao = ctx.vertex_array(ink, [])
+            vao.render(moderngl.POINTS, vertices=columns * rows)
+            vao.release()
         ctx.scissor = None
