@@ -51,6 +51,7 @@ from renderer.raster.target import PassTarget
 
 _BUFFER_CACHE = 2  # sizes kept per context
 _BLOCK = 4  # pixels per crack word, each way (image_space_cracks.frag)
+_GROUP = 2  # crack words per point of the ink pass, each way (image_space_ink.geom)
 _GBUFFER_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 
@@ -86,13 +87,14 @@ def _blocks(size: tuple[int, int]) -> tuple[int, int]:
     return (-(-size[0] // _BLOCK), -(-size[1] // _BLOCK))
 
 
-def _block_box(box: tuple[int, int, int, int] | None) -> tuple[int, int, int, int] | None:
-    """The crack words holding the pixels of ``box`` (x, y, w, h); None stays None."""
+def _block_box(box: tuple[int, int, int, int] | None, block: int = _BLOCK) -> tuple[int, int, int, int] | None:
+    """The blocks of ``block`` x ``block`` pixels holding the pixels of ``box`` (x, y, w, h),
+    as (x, y, w, h) in blocks; None stays None."""
     if box is None:
         return None
     x, y, w, h = box
-    x0, y0 = x // _BLOCK, y // _BLOCK
-    return (x0, y0, -(-(x + w) // _BLOCK) - x0, -(-(y + h) // _BLOCK) - y0)
+    x0, y0 = x // block, y // block
+    return (x0, y0, -(-(x + w) // block) - x0, -(-(y + h) // block) - y0)
 
 
 def _image_buffers(t: PassTarget) -> ImageBuffers:
@@ -234,8 +236,9 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
     uniform(ink, "u_color").value = sil.ink.rgba
     buffers.cracks.use(location=0)
     ink_box = _mesh_box(t, prepared, reach + 1)
-    bx, by, columns, rows = _block_box(ink_box) or (0, 0, *_blocks(t.size))
-    uniform(ink, "u_block0").value = (bx, by)
+    group = _BLOCK * _GROUP
+    gx, gy, columns, rows = _block_box(ink_box or (0, 0, *t.size), group) or (0, 0, 0, 0)
+    uniform(ink, "u_group0").value = (gx, gy)
     uniform(ink, "u_columns").value = max(columns, 1)
     uniform(ink, "u_span").value = -(-reach // _BLOCK)
     uniform(ink, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
