@@ -3,9 +3,10 @@
 // segment x = q.x + 1/2, |y - q.y| <= 1/2 (above: the same, transposed); coverage is a
 // one-pixel ramp on the distance to the nearest one, as line_aa.glsl's strokes.
 // The flags come in words of 4 x 4 pixels (image_space_cracks.frag): the window of
-// 2 u_reach + 1 pixels spans a few of them, words of zero are passed over, and only the
+// 2 u_reach + 1 pixels spans a few of them, words with no flag in it are passed over, and only the
 // words with a crack near are drawn at all (image_space_ink.geom).
 #include "line_aa.glsl"
+#include "crack_words.glsl"
 uniform usampler2D u_cracks;
 uniform float u_half_width;  // pixels
 uniform int u_reach;         // pixels searched each side: ceil(u_half_width + 1/2)
@@ -27,10 +28,10 @@ void main() {
     float best = 1e18;
     for (int by = b0.y; by <= b1.y; ++by) {
         for (int bx = b0.x; bx <= b1.x; ++bx) {
-            uint word = word_at(ivec2(bx, by));
-            if (word == 0u) continue;
             ivec2 q0 = max(ivec2(bx, by) * 4, lo);
             ivec2 q1 = min(ivec2(bx, by) * 4 + 3, hi);
+            uint word = word_at(ivec2(bx, by)) & pixel_mask(q0 & 3, q1 & 3);
+            if (word == 0u) continue;  // no crack of this word in the window
             for (int y = q0.y; y <= q1.y; ++y) {
                 for (int x = q0.x; x <= q1.x; ++x) {
                     uint flags = word >> uint(2 * (4 * (y & 3) + (x & 3)));

@@ -13,6 +13,8 @@ uniform int u_span;   // words: ceil(u_reach / 4)
 uniform vec2 u_viewport;  // frame size in pixels
 flat in ivec2 v_group[];
 
+#include "crack_words.glsl"
+
 const int GROUP = 2;  // words per group, each way (image_space.py's _GROUP)
 
 // OR of the words in [lo, hi], clamped to the texture.
@@ -27,16 +29,6 @@ uint any_in(ivec2 lo, ivec2 hi) {
         }
     }
     return any;
-}
-
-// The bits of the pixels (i, j) of a word with lo <= (i, j) <= hi (0..3 each): two bits a
-// pixel at 2 (4 j + i), so a row of 4 pixels is one byte.
-uint pixel_mask(ivec2 lo, ivec2 hi) {
-    if (lo.x > hi.x || lo.y > hi.y) return 0u;
-    uint row = (0xFFu >> uint(2 * (3 - hi.x))) & (0xFFu << uint(2 * lo.x));
-    uint mask = 0u;
-    for (int j = lo.y; j <= hi.y; ++j) mask |= row << uint(8 * j);
-    return mask;
 }
 
 // Whether a crack is flagged within u_reach pixels of word b's 4 x 4 pixels.

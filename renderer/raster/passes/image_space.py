@@ -10,11 +10,14 @@ Beyond the lecture. Three steps, in buffers of the target's own framebuffer size
    depth jump over ``depth_threshold``, a normal turn over ``normal_threshold`` degrees, or
    object against background. Two flags per pixel, packed 4 x 4 pixels to an R32UI word:
    one fragment per word (a sixteenth of the fragments, each G-buffer texel fetched
-   25 / 16 times instead of 3), and the ink's window of up to 8 px spans at most 2 x 2
-   words, whose OR drops the pixels with no crack near (no mipmaps to build).
+   25 / 16 times instead of 3; the cheap tests of all 32 pairs without branching, the
+   extrapolated depth test only for the pairs a depth jump leaves open).
 3. Ink: each target pixel takes the distance to the nearest flagged crack (unit segments
    between pixels) within ``width / 2`` and blends ``color`` with a one-pixel ramp, so the
-   line is centred on the discontinuity, ``width`` wide and antialiased.
+   line is centred on the discontinuity, ``width`` wide and antialiased. Drawn as quads
+   over the crack words that have a flag within reach of their pixels only (a point per
+   2 x 2 words, ``image_space_ink.geom``): no fragment is made far from a line, and no
+   mipmap of the flags is built to find them.
 
 Steps 2 and 3 are scissored to the box of the mesh's projected vertices plus what each
 reads around it (:func:`_mesh_box`).
