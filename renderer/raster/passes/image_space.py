@@ -156,13 +156,17 @@ def _depth_range(prepared: PreparedMesh, t: PassTarget) -> tuple[float, float]:
     return float(-center - diameter / 2), float(1.0 / diameter)
 
 
-def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass) -> None:
+def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass, *,
+                   depth: bool) -> None:
     """The G-buffer's background (w = -1) over everything later passes read: the crack box
-    plus two pixels."""
+    plus two pixels. ``depth``: its depth buffer too (the separate G-buffer pass's; the
+    fill's second output tests against the target's own, and clearing it too cost as much
+    again)."""
     clear_box = _mesh_box(t, prepared, 2 * _reach(sil) + 4)
     # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
-    # after binding its framebuffer and reset to None after drawing.
-    with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<")):
+    # after binding its framebuffer and reset to None after drawing. glClear leaves what the
+    # depth mask masks.
+    with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<", depth_write=depth)):
         t.ctx.scissor = None
         buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
 
@@ -186,7 +190,7 @@ def gbuffer_fill_target(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePa
     if t.with_color is None:
         raise ValueError("this target takes no second color attachment")
     buffers = _image_buffers(t)  # made while t.fbo is bound: moderngl re-binds it
-    _clear_gbuffer(t, prepared, buffers, sil)
+    _clear_gbuffer(t, prepared, buffers, sil, depth=False)
     both = t.with_color(buffers.gbuffer)
     try:
         yield replace(t, fbo=both)
@@ -213,7 +217,7 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
         write_matrix(g, "u_mvp", view.mvp)
         write_matrix(g, "u_view", view.view)
         _gbuffer_uniforms(g, t, prepared, "u_orthographic")
-        _clear_gbuffer(t, prepared, buffers, sil)
+        _clear_gbuffer(t, prepared, buffers, sil, depth=True)
         with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
             t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
 
