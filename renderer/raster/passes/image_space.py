@@ -2,16 +2,25 @@
 
 Beyond the lecture. Three steps, in buffers of the target's own framebuffer size:
 
-1. G-buffer: the surface into an RGBA32F texture, ``xyz`` the view-space *face* normal
+1. G-buffer: the surface into an RGBA16F texture, ``xyz`` the view-space *face* normal
    (from screen derivatives of the position, so crease-split shading normals play no part)
    and ``w`` the view depth as a fraction of the bounding-sphere diameter; the clear value
    ``w = -1`` marks the background.
 2. Cracks: between each pixel and its right and upper neighbours, a discontinuity is a
    depth jump over ``depth_threshold``, a normal turn over ``normal_threshold`` degrees, or
-   object against background. One RG8 texel per pixel flags the two cracks.
+   object against background. Two flags per pixel, packed 4 x 4 pixels to an R32UI word:
+   one fragment per word (a sixteenth of the fragments, each G-buffer texel fetched
+   25 / 16 times instead of 3; the cheap tests of all 32 pairs without branching, the
+   extrapolated depth test only for the pairs a depth jump leaves open).
 3. Ink: each target pixel takes the distance to the nearest flagged crack (unit segments
    between pixels) within ``width / 2`` and blends ``color`` with a one-pixel ramp, so the
-   line is centred on the discontinuity, ``width`` wide and antialiased.
+   line is centred on the discontinuity, ``width`` wide and antialiased. Drawn as quads
+   over the crack words that have a flag within reach of their pixels only (a point per
+   2 x 2 words, ``image_space_ink.geom``): no fragment is made far from a line, and no
+   mipmap of the flags is built to find them.
+
+Steps 2 and 3 are scissored to the box of the mesh's projected vertices plus what each
+reads around it (:func:`_mesh_box`).
 
 Where the frame is single-sampled and the fill a flat, lambert, toon or gooch fill in a
 uniform color that writes depth, step 1 is the fill's own second output (``fill_<mode>_gbuf``
@@ -37,7 +46,6 @@ import numpy as np
 
 from api_schemas.fill import FlatFill, GoochFill, LambertFill, ToonFill
 from api_schemas.lines import ImageSpace
-from renderer.camera import screen_box
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.gl.state import GLState, gl_state
 from renderer.plan import SilhouettePass, SurfacePlan
@@ -45,9 +53,8 @@ from renderer.prepared import PreparedMesh
 from renderer.raster.target import PassTarget
 
 _BUFFER_CACHE = 2  # sizes kept per context
-# The ink pass skips pixels whose neighbourhood has no crack, looked up in a mip level of the
-# crack buffer (any crack leaves a nonzero mean: 255 / 4^L >= 4 up to level 3).
-_SKIP_LEVELS = 3
+_BLOCK = 4  # pixels per crack word, each way (image_space_cracks.frag)
+_GROUP = 2  # crack words per point of the ink pass, each way (image_space_ink.geom)
 _GBUFFER_FILLS = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 
@@ -58,17 +65,16 @@ class ImageBuffers:
     gbuffer: moderngl.Texture  # RGBA16F: view-space face normal, depth fraction (-1 = none)
     depth: moderngl.Renderbuffer
     g_fbo: moderngl.Framebuffer
-    cracks: moderngl.Texture  # RG8: crack to the right (r), crack above (g); mipmapped
+    cracks: moderngl.Texture  # R32UI, one texel per 4 x 4 pixels: 2 flags per pixel
     c_fbo: moderngl.Framebuffer
 
     @staticmethod
     def make(ctx: moderngl.Context, size: tuple[int, int]) -> ImageBuffers:
         gbuffer = ctx.texture(size, 4, dtype="f2")
         depth = ctx.depth_renderbuffer(size)
-        cracks = ctx.texture(size, 2, dtype="f1")
+        cracks = ctx.texture(_blocks(size), 1, dtype="u4")
         for texture in (gbuffer, cracks):
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        cracks.build_mipmaps(0, _SKIP_LEVELS)
         g_fbo = ctx.framebuffer(color_attachments=[gbuffer], depth_attachment=depth)
         c_fbo = ctx.framebuffer(color_attachments=[cracks])
         return ImageBuffers(gbuffer, depth, g_fbo, cracks, c_fbo)
@@ -77,6 +83,21 @@ class ImageBuffers:
         """Release (the caller has bound another framebuffer)."""
         for obj in (self.g_fbo, self.c_fbo, self.gbuffer, self.depth, self.cracks):
             obj.release()
+
+
+def _blocks(size: tuple[int, int]) -> tuple[int, int]:
+    """Crack words that cover ``size`` pixels."""
+    return (-(-size[0] // _BLOCK), -(-size[1] // _BLOCK))
+
+
+def _block_box(box: tuple[int, int, int, int] | None, block: int = _BLOCK) -> tuple[int, int, int, int] | None:
+    """The blocks of ``block`` x ``block`` pixels holding the pixels of ``box`` (x, y, w, h),
+    as (x, y, w, h) in blocks; None stays None."""
+    if box is None:
+        return None
+    x, y, w, h = box
+    x0, y0 = x // block, y // block
+    return (x0, y0, -(-(x + w) // block) - x0, -(-(y + h) // block) - y0)
 
 
 def _image_buffers(t: PassTarget) -> ImageBuffers:
@@ -99,6 +120,31 @@ def gbuffer_in_fill(t: PassTarget, surface: SurfacePlan, sil: SilhouettePass | N
             and not surface.asset and surface.writes_depth)
 
 
+def _mesh_box(t: PassTarget, prepared: PreparedMesh, margin: int) -> tuple[int, int, int, int] | None:
+    """Framebuffer rectangle (x, y, w, h), GL's lower-left origin, holding every pixel the
+    mesh covers plus ``margin`` pixels; None (the whole frame) when a vertex lies behind the
+    eye.
+
+    The box of the projected vertices: with every vertex in front of the eye (w > 0) each
+    triangle projects inside its corners' box, clipped parts included. Tighter than the
+    projected bounding box (the bunny's 1024^2 frame: 46 % of the pixels instead of 76 %),
+    which is what the full-screen passes below cost by; one (n, 3) projection per call.
+    """
+    v = prepared.mesh.vertices
+    mvp = t.view.mvp
+    w = v @ mvp[3, :3].astype(np.float32) + np.float32(mvp[3, 3])
+    if len(v) == 0 or not (w > 1e-9).all():
+        return None
+    x = (v @ mvp[0, :3].astype(np.float32) + np.float32(mvp[0, 3])) / w
+    y = (v @ mvp[1, :3].astype(np.float32) + np.float32(mvp[1, 3])) / w
+    lo = (np.array([x.min(), y.min()], dtype=np.float64) * 0.5 + 0.5) * np.array(t.size)
+    hi = (np.array([x.max(), y.max()], dtype=np.float64) * 0.5 + 0.5) * np.array(t.size)
+    # float32 rounding is far below the one-pixel floor/ceil slack (margin >= 1)
+    x0, y0 = np.maximum(np.floor(lo).astype(int) - margin, 0)
+    x1, y1 = np.minimum(np.ceil(hi).astype(int) + margin, np.array(t.size))
+    return (int(x0), int(y0), max(int(x1 - x0), 0), max(int(y1 - y0), 0))
+
+
 def _reach(sil: SilhouettePass) -> int:
     return int(math.ceil(sil.ink.width / 2 + 0.5))
 
@@ -110,13 +156,17 @@ def _depth_range(prepared: PreparedMesh, t: PassTarget) -> tuple[float, float]:
     return float(-center - diameter / 2), float(1.0 / diameter)
 
 
-def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass) -> None:
+def _clear_gbuffer(t: PassTarget, prepared: PreparedMesh, buffers: ImageBuffers, sil: SilhouettePass, *,
+                   depth: bool) -> None:
     """The G-buffer's background (w = -1) over everything later passes read: the crack box
-    plus two pixels."""
-    clear_box = screen_box(t.view, prepared.mesh.bounds, t.size, 2 * _reach(sil) + 4)
+    plus two pixels. ``depth``: its depth buffer too (the separate G-buffer pass's; the
+    fill's second output tests against the target's own, and clearing it too cost as much
+    again)."""
+    clear_box = _mesh_box(t, prepared, 2 * _reach(sil) + 4)
     # moderngl keeps a scissor per framebuffer (ctx.scissor is the bound one's): each is set
-    # after binding its framebuffer and reset to None after drawing.
-    with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<")):
+    # after binding its framebuffer and reset to None after drawing. glClear leaves what the
+    # depth mask masks.
+    with gl_state(t.ctx, buffers.g_fbo, GLState(depth_func="<", depth_write=depth)):
         t.ctx.scissor = None
         buffers.g_fbo.clear(0.0, 0.0, 0.0, -1.0, depth=1.0, viewport=clear_box)
 
@@ -140,7 +190,7 @@ def gbuffer_fill_target(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePa
     if t.with_color is None:
         raise ValueError("this target takes no second color attachment")
     buffers = _image_buffers(t)  # made while t.fbo is bound: moderngl re-binds it
-    _clear_gbuffer(t, prepared, buffers, sil)
+    _clear_gbuffer(t, prepared, buffers, sil, depth=False)
     both = t.with_color(buffers.gbuffer)
     try:
         yield replace(t, fbo=both)
@@ -161,40 +211,48 @@ def draw_image_space(t: PassTarget, prepared: PreparedMesh, style: ImageSpace, s
     half = sil.ink.width / 2
     reach = _reach(sil)
     # Everything later passes read lies within the crack box plus two pixels.
-    crack_box = screen_box(view, prepared.mesh.bounds, t.size, 2 * reach + 2)
+    crack_box = _mesh_box(t, prepared, 2 * reach + 2)
     if not gbuffer_drawn:
         g = programs["image_space_gbuffer"]
         write_matrix(g, "u_mvp", view.mvp)
         write_matrix(g, "u_view", view.view)
         _gbuffer_uniforms(g, t, prepared, "u_orthographic")
-        _clear_gbuffer(t, prepared, buffers, sil)
+        _clear_gbuffer(t, prepared, buffers, sil, depth=True)
         with gl_state(ctx, buffers.g_fbo, GLState(depth_func="<")):
             t.gpu.surface_vao(g).render(moderngl.TRIANGLES)
 
-    # 2. Cracks, within the mesh's screen box (the ink box plus the ink's reach: every crack
-    # the ink reads is of this frame).
+    # 2. Cracks, in the words over the mesh's screen box (the ink box plus the ink's reach:
+    # every flag the ink measures is of this frame; the other flags of a word it reads only
+    # keep a pixel from being dropped early).
     c = programs["image_space_cracks"]
     uniform(c, "u_gbuffer").value = 0
     uniform(c, "u_depth_threshold").value = style.depth_threshold
     uniform(c, "u_cos_normal").value = math.cos(math.radians(style.normal_threshold))
     buffers.gbuffer.use(location=0)
     with gl_state(ctx, buffers.c_fbo, GLState(depth_test=False)):
-        ctx.scissor = crack_box
+        ctx.scissor = _block_box(crack_box)
         _fullscreen(ctx, c)
         ctx.scissor = None
-    skip = max(0, math.ceil(math.log2(2 * reach + 1)))
-    if skip <= _SKIP_LEVELS:
-        buffers.cracks.build_mipmaps(0, skip)
 
     # 3. Ink into the target.
     ink = programs["image_space_ink"]
     uniform(ink, "u_cracks").value = 0
     uniform(ink, "u_half_width").value = half
     uniform(ink, "u_reach").value = reach
-    uniform(ink, "u_skip_level").value = skip if skip <= _SKIP_LEVELS else -1
+    uniform(ink, "u_last").value = (t.size[0] - 1, t.size[1] - 1)
     uniform(ink, "u_color").value = sil.ink.rgba
     buffers.cracks.use(location=0)
+    ink_box = _mesh_box(t, prepared, reach + 1)
+    group = _BLOCK * _GROUP
+    gx, gy, columns, rows = _block_box(ink_box or (0, 0, *t.size), group) or (0, 0, 0, 0)
+    uniform(ink, "u_group0").value = (gx, gy)
+    uniform(ink, "u_columns").value = max(columns, 1)
+    uniform(ink, "u_span").value = -(-reach // _BLOCK)
+    uniform(ink, "u_viewport").value = (float(t.size[0]), float(t.size[1]))
     with t.state(GLState(depth_test=False, depth_write=False, blend=True)):
-        ctx.scissor = screen_box(view, prepared.mesh.bounds, t.size, reach + 1)
-        _fullscreen(ctx, ink)
+        ctx.scissor = ink_box
+        if columns * rows > 0:
+            vao = ctx.vertex_array(ink, [])
+            vao.render(moderngl.POINTS, vertices=columns * rows)
+            vao.release()
         ctx.scissor = None
