@@ -37,7 +37,9 @@ from pathlib import Path
 import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from http_bench import BUNNY, free_port, wait_ready  # noqa: E402
+from http_bench import MESHES, free_port, wait_ready  # noqa: E402
+
+BUNNY = MESHES / "stanford-bunny.obj"
 from mesh_growth import noisy_sphere  # noqa: E402
 
 
