@@ -33,6 +33,13 @@ class View:
         return self.proj @ self.view
 
 
+def sphere_ahead(view: View, center: np.ndarray, radius: float) -> bool:
+    """Whether the sphere lies wholly in front of the eye, beyond the near plane the camera
+    puts there (nothing of it clipped, the eye outside it)."""
+    depth = -(view.view @ np.append(np.asarray(center, dtype=np.float64), 1.0))[2]
+    return bool(depth - radius * _DEPTH_PAD > 0)
+
+
 def look_at(eye: np.ndarray, target: np.ndarray, up: np.ndarray) -> Matrix4:
     f = target - eye
     f = f / np.linalg.norm(f)

@@ -81,6 +81,30 @@ class PreparedMesh:
         return FacingTest.of(self.features, self.centroids, self.manifold)
 
     @cached_property
+    def closed_outward(self) -> bool:
+        """Whether the surface is closed (every edge on exactly two faces), consistently wound
+        and wound outward (positive volume): then, seen from outside, every back face lies
+        behind a front face, and an opaque fill may cull back faces without changing a pixel.
+        Made on first use, by the fill pass."""
+        f = self.features
+        if len(f.edges) == 0 or not bool((f.edge_face_count == 2).all()):
+            return False
+        faces = self.mesh.faces
+        forward = []
+        for side in (0, 1):  # does each of the edge's two faces run v0 -> v1?
+            rows = faces[f.edge_faces[:, side]]
+            at = np.argmax(rows == f.edges[:, :1], axis=1)  # where v0 sits in the face
+            forward.append(rows[np.arange(len(rows)), (at + 1) % 3] == f.edges[:, 1])
+        if not bool((forward[0] != forward[1]).all()):
+            return False
+        v = self.mesh.vertices.astype(np.float64) - self.center
+        volume = 0.0
+        for start in range(0, len(faces), 1 << 17):  # blocks: no (f, 3, 3) float64 copy at once
+            tri = v[faces[start:start + (1 << 17)]]
+            volume += float(np.einsum("ij,ij->", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])))
+        return volume > 0
+
+    @cached_property
     def edge_length(self) -> float:
         """Mean edge length, mesh units (made on first use)."""
         e = self.features.edges

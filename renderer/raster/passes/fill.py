@@ -9,7 +9,8 @@ import numpy as np
 
 from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
 from api_schemas.lines import ImageSpace, TextureSilhouette
-from renderer.camera import View
+from renderer.camera import View, sphere_ahead
+from renderer.gl.appearance import GpuAppearance
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import HatchPlan, Ink, SilhouettePass, SurfacePlan
@@ -81,12 +82,13 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
     elif carried is not None:
         bind_gbuffer_output(t, prepared, program)
     depth_only = isinstance(fill, NoFill)
+    look = t.gpu.appearance() if surface.asset else None
     state = GLState(depth_func="<", depth_write=surface.writes_depth,
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
-                    polygon_offset=(surface.offset.factor, surface.offset.units))
+                    polygon_offset=(surface.offset.factor, surface.offset.units),
+                    cull="back" if _back_faces_hidden(t, prepared, surface, look) else "none")
     with t.state(state):
-        if surface.asset:
-            look = t.gpu.appearance()
+        if look is not None:
             masked = None
             if look.masked:  # MASK materials only: the discard costs the early depth test
                 masked = fill_program(t.programs, fill, wire=wire is not None, asset=True,
@@ -104,6 +106,18 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
                               corners=wire is not None).render(moderngl.TRIANGLES)
     for obj in release:
         obj.release()
+
+
+def _back_faces_hidden(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan,
+                       look: GpuAppearance | None) -> bool:
+    """Whether no back face can show: a closed, outward-wound surface seen from outside
+    (every sample a back face covers, a nearer front face covers too), filled with depth
+    writes, no texel discarded (a MASK material would open holes). Culling back faces then
+    changes no pixel and saves their rasterisation. The texture wireframe's pass is left as
+    it was."""
+    if not surface.writes_depth or surface.method == "texture_wireframe" or (look is not None and look.masked):
+        return False
+    return prepared.closed_outward and sphere_ahead(t.view, prepared.center, prepared.radius)
 
 
 def set_fill_uniforms(

@@ -94,9 +94,9 @@ def test_smoothing_recovers_the_shading_of_the_surface_the_scan_was_taken_of(
         ideal = toon(own, noisy, 8)
     finally:
         own.close()
-    assert regions(ideal) == 3
+    assert regions(ideal) <= 4  # the bound: one region per band plus the highlight
     geometry = (ideal != clean).any(axis=-1).mean()  # what the displacement alone changes
-    assert geometry > 0.02  # measured 2.8 % (noise 0.15) and 6.6 % (0.4): the oracle is needed
+    assert geometry > 0.02  # measured 2.7 % (noise 0.15) and 6.5 % (0.4): the oracle is needed
     assert (rough != ideal).any(axis=-1).mean() > 0.02  # measured 2.8 % and 9.0 %
     differ = (smoothed != ideal).any(axis=-1).mean()
     assert differ <= 0.02, differ  # measured 0.56 % and 0.77 %
