@@ -30,6 +30,7 @@ class PreparedMesh:
     manifold: tuple[Edges, np.ndarray]  # manifold edges (k, 2) and their two faces (k, 2)
     material_boundary: Edges  # (k, 2) edges between materials or parts, view independent
     has_colors: bool  # the asset has colors of its own (what fill.source = auto uses)
+    closed_outward: bool = False  # closed, consistently wound outward: see is_closed_outward
     _smoothed: dict[int, np.ndarray] = field(default_factory=dict, repr=False)
 
     def shading_normals(self, smoothing: int) -> np.ndarray:
@@ -51,7 +52,8 @@ class PreparedMesh:
         mask = features.edge_face_count == 2
         manifold = (features.edges[mask], features.edge_faces[mask])
         boundary = material_boundary_edges(features, mesh.face_material, mesh.face_part)
-        return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh))
+        return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh),
+                            is_closed_outward(mesh, features, centroids, center))
 
     @cached_property
     def sides(self) -> NDArray[np.int32]:
@@ -81,30 +83,6 @@ class PreparedMesh:
         return FacingTest.of(self.features, self.centroids, self.manifold)
 
     @cached_property
-    def closed_outward(self) -> bool:
-        """Whether the surface is closed (every edge on exactly two faces), consistently wound
-        and wound outward (positive volume): then, seen from outside, every back face lies
-        behind a front face, and an opaque fill may cull back faces without changing a pixel.
-        Made on first use, by the fill pass."""
-        f = self.features
-        if len(f.edges) == 0 or not bool((f.edge_face_count == 2).all()):
-            return False
-        faces = self.mesh.faces
-        forward = []
-        for side in (0, 1):  # does each of the edge's two faces run v0 -> v1?
-            rows = faces[f.edge_faces[:, side]]
-            at = np.argmax(rows == f.edges[:, :1], axis=1)  # where v0 sits in the face
-            forward.append(rows[np.arange(len(rows)), (at + 1) % 3] == f.edges[:, 1])
-        if not bool((forward[0] != forward[1]).all()):
-            return False
-        v = self.mesh.vertices.astype(np.float64) - self.center
-        volume = 0.0
-        for start in range(0, len(faces), 1 << 17):  # blocks: no (f, 3, 3) float64 copy at once
-            tri = v[faces[start:start + (1 << 17)]]
-            volume += float(np.einsum("ij,ij->", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])))
-        return volume > 0
-
-    @cached_property
     def edge_length(self) -> float:
         """Mean edge length, mesh units (made on first use)."""
         e = self.features.edges
@@ -132,3 +110,23 @@ def has_colors(mesh: Mesh) -> bool:
     return mesh.corner_color is not None or any(
         m.texture is not None or m.base_color != (1.0, 1.0, 1.0, 1.0) for m in mesh.materials)
 
+
+
+def is_closed_outward(mesh: Mesh, features: MeshFeatures, centroids: Points, center: np.ndarray) -> bool:
+    """Whether the surface is closed (every edge on exactly two faces), consistently wound
+    (each edge run one way by one face, the other way by the other) and wound outward
+    (positive volume, by the divergence theorem over the faces): then, seen from outside,
+    every back face lies behind a front face, and an opaque fill may cull back faces.
+    1-D gathers only: ~0.1 s at 1.3M faces."""
+    if len(features.edges) == 0 or not bool((features.edge_face_count == 2).all()):
+        return False
+    columns = [np.ascontiguousarray(mesh.faces[:, k]) for k in range(3)]
+    v0, v1 = features.edges[:, 0], features.edges[:, 1]
+    forward = []
+    for side in (0, 1):  # does each of the edge's two faces run v0 -> v1?
+        a, b, c = (column[features.edge_faces[:, side]] for column in columns)
+        forward.append(((a == v0) & (b == v1)) | ((b == v0) & (c == v1)) | ((c == v0) & (a == v1)))
+    if not bool((forward[0] != forward[1]).all()):
+        return False
+    reach = np.einsum("ij,ij->i", features.face_normals, centroids - center.astype(np.float32))
+    return float(np.dot(features.face_areas.astype(np.float64), reach.astype(np.float64))) > 0
