@@ -30,13 +30,13 @@ import argparse
 import json
 import os
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tree_child import TreeChild
 
 ROOT = Path(__file__).resolve().parents[1]
 NOISE = 0.15  # × the mean edge length, radial, uniform in [-NOISE, NOISE]
@@ -94,31 +94,9 @@ def child() -> None:
         print(json.dumps(times), flush=True)
 
 
-class Tree:
-    """One code tree's child process."""
-
-    def __init__(self, label: str, tree: Path, size: int, extra_env: dict[str, str]) -> None:
-        env = {**os.environ, **extra_env, "PYTHONPATH": str(tree), "GROWTH_SIZE": str(size)}
-        self.label = label
-        self.proc = subprocess.Popen([sys.executable, str(Path(__file__).resolve()), "--child"], cwd=tree,
-                                     env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-        self.ask_line()
-
-    def ask_line(self, line: str | None = None) -> dict[str, Any]:
-        assert self.proc.stdin is not None and self.proc.stdout is not None
-        if line is not None:
-            self.proc.stdin.write(line + "\n")
-            self.proc.stdin.flush()
-        reply = self.proc.stdout.readline()
-        if not reply:
-            raise RuntimeError(f"{self.label}: the child process died (out of memory?)")
-        out: dict[str, Any] = json.loads(reply)
-        return out
-
-    def close(self) -> None:
-        assert self.proc.stdin is not None
-        self.proc.stdin.close()
-        self.proc.wait()
+def open_tree(label: str, root: Path, size: int, extra_env: dict[str, str]) -> TreeChild:
+    """One code tree's child process (:func:`child`)."""
+    return TreeChild(label, root, Path(__file__), [], {**extra_env, "GROWTH_SIZE": str(size)})
 
 
 def main() -> None:
@@ -137,14 +115,14 @@ def main() -> None:
         return
     meshes = {level: noisy_sphere(level, args.cache) for level in args.levels}
     extra_env = dict(item.split("=", 1) for item in args.child_env)
-    trees = [Tree("this tree", ROOT, args.size, extra_env)]
+    trees = [open_tree("this tree", ROOT, args.size, extra_env)]
     if args.baseline:
-        trees.insert(0, Tree("baseline", args.baseline.resolve(), args.size, extra_env))
+        trees.insert(0, open_tree("baseline", args.baseline.resolve(), args.size, extra_env))
     times: dict[tuple[str, int], list[dict[str, Any]]] = {(t.label, lv): [] for t in trees for lv in meshes}
     for _ in range(args.rounds):
         for level, path in meshes.items():
             for tree in trees:
-                times[tree.label, level].append(tree.ask_line(json.dumps(str(path))))
+                times[tree.label, level].append(tree.ask(str(path)))
     for tree in trees:
         tree.close()
     env_note = f", child env {' '.join(args.child_env)}" if args.child_env else ""

@@ -23,13 +23,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
 from typing import Any
+
+from tree_child import TreeChild
 
 ROOT = Path(__file__).resolve().parents[1]
 MESHES = ROOT.parent / "shared" / "meshes"
@@ -80,30 +80,9 @@ def child(size: int, cache: Path) -> None:
         print(json.dumps(time.perf_counter() - t), flush=True)
 
 
-class Tree:
-    """One code tree's child process."""
-
-    def __init__(self, label: str, tree: Path, size: int, cache: Path) -> None:
-        env = {**os.environ, "PYTHONPATH": str(tree)}
-        self.label = label
-        argv = [sys.executable, str(Path(__file__).resolve()), "--child", "--size", str(size), "--cache", str(cache)]
-        self.proc = subprocess.Popen(argv, cwd=tree, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-        self.ready = self.ask()
-
-    def ask(self, case: str | None = None) -> Any:
-        assert self.proc.stdin is not None and self.proc.stdout is not None
-        if case is not None:
-            self.proc.stdin.write(json.dumps(case) + "\n")
-            self.proc.stdin.flush()
-        reply = self.proc.stdout.readline()
-        if not reply:
-            raise RuntimeError(f"{self.label}: the child process died")
-        return json.loads(reply)
-
-    def close(self) -> None:
-        assert self.proc.stdin is not None
-        self.proc.stdin.close()
-        self.proc.wait()
+def open_tree(label: str, root: Path, size: int, cache: Path) -> TreeChild:
+    """One code tree's child process (:func:`child`)."""
+    return TreeChild(label, root, Path(__file__), ["--size", str(size), "--cache", str(cache)], {})
 
 
 def main() -> None:
@@ -119,9 +98,9 @@ def main() -> None:
         return
     for name in {m for m, _, _ in CASES.values()}:
         mesh_path(name, args.cache)  # made once, outside the timed children
-    trees = [Tree("this tree", ROOT, args.size, args.cache)]
+    trees = [open_tree("this tree", ROOT, args.size, args.cache)]
     if args.baseline:
-        trees.insert(0, Tree("baseline", args.baseline.resolve(), args.size, args.cache))
+        trees.insert(0, open_tree("baseline", args.baseline.resolve(), args.size, args.cache))
     for tree in trees:  # warm every case (loads, lazily computed features, JIT of shaders)
         for case in CASES:
             tree.ask(case)

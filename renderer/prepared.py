@@ -9,11 +9,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from renderer.contours import face_edges
-from renderer.features import MeshFeatures, compute_features, diffuse_normals, material_boundary_edges
+from renderer.features import MeshFeatures, compute_features, material_boundary_edges
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
 from renderer.segments import Segments
 from renderer.silhouettes import FacingTest
+from renderer.smoothing import diffuse_normals
 from renderer.triangles import BLOCK
 from renderer.types import Edges, Points
 
