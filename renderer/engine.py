@@ -139,7 +139,7 @@ class Renderer:
         which model file of a ``.zip`` upload holding several."""
         key = content_hash(data, detect_format(filename_or_format), model=model)
         entry = self.meshes.get_or_make(key, lambda: _Cached(PreparedMesh.build(load_mesh(
-            data, filename_or_format, max_faces=self.max_faces, max_bytes=self.max_bytes, model=model))))
+            data, filename_or_format, max_faces=self.max_faces, max_bytes=self.max_bytes, model=model, digest=key))))
         return entry.prepared
 
     def prepare(self, mesh: Mesh) -> PreparedMesh:

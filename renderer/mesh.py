@@ -197,6 +197,7 @@ def load_mesh(
     max_faces: int = 2_000_000,
     max_bytes: int = 200 * 2**20,
     model: str | None = None,
+    digest: str | None = None,
 ) -> Mesh:
     """Parse, validate and merge a mesh file given as bytes.
 
@@ -205,6 +206,8 @@ def load_mesh(
     as are unused vertices. A ``.zip`` is unpacked in memory (``max_bytes`` bounds it
     unpacked too); ``model`` names the model file in it when it holds several (ignored for
     other formats). Files a model references are read only from the archive, never from disk.
+    ``digest``: ``content_hash(data, ...)`` when the caller has already computed it (a 5M-face
+    scan's bytes take ~0.2 s to hash).
 
     Raises
     ------
@@ -217,7 +220,7 @@ def load_mesh(
     if len(data) == 0:
         raise MeshError("mesh file is empty (0 bytes)")
     model = model if fmt == "zip" else None
-    digest = content_hash(data, fmt, model=model)
+    digest = digest or content_hash(data, fmt, model=model)
     limits = ArchiveLimits(max_bytes=max_bytes)
     upload = open_upload(data, fmt, model, limits)
     if upload.fmt == "3mf":

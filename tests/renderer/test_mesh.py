@@ -20,7 +20,7 @@ from meshgen import (
 )
 
 from renderer.errors import LimitExceeded, MeshError, UnsupportedFormat
-from renderer.mesh import _check_archive, detect_format, load_mesh, merge_rows, supported_formats
+from renderer.mesh import _check_archive, content_hash, detect_format, load_mesh, merge_rows, supported_formats
 
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
 PLY_HEADER = (
@@ -219,3 +219,12 @@ def test_merge_rows_keeps_rows_apart_whose_hashes_collide() -> None:
 def _int32(u: int) -> int:
     """An unsigned 32-bit value as the int32 of the same bits."""
     return u - 2**32 if u >= 2**31 else u
+
+
+def test_a_digest_the_caller_has_is_not_computed_again(monkeypatch: pytest.MonkeyPatch) -> None:
+    data = export_bytes(trimesh.creation.box(), "ply")
+    expected = content_hash(data, "ply")
+    calls: list[str] = []
+    monkeypatch.setattr("renderer.mesh.content_hash", lambda *a, **k: calls.append("hash") or "unused")
+    mesh = load_mesh(data, "box.ply", digest=expected)
+    assert mesh.content_hash == expected and calls == []
