@@ -2,12 +2,21 @@
 a bare single-pass Lambert render of the same mesh measured in the same run.
 
     .venv/bin/python bench/render_bench.py [--runs 9] [--size 1024] [--methods]
+        [--baseline DIR] [--only TEXT ...]
+
+``--methods --baseline DIR``: the methods table for this tree and the code tree ``DIR``
+(e.g. a ``git archive`` of main), each in a process of its own (this script with
+``--child``), interleaved frame by frame with each tree's own bare Lambert pass; the
+issue's target (17.2: every method <= 2.0x the bare pass at AA 1) is read off each tree's
+ratios. ``--only``: the methods whose label contains one of the texts.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -19,6 +28,7 @@ from renderer.features import compute_features
 from renderer.mesh import load_mesh
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+TARGET = 2.0  # issue 17.2: every method within 2x the bare Lambert pass at AA 1
 
 
 def median_ms(fn: Callable[[], object], runs: int) -> float:
@@ -97,6 +107,62 @@ METHODS: dict[str, dict[str, Any]] = {
 }
 
 
+def selected(only: list[str] | None) -> dict[str, dict[str, Any]]:
+    return {k: v for k, v in METHODS.items() if not only or any(o in k for o in only)}
+
+
+def child(size: int) -> None:
+    """``--child``: render the bunny's methods on request, one JSON line in ([label, frames])
+    and out ([[wall s, cpu s], ...]); ``"bare"`` is the bare Lambert pass."""
+    renderer = Renderer()
+    prepared = renderer.load((MESHES / "stanford-bunny.obj").read_bytes(), "bunny.obj")
+    reqs = {label: request(size, **params) for label, params in METHODS.items()}
+    reqs["bare"] = request(size, preset="lambert")
+    for req in reqs.values():  # shader caches, targets, per-mesh buffers
+        renderer.render(prepared, req)
+    print(json.dumps("ready"), flush=True)
+    for line in sys.stdin:
+        label, frames = json.loads(line)
+        out = []
+        for _ in range(frames):
+            start, start_cpu = time.perf_counter(), time.process_time()
+            renderer.render(prepared, reqs[label])
+            out.append([time.perf_counter() - start, time.process_time() - start_cpu])
+        print(json.dumps(out), flush=True)
+
+
+def methods_against(baseline: Path, runs: int, size: int, only: list[str] | None) -> None:
+    """The methods table of this tree and ``baseline``, interleaved frame by frame."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from tree_child import TreeChild
+
+    here = Path(__file__).resolve().parents[1]
+    trees = [TreeChild(label, root, Path(__file__), ["--size", str(size)], {})
+             for label, root in (("baseline", baseline.resolve()), ("this tree", here))]
+    print(f"\n## Methods on the bunny, {size}x{size}, AA 1, median of {runs} frames, each tree "
+          "interleaved frame by frame with its own bare lambert pass\n")
+    print("| method | baseline ms | baseline ratio | baseline CPU ratio | this tree ms | this tree ratio "
+          f"| this tree CPU ratio | <= {TARGET}x? |")
+    print("|---|---:|---:|---:|---:|---:|---:|---|")
+    for label in selected(only):
+        times: dict[tuple[str, str], list[list[float]]] = {}
+        for _ in range(runs):
+            for tree in trees:
+                for case in ("bare", label):
+                    times.setdefault((tree.label, case), []).extend(tree.ask([case, 1]))
+        cells = []
+        for tree in trees:
+            wall = {c: statistics.median(t[0] for t in times[(tree.label, c)]) for c in ("bare", label)}
+            cpu = {c: statistics.median(t[1] for t in times[(tree.label, c)]) for c in ("bare", label)}
+            cells.append((1000 * wall[label], wall[label] / wall["bare"], cpu[label] / cpu["bare"]))
+        (bm, br, bc), (nm, nr, nc) = cells
+        verdict = "yes" if max(nr, nc) <= TARGET else "wall" if nr <= TARGET else "CPU" if nc <= TARGET else "no"
+        print(f"| {label} | {bm:.1f} | {br:.2f}x | {bc:.2f}x | {nm:.1f} | **{nr:.2f}x** | **{nc:.2f}x** | {verdict} |",
+              flush=True)
+    for tree in trees:
+        tree.close()
+
+
 def methods(renderer: Renderer, runs: int, size: int) -> None:
     data = (MESHES / "stanford-bunny.obj").read_bytes()
     prepared = renderer.load(data, "bunny.obj")
@@ -124,7 +190,16 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=9)
     parser.add_argument("--size", type=int, default=1024)
     parser.add_argument("--methods", action="store_true", help="also time every line method")
+    parser.add_argument("--baseline", type=Path, help="with --methods: compare against this code tree")
+    parser.add_argument("--only", nargs="+", help="with --baseline: the methods whose label has one of these")
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.child:
+        child(args.size)
+        return
+    if args.methods and args.baseline is not None:
+        methods_against(args.baseline, args.runs, args.size, args.only)
+        return
     renderer = Renderer()
     print(f"GL renderer: {renderer.info.renderer}")
     foundation(renderer, args.runs, args.size)

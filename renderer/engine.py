@@ -26,6 +26,7 @@ from renderer.plan import FramePlan, HatchPlan, asset_colors, page_plan, plan_fi
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance, provenance_json
 from renderer.raster.frame import draw_frame
+from renderer.raster.passes.occlusion import OcclusionTiles
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
@@ -245,8 +246,13 @@ class Renderer:
         target.use()
         target.clear(plan.clear)
         with_color = None if sampling.samples else target.with_color
+        surface = plan.surface
+        occlusion = None
+        if target.depth_texture is not None and surface.writes_depth and surface.method != "none":
+            occlusion = OcclusionTiles(self.ctx, self.programs, self.pass_cache, target.depth_texture, target.size)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color),
+                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color,
+                              occlusion),
                    prepared, plan, strokes or ())
         raw.flush()
         return target

@@ -6,6 +6,8 @@
 // extended by half the width past each end for round caps, after trimming `u_shorten`
 // pixels off each end marked by v_shorten (halo depth pass: keeps corners where lines meet).
 // v_coord: (distance along the kept segment from its start, signed distance across), pixels.
+// With u_cull, a quad the frame's depth hides at every pixel it could touch is not emitted
+// (occlusion.glsl).
 layout(lines) in;
 layout(triangle_strip, max_vertices = 4) out;
 
@@ -19,6 +21,7 @@ out vec2 v_coord;
 flat out float v_length;
 
 #include "clip_segment.glsl"
+#include "occlusion.glsl"
 
 void main() {
     vec4 a = gl_in[0].gl_Position;
@@ -45,15 +48,23 @@ void main() {
     float len = t1 - t0;
     v_length = len;
     vec2 corner[4] = vec2[](vec2(-r, -r), vec2(-r, r), vec2(len + r, -r), vec2(len + r, r));
+    vec2 s[4];
+    float z[4];
     for (int i = 0; i < 4; ++i) {
         float along = t0 + corner[i].x;
         // Depth extrapolated along the segment (not clamped at the ends), so quads of any
         // width over the same segment agree exactly on depth, caps included.
         float t = along / max(full, 1e-6);
-        float z = mix(na.z, nb.z, t) - u_depth_bias;
-        vec2 s = sa + dir * along + nrm * corner[i].y;
+        z[i] = mix(na.z, nb.z, t) - u_depth_bias;
+        s[i] = sa + dir * along + nrm * corner[i].y;
+    }
+    vec2 lo = min(min(s[0], s[1]), min(s[2], s[3]));
+    vec2 hi = max(max(s[0], s[1]), max(s[2], s[3]));
+    float near = min(min(z[0], z[1]), min(z[2], z[3])) * 0.5 + 0.5;  // window depth
+    if (occluded(lo, hi, near, 0.5 * abs(nb.z - na.z) / max(full, 1e-6))) return;
+    for (int i = 0; i < 4; ++i) {
         v_coord = corner[i];
-        gl_Position = vec4(s / u_viewport * 2.0 - 1.0, z, 1.0);
+        gl_Position = vec4(s[i] / u_viewport * 2.0 - 1.0, z[i], 1.0);
         EmitVertex();
     }
     EndPrimitive();

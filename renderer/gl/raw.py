@@ -23,6 +23,8 @@ GL_KEEP, GL_REPLACE, GL_ZERO = 0x1E00, 0x1E01, 0
 GL_FRAMEBUFFER_BINDING = 0x8CA6
 GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
+GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_NEAREST = 0x2801, 0x2800, 0x2600
+GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 
 _u = ctypes.c_uint
 _i = ctypes.c_int
@@ -91,16 +93,56 @@ def create_depth_stencil(width: int, height: int, samples: int) -> int:
     return name.value
 
 
-def attach_depth_stencil(framebuffer: int, renderbuffer: int) -> None:
-    """Attach ``renderbuffer`` as depth+stencil of ``framebuffer`` (a moderngl ``glo``)."""
+def create_depth_stencil_texture(width: int, height: int) -> int:
+    """A single-sampled GL_DEPTH24_STENCIL8 2D texture, nearest filtering (sampled with
+    ``texelFetch``, its depth component; the depth test uses it as a renderbuffer); returns
+    its name."""
+    name = _u(0)
+    _fn("glGenTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+    previous = _i(0)
+    get = _lib().glGetIntegerv
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, name.value)
+    _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
+        GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None
+    )
+    for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, pname, GL_NEAREST)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
+    return name.value
+
+
+GL_TEXTURE0 = 0x84C0
+
+
+def bind_texture(unit: int, texture: int) -> None:
+    """Bind the 2D texture ``texture`` (0: none) to texture unit ``unit``."""
+    _fn("glActiveTexture", _u)(GL_TEXTURE0 + unit)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
+
+
+def delete_texture(texture: int) -> None:
+    name = _u(texture)
+    _fn("glDeleteTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+
+
+def attach_depth_stencil(framebuffer: int, renderbuffer: int, *, texture: bool = False) -> None:
+    """Attach ``renderbuffer`` (a 2D texture's name when ``texture``) as depth+stencil of
+    ``framebuffer`` (a moderngl ``glo``)."""
     previous = _i(0)
     get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
     get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
-    _fn("glFramebufferRenderbuffer", _u, _u, _u, _u)(
-        GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffer
-    )
+    if texture:
+        _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
+            GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, renderbuffer, 0
+        )
+    else:
+        _fn("glFramebufferRenderbuffer", _u, _u, _u, _u)(
+            GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffer
+        )
     status = _lib().glCheckFramebufferStatus
     status.argtypes, status.restype = [_u], _u
     ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE

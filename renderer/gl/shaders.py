@@ -78,6 +78,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     "silhouette_hull": ProgramSpec("silhouette_hull.vert", "silhouette_hull.frag"),
     "image_space_gbuffer": ProgramSpec("surface.vert", "image_space_gbuffer.frag"),
     "image_space_cracks": ProgramSpec("fullscreen.vert", "image_space_cracks.frag"),
+    # the farthest depth per tile, for the line passes' occlusion test (renderer/raster/passes/occlusion.py)
+    "occlusion_tiles": ProgramSpec("fullscreen.vert", "occlusion_tiles.frag"),
     "image_space_ink": ProgramSpec("image_space_ink.vert", "image_space_ink.frag", "image_space_ink.geom"),
 }
 

@@ -13,6 +13,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.state import GLState, gl_state
+from renderer.raster.passes.occlusion import OcclusionTiles
 
 
 @dataclass(frozen=True)
@@ -22,7 +23,9 @@ class PassTarget:
     widths are already multiplied by it); ``samples``: MSAA samples of ``fbo`` (0: one per
     pixel). ``with_color``: the framebuffer with a texture as
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
-    where the target cannot take one (multisampled)."""
+    where the target cannot take one (multisampled). ``occlusion``: the frame's occlusion
+    tiles for the line passes (:mod:`renderer.raster.passes.occlusion`); None where the
+    frame's depth is no texture (multisampled) or the surface writes none."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -34,6 +37,12 @@ class PassTarget:
     view: View
     samples: int = 0
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
+    occlusion: OcclusionTiles | None = None
+
+    def occlusion_tiles(self) -> moderngl.Texture | None:
+        """The occlusion tile map (made on first use in the frame, after the surface), or
+        None: call it before entering the line pass's state."""
+        return None if self.occlusion is None else self.occlusion.texture()
 
     def state(self, state: GLState) -> AbstractContextManager[None]:
         """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""

@@ -1,5 +1,7 @@
 """Edge lines as screen-space quads (lines.geom): any width, round caps, antialiased edges,
-optional dashes; the one routine every edge-based line pass draws with."""
+optional dashes; the one routine every edge-based line pass draws with. Passes testing
+depth ``<=`` over the surface pass the frame's occlusion tiles, so quads the surface hides
+are dropped before rasterisation (:mod:`renderer.raster.passes.occlusion`)."""
 
 from __future__ import annotations
 
@@ -11,6 +13,7 @@ import moderngl
 from renderer.gl.shaders import uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import Ink, LinePlan
+from renderer.raster.passes.occlusion import bind_occlusion
 from renderer.raster.target import PassTarget
 from renderer.style import RGBA
 from renderer.types import Edges, Points
@@ -47,9 +50,12 @@ class LineStroke:
         return LineStroke(width=ink.width, color=ink.rgba, dash=dash)
 
 
-def set_line_uniforms(t: PassTarget, stroke: LineStroke, program_name: str = "lines") -> moderngl.Program:
+def set_line_uniforms(t: PassTarget, stroke: LineStroke, program_name: str = "lines",
+                      tiles: moderngl.Texture | None = None) -> moderngl.Program:
     """The line program (``program_name``: ``lines`` or a variant on its stages) with
-    ``stroke`` and the view set; returns it."""
+    ``stroke`` and the view set; returns it. ``tiles``: the frame's occlusion tiles, for a
+    pass testing depth ``<`` or ``<=`` (the polygon offset in effect is read from the
+    context); None: every quad is drawn."""
     program = t.programs[program_name]
     write_matrix(program, "u_view", t.view.view)
     write_matrix(program, "u_proj", t.view.proj)
@@ -65,21 +71,23 @@ def set_line_uniforms(t: PassTarget, stroke: LineStroke, program_name: str = "li
     uniform(program, "u_shorten").value = stroke.shorten
     uniform(program, "u_hard").value = stroke.hard
     uniform(program, "u_depth_bias").value = stroke.depth_bias
+    bind_occlusion(program, tiles, t.ctx.polygon_offset)
     return program
 
 
 def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
                cache_key: tuple[object, ...] | None = None, points: Points | None = None,
-               program: str = "lines") -> None:
+               program: str = "lines", tiles: moderngl.Texture | None = None) -> None:
     """Draw ``edges`` (k, 2) over the mesh in the GL state the caller set (:func:`line_state`).
 
     ``cache_key`` names an edge set that does not change with the view, so its GPU index
     buffer is kept with the mesh. ``points``: (n, 3) float32 positions the edges index
     (curves crossing faces); None: the mesh's vertices. ``program``: the line program.
+    ``tiles``: the frame's occlusion tiles (:func:`set_line_uniforms`).
     """
     if len(edges) == 0:
         return
-    prog = set_line_uniforms(t, stroke, program)
+    prog = set_line_uniforms(t, stroke, program, tiles)
     if points is not None and cache_key is not None:
         t.gpu.cached_segment_vao(prog, cache_key, points, edges).render(moderngl.LINES)
         return
@@ -99,14 +107,22 @@ def draw_edges(t: PassTarget, edges: Edges, stroke: LineStroke, *,
     index.release()
 
 
-def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke, *, program: str = "lines") -> None:
+def draw_line(t: PassTarget, line: LinePlan, stroke: LineStroke, *, program: str = "lines",
+              tiles: moderngl.Texture | None = None) -> None:
     """The edges of ``line`` in ``stroke``."""
-    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points, program=program)
+    draw_edges(t, line.edges, stroke, cache_key=line.cache_key, points=line.points, program=program, tiles=tiles)
 
 
 def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:
-    """The lecture's step 2: the lines that pass the depth test ``<=``, each in its ink."""
+    """The lecture's step 2: the lines that pass the depth test ``<=``, each in its ink.
+
+    They blend and write no depth, so the program that never discards (``lines_blend``)
+    lets llvmpipe reject hidden fragments before shading; quads the surface hides wholly
+    are dropped by the occlusion tiles."""
+    drawn = [line for line in lines if line.by_lines and line.stroke is None and len(line.edges)]
+    if not drawn:  # styled strokes come from the vector drawing
+        return
+    tiles = t.occlusion_tiles()
     with t.state(line_state("<=")):
-        for line in lines:
-            if line.by_lines and line.stroke is None:  # styled strokes come from the vector drawing
-                draw_line(t, line, LineStroke.of(line.ink))
+        for line in drawn:
+            draw_line(t, line, LineStroke.of(line.ink), program="lines_blend", tiles=tiles)

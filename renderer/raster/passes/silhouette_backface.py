@@ -69,12 +69,14 @@ def draw_backface_lines(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePa
     viewer by ``offset`` (factor scaled by the line's reach, as the fill's push).
 
     Most of each line's quad lies behind the front faces: the program that never discards
-    (``lines_blend``) lets those fragments be rejected before shading."""
+    (``lines_blend``) lets those fragments be rejected before shading, and the occlusion
+    tiles drop the quads hidden wholly (most of them)."""
     nv = view_cosines(t.view, prepared.features.face_normals, prepared.centroids)
     edges = back_face_edges(prepared.features, nv > 0, nv)  # the sign is front_facing's test
     reach = sil.ink.width / 2 + 1
+    tiles = t.occlusion_tiles() if len(edges) else None
     with t.state(line_state("<=", polygon_offset=(-offset.factor * reach, -offset.units))):
-        draw_edges(t, edges, LineStroke.of(sil.ink), program="lines_blend")
+        draw_edges(t, edges, LineStroke.of(sil.ink), program="lines_blend", tiles=tiles)
 
 
 def draw_backface_fill(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePass) -> None:

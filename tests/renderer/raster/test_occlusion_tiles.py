@@ -1,0 +1,135 @@
+"""Occlusion tiles (``renderer/raster/passes/occlusion.py``): the line passes drop quads the
+surface hides at every pixel they could touch.
+
+Oracles: the tile map against numpy's max over the tiles of the depth buffer read back with
+glReadPixels; every culled frame against the same frame with every quad drawn (the tiles
+withheld by monkeypatching), pixel for pixel, over the line passes that test against them
+(wireframe, creases, boundaries and silhouettes; back-face lines with the default and large
+polygon offsets, wide lines, orthographic and close-up cameras); and the quads actually
+drawn counted with a primitives query.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from api_schemas.request import RenderRequest
+from renderer import Renderer
+from renderer.gl.targets import Sampling
+from renderer.raster import frame
+from renderer.raster.passes.occlusion import TILE, OcclusionTiles, tile_grid
+from renderer.raster.target import PassTarget
+
+SIZE = 320
+WIREFRAME = {"wireframe": {"enabled": True, "method": "polygon_offset"}}
+
+
+def _request(params: dict[str, Any], size: int = SIZE) -> RenderRequest:
+    output = {"width": size, "height": size, "antialias": 1, **params.get("output", {})}
+    return RenderRequest.model_validate({**params, "output": output})
+
+
+def _both(renderer: Renderer, prepared: Any, params: dict[str, Any], monkeypatch: pytest.MonkeyPatch,
+          size: int = SIZE) -> tuple[np.ndarray, np.ndarray]:
+    """The frame as drawn (culled) and with every quad drawn."""
+    request = _request(params, size)
+    culled = renderer.render(prepared, request).image
+    with monkeypatch.context() as m:
+        m.setattr(PassTarget, "occlusion_tiles", lambda self: None)
+        whole = renderer.render(prepared, request).image
+    return culled, whole
+
+
+def test_the_tile_map_holds_the_farthest_depth_of_each_tile(renderer: Renderer, meshes_dir: Path) -> None:
+    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
+    size = 203  # tiles cut by the frame's edges
+    renderer.render(prepared, _request({"preset": "toon"}, size))
+    with renderer.current:
+        target = renderer.targets.get((size, size, Sampling(0, 1)), lambda: pytest.fail("no pooled target"))
+        assert target.depth_texture is not None
+        depth = np.frombuffer(target.fbo.read(components=1, attachment=-1, dtype="f4"), np.float32)
+        depth = depth.reshape(size, size)  # row 0 at the bottom, as the tiles
+        tiles = OcclusionTiles(renderer.ctx, renderer.programs, renderer.pass_cache, target.depth_texture,
+                               target.size).texture()
+        grid = tile_grid(target.size)
+        got = np.frombuffer(tiles.read(), np.float32).reshape(grid[1], grid[0])
+    padded = np.zeros((grid[1] * TILE, grid[0] * TILE), np.float32)
+    padded[:size, :size] = depth
+    expected = padded.reshape(grid[1], TILE, grid[0], TILE).max(axis=(1, 3))
+    assert (depth < 1).mean() > 0.2 and (expected == 1).any()  # surface and background both
+    np.testing.assert_allclose(got, expected, atol=1e-7)
+
+
+CASES: dict[str, tuple[str, dict[str, Any]]] = {
+    "bunny wireframe": ("stanford-bunny.obj", {"lines": WIREFRAME}),
+    "bunny wireframe, wide": ("stanford-bunny.obj", {"lines": {"wireframe": {"enabled": True, "width": 4.0}}}),
+    "bunny back-face lines": ("stanford-bunny.obj", {"lines": {"silhouette": {"method": "backface_lines"}}}),
+    "bunny back-face lines, wide, large offset": (
+        "stanford-bunny.obj", {"lines": {"silhouette": {"method": "backface_lines", "width": 6.0},
+                                         "offset": {"factor": 6.0, "units": 40.0}}}),
+    "bunny back-face lines, wide angle, filling the frame": (
+        "stanford-bunny.obj", {"camera": {"fov": 100.0, "margin": 1.0, "elevation": 50.0},
+                               "lines": {"silhouette": {"method": "backface_lines"}}}),
+    "fandisk hidden_line wireframe": ("fandisk.obj", {"preset": "hidden_line", "lines": WIREFRAME}),
+    "fandisk technical": ("fandisk.obj", {"preset": "technical"}),
+    "spot toon, orthographic": ("spot.obj", {"preset": "toon", "camera": {"projection": "orthographic"},
+                                             "lines": WIREFRAME}),
+    "spot back-face lines, no offset": ("spot.obj", {"lines": {"silhouette": {"method": "backface_lines"},
+                                                              "offset": {"factor": 0.0, "units": 0.0}}}),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_culled_frames_equal_frames_with_every_quad_drawn(
+        renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch, case: str) -> None:
+    mesh, params = CASES[case]
+    prepared = renderer.load((meshes_dir / mesh).read_bytes(), mesh)
+    culled, whole = _both(renderer, prepared, params, monkeypatch)
+    assert (whole[..., :3] < 128).any(axis=-1).sum() > 100  # lines were drawn
+    np.testing.assert_array_equal(culled, whole)
+
+
+def _quads(renderer: Renderer, prepared: Any, request: RenderRequest, monkeypatch: pytest.MonkeyPatch) -> int:
+    """Triangles the visible-line pass emitted (two per quad)."""
+    counted: list[int] = []
+    draw = frame.draw_visible
+
+    def counting(*args: Any) -> None:
+        query = renderer.ctx.query(primitives=True)
+        with query:
+            draw(*args)
+        counted.append(query.primitives)
+
+    with monkeypatch.context() as m:
+        m.setattr(frame, "draw_visible", counting)
+        renderer.render(prepared, request)
+    return counted[0]
+
+
+def test_the_far_side_of_a_wireframe_is_not_drawn(
+        renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """About half the bunny's edges face away and lie behind its front: their quads go."""
+    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
+    request = _request({"lines": {**WIREFRAME, "silhouette": {"enabled": False}, "crease": {"enabled": False},
+                                  "boundary": {"enabled": False}}}, 512)
+    culled = _quads(renderer, prepared, request, monkeypatch)
+    with monkeypatch.context() as m:
+        m.setattr(PassTarget, "occlusion_tiles", lambda self: None)
+        every = _quads(renderer, prepared, request, monkeypatch)
+    assert every == 2 * len(prepared.features.edges)
+    assert culled < 0.65 * every, (culled, every)
+
+
+def test_multisampled_and_show_frames_draw_every_quad(
+        renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """No tiles where the depth is no texture (MSAA) or the surface writes none (x-ray)."""
+    prepared = renderer.load((meshes_dir / "fandisk.obj").read_bytes(), "fandisk.obj")
+    lines = {**WIREFRAME, "silhouette": {"enabled": False}, "crease": {"enabled": False},
+             "boundary": {"enabled": False}}
+    for params in ({"lines": lines, "output": {"antialias": 4}},
+                   {"lines": {**lines, "hidden": {"mode": "show"}}}):
+        assert _quads(renderer, prepared, _request(params), monkeypatch) == 2 * len(prepared.features.edges)
