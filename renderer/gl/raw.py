@@ -24,6 +24,7 @@ GL_FRAMEBUFFER_BINDING = 0x8CA6
 GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
 GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_NEAREST = 0x2801, 0x2800, 0x2600
+GL_CLAMP_TO_EDGE = 0x812F
 GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 
 _u = ctypes.c_uint
@@ -94,9 +95,9 @@ def create_depth_stencil(width: int, height: int, samples: int) -> int:
 
 
 def create_depth_stencil_texture(width: int, height: int) -> int:
-    """A single-sampled GL_DEPTH24_STENCIL8 2D texture, nearest filtering (sampled with
-    ``texelFetch``, its depth component; the depth test uses it as a renderbuffer); returns
-    its name."""
+    """A single-sampled GL_DEPTH24_STENCIL8 2D texture, nearest filtering, clamped to its
+    edges (passes read its depth component; as an attachment it serves as a renderbuffer
+    would); returns its name."""
     name = _u(0)
     _fn("glGenTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
     previous = _i(0)
@@ -107,8 +108,9 @@ def create_depth_stencil_texture(width: int, height: int) -> int:
     _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
         GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None
     )
-    for pname in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
-        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, pname, GL_NEAREST)
+    for pname, value in ((GL_TEXTURE_MIN_FILTER, GL_NEAREST), (GL_TEXTURE_MAG_FILTER, GL_NEAREST),
+                         (GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE), (GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)):
+        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, pname, value)
     _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
     return name.value
 
