@@ -104,6 +104,10 @@ METHODS: dict[str, dict[str, Any]] = {
        for m in ("object_space", "texture", "backface_lines", "backface_fill", "image_space")},
     "toon, antialias 2 (MSAA)": {"output": {"antialias": 2}},
     "toon, antialias 4 (MSAA)": {"output": {"antialias": 4}},
+    "wireframe polygon_offset, antialias 4 (MSAA)": {
+        "lines": {"wireframe": {"enabled": True, "method": "polygon_offset"}}, "output": {"antialias": 4}},
+    "silhouette backface_lines, antialias 4 (MSAA)": {
+        "lines": {"silhouette": {"method": "backface_lines"}}, "output": {"antialias": 4}},
 }
 
 
@@ -157,6 +161,8 @@ def methods_against(baseline: Path, runs: int, size: int, only: list[str] | None
             cells.append((1000 * wall[label], wall[label] / wall["bare"], cpu[label] / cpu["bare"]))
         (bm, br, bc), (nm, nr, nc) = cells
         verdict = "yes" if max(nr, nc) <= TARGET else "wall" if nr <= TARGET else "CPU" if nc <= TARGET else "no"
+        if "antialias" in label:
+            verdict = "(AA 1 target)"
         print(f"| {label} | {bm:.1f} | {br:.2f}x | {bc:.2f}x | {nm:.1f} | **{nr:.2f}x** | **{nc:.2f}x** | {verdict} |",
               flush=True)
     for tree in trees:

@@ -248,8 +248,9 @@ class Renderer:
         with_color = None if sampling.samples else target.with_color
         surface = plan.surface
         occlusion = None
-        if target.depth_texture is not None and surface.writes_depth and surface.method != "none":
-            occlusion = OcclusionTiles(self.ctx, self.programs, self.pass_cache, target.depth_texture, target.size)
+        if surface.writes_depth and surface.method != "none":
+            occlusion = OcclusionTiles(self.ctx, self.programs, self.pass_cache, target.depth_texture, target.size,
+                                       sampling.samples)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
                               sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color,
                               occlusion),

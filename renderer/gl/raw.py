@@ -12,7 +12,6 @@ import ctypes
 from functools import cache
 
 GL_FRAMEBUFFER = 0x8D40
-GL_RENDERBUFFER = 0x8D41
 GL_DEPTH24_STENCIL8 = 0x88F0
 GL_DEPTH_STENCIL_ATTACHMENT = 0x821A
 GL_FRAMEBUFFER_COMPLETE = 0x8CD5
@@ -25,6 +24,7 @@ GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
 GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_NEAREST = 0x2801, 0x2800, 0x2600
 GL_CLAMP_TO_EDGE = 0x812F
+GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE = 0x9100, 0x9104
 GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 
 _u = ctypes.c_uint
@@ -82,46 +82,46 @@ def _fn(name: str, *argtypes: type) -> ctypes._CFuncPtr:  # type: ignore[name-de
     return f
 
 
-def create_depth_stencil(width: int, height: int, samples: int) -> int:
-    """A GL_DEPTH24_STENCIL8 renderbuffer; returns its name."""
-    name = _u(0)
-    _fn("glGenRenderbuffers", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
-    _fn("glBindRenderbuffer", _u, _u)(GL_RENDERBUFFER, name.value)
-    _fn("glRenderbufferStorageMultisample", _u, _i, _u, _i, _i)(
-        GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, width, height
-    )
-    _fn("glBindRenderbuffer", _u, _u)(GL_RENDERBUFFER, 0)
-    return name.value
+def texture_target(samples: int) -> int:
+    """GL_TEXTURE_2D, or GL_TEXTURE_2D_MULTISAMPLE for ``samples`` > 0."""
+    return GL_TEXTURE_2D_MULTISAMPLE if samples else GL_TEXTURE_2D
 
 
-def create_depth_stencil_texture(width: int, height: int) -> int:
-    """A single-sampled GL_DEPTH24_STENCIL8 2D texture, nearest filtering, clamped to its
-    edges (passes read its depth component; as an attachment it serves as a renderbuffer
-    would); returns its name."""
+def create_depth_stencil_texture(width: int, height: int, samples: int = 0) -> int:
+    """A GL_DEPTH24_STENCIL8 texture (multisampled with ``samples`` > 0, fixed sample
+    locations, as a renderbuffer beside it needs), single-sampled with nearest filtering,
+    clamped to its edges. Passes read its depth component; as an attachment it serves as a
+    renderbuffer would. Returns its name."""
     name = _u(0)
     _fn("glGenTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+    target = texture_target(samples)
     previous = _i(0)
     get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
-    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, name.value)
-    _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
-        GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None
-    )
-    for pname, value in ((GL_TEXTURE_MIN_FILTER, GL_NEAREST), (GL_TEXTURE_MAG_FILTER, GL_NEAREST),
-                         (GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE), (GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)):
-        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, pname, value)
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
+    get(GL_TEXTURE_BINDING_2D_MULTISAMPLE if samples else GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
+    _fn("glBindTexture", _u, _u)(target, name.value)
+    if samples:
+        _fn("glTexImage2DMultisample", _u, _i, _u, _i, _i, ctypes.c_ubyte)(
+            target, samples, GL_DEPTH24_STENCIL8, width, height, 1)
+    else:
+        _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
+            target, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None
+        )
+        for pname, value in ((GL_TEXTURE_MIN_FILTER, GL_NEAREST), (GL_TEXTURE_MAG_FILTER, GL_NEAREST),
+                             (GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE), (GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)):
+            _fn("glTexParameteri", _u, _u, _i)(target, pname, value)
+    _fn("glBindTexture", _u, _u)(target, previous.value)
     return name.value
 
 
 GL_TEXTURE0 = 0x84C0
 
 
-def bind_texture(unit: int, texture: int) -> None:
-    """Bind the 2D texture ``texture`` (0: none) to texture unit ``unit``."""
+def bind_texture(unit: int, texture: int, samples: int = 0) -> None:
+    """Bind the 2D texture ``texture`` (0: none; multisampled for ``samples`` > 0) to texture
+    unit ``unit``."""
     _fn("glActiveTexture", _u)(GL_TEXTURE0 + unit)
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
+    _fn("glBindTexture", _u, _u)(texture_target(samples), texture)
 
 
 def delete_texture(texture: int) -> None:
@@ -129,33 +129,23 @@ def delete_texture(texture: int) -> None:
     _fn("glDeleteTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
 
 
-def attach_depth_stencil(framebuffer: int, renderbuffer: int, *, texture: bool = False) -> None:
-    """Attach ``renderbuffer`` (a 2D texture's name when ``texture``) as depth+stencil of
-    ``framebuffer`` (a moderngl ``glo``)."""
+def attach_depth_stencil(framebuffer: int, texture: int, samples: int = 0) -> None:
+    """Attach the depth-stencil ``texture`` (:func:`create_depth_stencil_texture` of
+    ``samples``) to ``framebuffer`` (a moderngl ``glo``)."""
     previous = _i(0)
     get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
     get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
-    if texture:
-        _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
-            GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, renderbuffer, 0
-        )
-    else:
-        _fn("glFramebufferRenderbuffer", _u, _u, _u, _u)(
-            GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, renderbuffer
-        )
+    _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
+        GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, texture_target(samples), texture, 0
+    )
     status = _lib().glCheckFramebufferStatus
     status.argtypes, status.restype = [_u], _u
     ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, previous.value)
     if not ok:
         raise RuntimeError("depth-stencil framebuffer incomplete")
-
-
-def delete_renderbuffer(renderbuffer: int) -> None:
-    name = _u(renderbuffer)
-    _fn("glDeleteRenderbuffers", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
 
 
 def stencil_test(enabled: bool) -> None:

@@ -80,6 +80,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     "image_space_cracks": ProgramSpec("fullscreen.vert", "image_space_cracks.frag"),
     # the farthest depth per tile, for the line passes' occlusion test (renderer/raster/passes/occlusion.py)
     "occlusion_tiles": ProgramSpec("fullscreen.vert", "occlusion_tiles.frag"),
+    **{f"occlusion_tiles_ms{n}": ProgramSpec("fullscreen.vert", "occlusion_tiles.frag", defines=(("MULTISAMPLE", str(n)),))
+       for n in (2, 4)},  # the MSAA sample counts a request can ask for
     "image_space_ink": ProgramSpec("image_space_ink.vert", "image_space_ink.frag", "image_space_ink.geom"),
 }
 

@@ -35,10 +35,9 @@ class RenderTarget:
     """Color (RGBA8) + depth/stencil (D24S8) framebuffer of ``size × sampling.scale`` pixels.
 
     moderngl makes no stencil buffers, so the depth-stencil buffer comes from ``gl/raw.py``;
-    moderngl then sees a color-only framebuffer whose ``depth_mask`` we own. Single-sampled,
-    it is a texture, so passes can read the depth (``depth_texture``: its name; the line
-    passes' occlusion tiles, :mod:`renderer.gl.depth_tiles`); multisampled, a renderbuffer
-    (``depth_texture`` None).
+    moderngl then sees a color-only framebuffer whose ``depth_mask`` we own. It is a texture
+    (multisampled with the color), so passes can read the depth (``depth_texture``: its
+    name; the line passes' occlusion tiles, :mod:`renderer.raster.passes.occlusion`).
     """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, sampling: Sampling) -> None:
@@ -49,12 +48,8 @@ class RenderTarget:
         samples = sampling.samples
         self._color = ctx.renderbuffer(self.size, 4, samples=samples)
         self.fbo = ctx.framebuffer(color_attachments=[self._color])
-        self.depth_texture: int | None = None
-        if samples:
-            self._depth_stencil = raw.create_depth_stencil(*self.size, samples)
-        else:
-            self._depth_stencil = self.depth_texture = raw.create_depth_stencil_texture(*self.size)
-        raw.attach_depth_stencil(self.fbo.glo, self._depth_stencil, texture=self.depth_texture is not None)
+        self.depth_texture = raw.create_depth_stencil_texture(*self.size, samples)
+        raw.attach_depth_stencil(self.fbo.glo, self.depth_texture, samples)
         self.fbo.depth_mask = True
         self._resolve: moderngl.Framebuffer | None = None
         if samples:
@@ -68,7 +63,7 @@ class RenderTarget:
         if self.sampling.samples:
             raise ValueError("a multisampled target takes no single-sampled attachment")
         fbo = self.ctx.framebuffer(color_attachments=[self._color, texture])
-        raw.attach_depth_stencil(fbo.glo, self._depth_stencil, texture=True)
+        raw.attach_depth_stencil(fbo.glo, self.depth_texture)
         return fbo
 
     def use(self) -> None:
@@ -99,10 +94,7 @@ class RenderTarget:
     def release(self) -> None:
         self.fbo.release()
         self._color.release()
-        if self.depth_texture is not None:
-            raw.delete_texture(self.depth_texture)
-        else:
-            raw.delete_renderbuffer(self._depth_stencil)
+        raw.delete_texture(self.depth_texture)
         if self._resolve is not None:
             self._resolve.release()
             self._resolved_color.release()

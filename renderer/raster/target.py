@@ -13,7 +13,7 @@ from renderer.gl.buffers import GpuMesh
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.shaders import ProgramRegistry
 from renderer.gl.state import GLState, gl_state
-from renderer.raster.passes.occlusion import OcclusionTiles
+from renderer.raster.passes.occlusion import MIN_EDGES, OcclusionTiles
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class PassTarget:
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
     where the target cannot take one (multisampled). ``occlusion``: the frame's occlusion
     tiles for the line passes (:mod:`renderer.raster.passes.occlusion`); None where the
-    frame's depth is no texture (multisampled) or the surface writes none."""
+    surface writes no depth."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -39,10 +39,13 @@ class PassTarget:
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
     occlusion: OcclusionTiles | None = None
 
-    def occlusion_tiles(self) -> moderngl.Texture | None:
-        """The occlusion tile map (made on first use in the frame, after the surface), or
-        None: call it before entering the line pass's state."""
-        return None if self.occlusion is None else self.occlusion.texture()
+    def occlusion_tiles(self, edges: int) -> moderngl.Texture | None:
+        """The occlusion tile map (made on first use in the frame, after the surface) for a
+        pass of ``edges`` line quads, or None (none, or too few edges to pay for it): call
+        it before entering the line pass's state."""
+        if self.occlusion is None or edges < MIN_EDGES:
+            return None
+        return self.occlusion.texture()
 
     def state(self, state: GLState) -> AbstractContextManager[None]:
         """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""

@@ -122,7 +122,7 @@ def draw_visible(t: PassTarget, lines: Sequence[LinePlan]) -> None:
     drawn = [line for line in lines if line.by_lines and line.stroke is None and len(line.edges)]
     if not drawn:  # styled strokes come from the vector drawing
         return
-    tiles = t.occlusion_tiles()
+    tiles = t.occlusion_tiles(sum(len(line.edges) for line in drawn))
     with t.state(line_state("<=")):
         for line in drawn:
             draw_line(t, line, LineStroke.of(line.ink), program="lines_blend", tiles=tiles)

@@ -11,8 +11,8 @@ slack) lies behind that over every tile its pixels can fall in. Such a quad fail
 
 The map stays an upper bound for the rest of the frame: after the fill, passes on the
 frame's depth write it only through ``<`` or ``<=`` tests (halo depth), which never raise a
-stored depth, and nothing clears it. Single-sampled frames only (their depth is a texture,
-:class:`renderer.gl.targets.RenderTarget`); multisampled ones draw every quad as before.
+stored depth, and nothing clears it. Multisampled frames take the farthest of every sample
+of the tile's pixels. A pass drawing fewer than ``MIN_EDGES`` edges draws them all.
 """
 
 from __future__ import annotations
@@ -27,6 +27,9 @@ from renderer.gl.shaders import ProgramRegistry, uniform
 from renderer.gl.state import GLState, gl_state
 
 TILE = 8  # pixels per tile each way (OCCLUSION_TILE in occlusion.glsl)
+# A pass of fewer edges draws every quad: the tile pass (0.6 ms single-sampled, 3 ms with 4
+# samples at 1024^2 here) would cost about what culling their hidden half saves.
+MIN_EDGES = 8192
 _CACHE = 2  # tile-map sizes kept per context
 
 
@@ -62,6 +65,7 @@ class OcclusionTiles:
     cache: PassCache
     depth_texture: int
     size: tuple[int, int]
+    samples: int = 0  # MSAA samples of the depth texture (0: single-sampled)
     _made: moderngl.Texture | None = field(default=None, init=False)
 
     def texture(self) -> moderngl.Texture:
@@ -69,14 +73,14 @@ class OcclusionTiles:
             grid = tile_grid(self.size)
             maps = self.cache.lru("occlusion_tiles", _CACHE, _TileMap.release)
             tiles: _TileMap = maps.get_or_make(grid, lambda: _TileMap.make(self.ctx, grid))
-            program = self.programs["occlusion_tiles"]
+            program = self.programs["occlusion_tiles" + (f"_ms{self.samples}" if self.samples else "")]
             uniform(program, "u_depth").value = 0
-            raw.bind_texture(0, self.depth_texture)
+            raw.bind_texture(0, self.depth_texture, self.samples)
             with gl_state(self.ctx, tiles.fbo, GLState(depth_test=False, depth_write=False)):
                 vao = self.ctx.vertex_array(program, [])
                 vao.render(moderngl.TRIANGLES, vertices=3)
                 vao.release()
-            raw.bind_texture(0, 0)  # the depth is the frame's attachment again, not sampled
+            raw.bind_texture(0, 0, self.samples)  # the depth is the frame's attachment again, not sampled
             self._made = tiles.texture
         return self._made
 

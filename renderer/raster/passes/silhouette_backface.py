@@ -74,7 +74,7 @@ def draw_backface_lines(t: PassTarget, prepared: PreparedMesh, sil: SilhouettePa
     nv = view_cosines(t.view, prepared.features.face_normals, prepared.centroids)
     edges = back_face_edges(prepared.features, nv > 0, nv)  # the sign is front_facing's test
     reach = sil.ink.width / 2 + 1
-    tiles = t.occlusion_tiles() if len(edges) else None
+    tiles = t.occlusion_tiles(len(edges))
     with t.state(line_state("<=", polygon_offset=(-offset.factor * reach, -offset.units))):
         draw_edges(t, edges, LineStroke.of(sil.ink), program="lines_blend", tiles=tiles)
 

@@ -5,8 +5,8 @@ Oracles: the tile map against numpy's max over the tiles of the depth buffer rea
 glReadPixels; every culled frame against the same frame with every quad drawn (the tiles
 withheld by monkeypatching), pixel for pixel, over the line passes that test against them
 (wireframe, creases, boundaries and silhouettes; back-face lines with the default and large
-polygon offsets, wide lines, orthographic and close-up cameras); and the quads actually
-drawn counted with a primitives query.
+polygon offsets, wide lines, orthographic and wide-angle cameras, MSAA); and the quads
+actually drawn counted with a primitives query.
 """
 
 from __future__ import annotations
@@ -14,14 +14,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import moderngl
 import numpy as np
 import pytest
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
+from renderer.gl import raw
 from renderer.gl.targets import Sampling
-from renderer.raster import frame
-from renderer.raster.passes.occlusion import TILE, OcclusionTiles, tile_grid
+from renderer.raster import frame, target
+from renderer.raster.passes.occlusion import MIN_EDGES, TILE, OcclusionTiles, tile_grid
 from renderer.raster.target import PassTarget
 
 SIZE = 320
@@ -35,11 +37,13 @@ def _request(params: dict[str, Any], size: int = SIZE) -> RenderRequest:
 
 def _both(renderer: Renderer, prepared: Any, params: dict[str, Any], monkeypatch: pytest.MonkeyPatch,
           size: int = SIZE) -> tuple[np.ndarray, np.ndarray]:
-    """The frame as drawn (culled) and with every quad drawn."""
+    """The frame as drawn (culled, however few the edges) and with every quad drawn."""
     request = _request(params, size)
-    culled = renderer.render(prepared, request).image
     with monkeypatch.context() as m:
-        m.setattr(PassTarget, "occlusion_tiles", lambda self: None)
+        m.setattr(target, "MIN_EDGES", 0)
+        culled = renderer.render(prepared, request).image
+    with monkeypatch.context() as m:
+        m.setattr(PassTarget, "occlusion_tiles", lambda self, edges: None)
         whole = renderer.render(prepared, request).image
     return culled, whole
 
@@ -64,6 +68,56 @@ def test_the_tile_map_holds_the_farthest_depth_of_each_tile(renderer: Renderer, 
     np.testing.assert_allclose(got, expected, atol=1e-7)
 
 
+_SAMPLE_COPY = """#version 330 core
+uniform sampler2DMS u_depth;
+uniform int u_sample;
+out float out_depth;
+void main() { out_depth = texelFetch(u_depth, ivec2(gl_FragCoord.xy), u_sample).r; }
+"""
+_FULLSCREEN = """#version 330 core
+void main() {
+    gl_Position = vec4(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0, 0.0, 1.0);
+}
+"""
+
+
+def test_the_multisampled_tile_map_holds_the_farthest_sample_of_each_tile(
+        renderer: Renderer, meshes_dir: Path) -> None:
+    """Each sample's depth copied out by a program of the test's own, reduced by numpy."""
+    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
+    size, samples = 203, 4
+    renderer.render(prepared, _request({"preset": "toon", "output": {"antialias": samples}}, size))
+    ctx = renderer.ctx
+    with renderer.current:
+        target = renderer.targets.get((size, size, Sampling(samples, 1)), lambda: pytest.fail("no pooled target"))
+        copy = ctx.program(vertex_shader=_FULLSCREEN, fragment_shader=_SAMPLE_COPY)
+        out = ctx.texture((size, size), 1, dtype="f4")
+        fbo = ctx.framebuffer(color_attachments=[out])
+        per_sample = []
+        for sample in range(samples):
+            fbo.use()
+            copy["u_sample"].value = sample  # type: ignore[union-attr]
+            copy["u_depth"].value = 0  # type: ignore[union-attr]
+            raw.bind_texture(0, target.depth_texture, samples)
+            vao = ctx.vertex_array(copy, [])
+            vao.render(moderngl.TRIANGLES, vertices=3)
+            vao.release()
+            raw.bind_texture(0, 0, samples)
+            per_sample.append(np.frombuffer(out.read(), np.float32).reshape(size, size))
+        for obj in (vao, fbo, out, copy):
+            obj.release()
+        tiles = OcclusionTiles(ctx, renderer.programs, renderer.pass_cache, target.depth_texture,
+                               target.size, samples).texture()
+        grid = tile_grid(target.size)
+        got = np.frombuffer(tiles.read(), np.float32).reshape(grid[1], grid[0])
+    depth = np.max(per_sample, axis=0)
+    assert (np.ptp(per_sample, axis=0) > 0).sum() > 100  # the samples differ along the outline
+    padded = np.zeros((grid[1] * TILE, grid[0] * TILE), np.float32)
+    padded[:size, :size] = depth
+    expected = padded.reshape(grid[1], TILE, grid[0], TILE).max(axis=(1, 3))
+    np.testing.assert_allclose(got, expected, atol=1e-7)
+
+
 CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "bunny wireframe": ("stanford-bunny.obj", {"lines": WIREFRAME}),
     "bunny wireframe, wide": ("stanford-bunny.obj", {"lines": {"wireframe": {"enabled": True, "width": 4.0}}}),
@@ -80,6 +134,11 @@ CASES: dict[str, tuple[str, dict[str, Any]]] = {
                                              "lines": WIREFRAME}),
     "spot back-face lines, no offset": ("spot.obj", {"lines": {"silhouette": {"method": "backface_lines"},
                                                               "offset": {"factor": 0.0, "units": 0.0}}}),
+    "bunny wireframe, MSAA 4": ("stanford-bunny.obj", {"lines": WIREFRAME, "output": {"antialias": 4}}),
+    "bunny back-face lines, MSAA 4": ("stanford-bunny.obj", {"lines": {"silhouette": {"method": "backface_lines"}},
+                                                             "output": {"antialias": 4}}),
+    "fandisk hidden_line wireframe, MSAA 2": ("fandisk.obj", {"preset": "hidden_line", "lines": WIREFRAME,
+                                                              "output": {"antialias": 2}}),
 }
 
 
@@ -118,18 +177,25 @@ def test_the_far_side_of_a_wireframe_is_not_drawn(
                                   "boundary": {"enabled": False}}}, 512)
     culled = _quads(renderer, prepared, request, monkeypatch)
     with monkeypatch.context() as m:
-        m.setattr(PassTarget, "occlusion_tiles", lambda self: None)
+        m.setattr(PassTarget, "occlusion_tiles", lambda self, edges: None)
         every = _quads(renderer, prepared, request, monkeypatch)
     assert every == 2 * len(prepared.features.edges)
     assert culled < 0.65 * every, (culled, every)
+    msaa = _request({"lines": request.lines.model_dump(), "output": {"antialias": 4}}, 512)
+    assert _quads(renderer, prepared, msaa, monkeypatch) < 0.65 * every
 
 
-def test_multisampled_and_show_frames_draw_every_quad(
+def test_x_ray_frames_and_small_passes_draw_every_quad(
         renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """No tiles where the depth is no texture (MSAA) or the surface writes none (x-ray)."""
+    """No tiles where the surface writes no depth (``hidden.mode = show``) or the pass has
+    fewer than MIN_EDGES edges (the tile pass would cost what it saves)."""
     prepared = renderer.load((meshes_dir / "fandisk.obj").read_bytes(), "fandisk.obj")
+    edges = len(prepared.features.edges)
+    assert edges >= MIN_EDGES
     lines = {**WIREFRAME, "silhouette": {"enabled": False}, "crease": {"enabled": False},
              "boundary": {"enabled": False}}
-    for params in ({"lines": lines, "output": {"antialias": 4}},
-                   {"lines": {**lines, "hidden": {"mode": "show"}}}):
-        assert _quads(renderer, prepared, _request(params), monkeypatch) == 2 * len(prepared.features.edges)
+    assert _quads(renderer, prepared, _request({"lines": {**lines, "hidden": {"mode": "show"}}}), monkeypatch) == 2 * edges
+    assert _quads(renderer, prepared, _request({"lines": lines}), monkeypatch) < 2 * edges
+    with monkeypatch.context() as m:
+        m.setattr(target, "MIN_EDGES", edges + 1)
+        assert _quads(renderer, prepared, _request({"lines": lines}), monkeypatch) == 2 * edges
