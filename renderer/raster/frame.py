@@ -10,6 +10,8 @@
 4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
    by occlusion level (depth peeling) when the plan selects levels.
 5. Visible lines, depth-tested: wireframe, creases, boundaries, object-space silhouettes.
+   This pass and the back-face lines drop the quads the surface hides wholly, against the
+   frame's occlusion tiles (``passes/occlusion.py``, made on first use after step 1).
 6. Styled strokes (``lines.<type>.stroke``): triangles from the vector drawing, no depth test.
 
 Each pass states its GL state (``renderer/gl/state.py``) and leaves the baseline behind.
