@@ -120,6 +120,7 @@ def test_the_multisampled_tile_map_holds_the_farthest_sample_of_each_tile(
 
 CASES: dict[str, tuple[str, dict[str, Any]]] = {
     "bunny wireframe": ("stanford-bunny.obj", {"lines": WIREFRAME}),
+    "bunny wireframe, 403 x 181": ("stanford-bunny.obj", {"lines": WIREFRAME, "output": {"width": 403, "height": 181}}),
     "bunny wireframe, wide": ("stanford-bunny.obj", {"lines": {"wireframe": {"enabled": True, "width": 4.0}}}),
     "bunny back-face lines": ("stanford-bunny.obj", {"lines": {"silhouette": {"method": "backface_lines"}}}),
     "bunny back-face lines, wide, large offset": (
