@@ -12,6 +12,7 @@ import moderngl
 
 from renderer.errors import RenderError
 from renderer.gl import raw
+from renderer.gl.heap import keep_frame_heap
 
 # glcontext looks for the unversioned names (shipped only by -dev packages) unless told.
 _LIBGL = "libGL.so.1"
@@ -29,8 +30,10 @@ class GLInfo:
 def create_context(*, device_index: int | None = None) -> moderngl.Context:
     """A headless OpenGL 3.3+ core context over EGL (llvmpipe without a GPU).
 
-    ``device_index`` pins the context to one EGL device on multi-GPU hosts.
+    ``device_index`` pins the context to one EGL device on multi-GPU hosts. The process's
+    heap keeps what llvmpipe frees after each frame (:mod:`renderer.gl.heap`).
     """
+    keep_frame_heap()
     kwargs: dict[str, Any] = {"backend": "egl", "libgl": _LIBGL, "libegl": _LIBEGL}
     if device_index is not None:
         kwargs["device_index"] = device_index

@@ -10,6 +10,7 @@ import numpy as np
 from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
 from api_schemas.lines import ImageSpace, TextureSilhouette
 from renderer.camera import View, sphere_ahead
+from renderer.gl import raw
 from renderer.gl.appearance import GpuAppearance
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
@@ -24,6 +25,8 @@ from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
 from renderer.style import gooch_tints, rgba
 
+SCENE_FACES = 1 << 14  # faces per flushed run of the fill (see draw_in_scenes)
+MAX_SCENES = 8
 _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lambert",
             ToonFill: "fill_toon", GoochFill: "fill_gooch"}
 
@@ -99,13 +102,27 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             look.draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing), masked=masked)
         elif ink is not None:
             soup = surface_buffer(t, prepared, surface)
-            t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
+            draw_in_scenes(t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals), t.gpu.face_count)
         else:
             # the wire texture reads the corner from gl_VertexID: a soup
-            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface),
-                              corners=wire is not None).render(moderngl.TRIANGLES)
+            draw_in_scenes(t.gpu.surface_vao(program, surface_buffer(t, prepared, surface), corners=wire is not None),
+                           t.gpu.face_count)
     for obj in release:
         obj.release()
+
+
+def draw_in_scenes(vao: moderngl.VertexArray, faces: int) -> None:
+    """Draw the ``faces`` triangles of ``vao`` in face order, in runs of about
+    :data:`SCENE_FACES` with a ``glFlush`` after each: llvmpipe bins a draw's triangles on
+    the calling thread and rasterises only what a flush hands its threads, so one draw is
+    binned whole before any pixel is shaded; in runs, its threads shade one run while this
+    thread bins the next. The same triangles in the same order (the fill shaders read no
+    ``gl_PrimitiveID``), so the same pixels."""
+    runs = max(1, min(MAX_SCENES, -(-faces // SCENE_FACES)))
+    step = 3 * -(-faces // runs)
+    for first in range(0, 3 * faces, step):
+        vao.render(moderngl.TRIANGLES, vertices=min(step, 3 * faces - first), first=first)
+        raw.flush()
 
 
 def _back_faces_hidden(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan,
