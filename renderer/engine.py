@@ -246,7 +246,8 @@ class Renderer:
         target.clear(plan.clear)
         with_color = None if sampling.samples else target.with_color
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color),
+                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color,
+                              target.depth),
                    prepared, plan, strokes or ())
         raw.flush()
         return target

@@ -2,6 +2,11 @@
 // Transforms mesh positions to clip space and normals to view space. The surface buffer is
 // a triangle soup, so gl_VertexID % 3 is the corner: v_bary is its barycentric coordinate.
 // With SILHOUETTE_TEXTURE the smooth normal (a second buffer) feeds the folded-in ink.
+// With BACK_FACE_TEST the outputs go through back_faces.geom, which passes them on as v_*.
+#ifdef BACK_FACE_TEST
+#define v_normal vs_normal
+#define v_view_pos vs_view_pos
+#endif
 uniform mat4 u_mvp;
 uniform mat4 u_view;
 in vec3 in_position;

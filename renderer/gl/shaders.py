@@ -38,6 +38,7 @@ _MASK = (("ALPHA_MASK", "1"),)
 _VERTEX_COLOR = (("VERTEX_COLOR", "1"),)
 _SILHOUETTE = (("SILHOUETTE_TEXTURE", "1"),)
 _GBUFFER = (("IMAGE_SPACE_GBUFFER", "1"),)
+_BACKS = (("BACK_FACE_TEST", "1"),)
 _HATCH = ("screen", "object")
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
@@ -47,7 +48,8 @@ _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset'
 # colors (compiled in only for meshes that have them: two varyings less otherwise); ``_mask``
 # adds the alphaMode MASK discard (only MASK materials are drawn with it); ``_sil`` folds the
 # sphere-map silhouette (``silhouette.method = texture``) into the fill's own pass; ``_gbuf``
-# writes the image-space silhouette's G-buffer as a second output.
+# writes the image-space silhouette's G-buffer as a second output; ``_backs`` draws only the
+# back faces that may show past the front ones (a geometry shader tests each).
 PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
@@ -62,6 +64,11 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_wire_sil": ProgramSpec("surface.vert", _FILLS[mode], defines=_WIRE_TEXTURE + _SILHOUETTE)
        for mode in _LIT},
     **{f"fill_{mode}_gbuf": ProgramSpec("surface.vert", _FILLS[mode], defines=_GBUFFER) for mode in _LIT},
+    # the back faces that may show past the front ones (renderer/raster/passes/back_faces.py)
+    **{f"fill_{mode}_backs": ProgramSpec("surface.vert", frag, "back_faces.geom", defines=_BACKS)
+       for mode, frag in _FILLS.items()},
+    "depth_grid": ProgramSpec("fullscreen.vert", "depth_grid.frag"),
+    "depth_grid_reduce": ProgramSpec("fullscreen.vert", "depth_grid_reduce.frag"),
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
     **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},
     **{f"fill_hatch_{space}_wire": ProgramSpec("hatch.vert", f"hatch_{space}.frag", defines=_WIRE_TEXTURE)

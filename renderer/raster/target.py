@@ -22,7 +22,8 @@ class PassTarget:
     widths are already multiplied by it); ``samples``: MSAA samples of ``fbo`` (0: one per
     pixel). ``with_color``: the framebuffer with a texture as
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
-    where the target cannot take one (multisampled)."""
+    where the target cannot take one (multisampled). ``depth``: the framebuffer's depth
+    as a texture to read from once drawn (not while bound); None where multisampled."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -34,6 +35,7 @@ class PassTarget:
     view: View
     samples: int = 0
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
+    depth: moderngl.Texture | None = None  # the depth-stencil buffer, sampled (single-sampled targets)
 
     def state(self, state: GLState) -> AbstractContextManager[None]:
         """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""

@@ -16,6 +16,7 @@ from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import HatchPlan, Ink, SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
+from renderer.raster.passes.back_faces import back_state, bind_back_face_test, build_grid
 from renderer.raster.passes.hatch import bind_hatch, hatch_program_name
 from renderer.raster.passes.image_space import bind_gbuffer_output, gbuffer_fill_target
 from renderer.raster.passes.lines_texture import bind_wire_texture
@@ -86,10 +87,12 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
         bind_gbuffer_output(t, prepared, program)
     depth_only = isinstance(fill, NoFill)
     look = t.gpu.appearance() if surface.asset else None
+    hidden = _back_faces_hidden(t, prepared, surface, look)
+    tested = not hidden and _back_faces_tested(t, surface, look, wire, carried)
     state = GLState(depth_func="<", depth_write=surface.writes_depth,
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
                     polygon_offset=(surface.offset.factor, surface.offset.units),
-                    cull="back" if _back_faces_hidden(t, prepared, surface, look) else "none")
+                    cull="back" if hidden or tested else "none")
     with t.state(state):
         if look is not None:
             masked = None
@@ -107,6 +110,13 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             # the wire texture reads the corner from gl_VertexID: a soup
             draw_in_scenes(t.gpu.surface_vao(program, surface_buffer(t, prepared, surface), corners=wire is not None),
                            t.gpu.face_count)
+    if tested:  # the back faces that may show past the front ones just drawn
+        grid = build_grid(t)
+        backs = t.programs[_PROGRAM[type(fill)] + "_backs"]
+        release += set_fill_uniforms(t.ctx, backs, t.view, fill, light)
+        bind_back_face_test(t, backs, grid)
+        with t.state(back_state(state)):
+            draw_in_scenes(t.gpu.surface_vao(backs, surface_buffer(t, prepared, surface)), t.gpu.face_count)
     for obj in release:
         obj.release()
 
@@ -123,6 +133,15 @@ def draw_in_scenes(vao: moderngl.VertexArray, faces: int) -> None:
     for first in range(0, 3 * faces, step):
         vao.render(moderngl.TRIANGLES, vertices=min(step, 3 * faces - first), first=first)
         raw.flush()
+
+
+def _back_faces_tested(t: PassTarget, surface: SurfacePlan, look: GpuAppearance | None, wire: Ink | None,
+                       carried: SilhouettePass | None) -> bool:
+    """Whether the back faces are drawn after the front faces, only those that may show
+    (:mod:`renderer.raster.passes.back_faces`): a fill of one of the plain programs with
+    depth writes on a single-sampled target (whose depth the test reads)."""
+    return (t.depth is not None and surface.writes_depth and look is None and wire is None and carried is None
+            and type(surface.fill) in _PROGRAM)
 
 
 def _back_faces_hidden(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan,
