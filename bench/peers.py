@@ -1,6 +1,7 @@
 """inkmesh against the peers a user would pick (issue 17, item 0): toon + outlines, 1024².
 
     .venv/bin/python bench/peers.py [--size 1024] [--rounds 7] [--frames 5] [--mesh stanford-bunny]
+                                    [--baseline DIR]
 
 Setup, once: ``.venv/bin/pip install vtk`` (the wheel; it renders through Mesa's EGL here) and
 ``(cd bench/peers && npm install)`` (three.js; the browser is Debian's ``/usr/bin/chromium``
@@ -18,7 +19,9 @@ inkmesh to each peer measured in the same run.
   VTK features     shaded surface + vtkFeatureEdges (60°) as lines (VTK draws no silhouettes)
 
 AA 1: no antialiasing anywhere; AA 4: inkmesh ``antialias: 4``, three.js ``antialias: true``,
-VTK ``SetMultiSamples(4)``.
+VTK ``SetMultiSamples(4)``. ``--baseline DIR``: another code tree's inkmesh (``PYTHONPATH=DIR``,
+e.g. a ``git archive`` of main) as one more peer in the same rounds. The last lines give the
+issue's targets (17.0: toon AA 1 <= 0.8x three.js and VTK, AA 4 <= 0.9x three.js).
 """
 
 from __future__ import annotations
@@ -154,8 +157,9 @@ def answer(message: dict[str, Any]) -> None:
 class Peer:
     """One renderer's process, answering JSON lines."""
 
-    def __init__(self, label: str, argv: list[str], setup: dict[str, Any], *, setup_line: bool) -> None:
-        env = {**os.environ, "PYTHONPATH": str(ROOT), "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
+    def __init__(self, label: str, argv: list[str], setup: dict[str, Any], *, setup_line: bool,
+                 root: Path = ROOT) -> None:
+        env = {**os.environ, "PYTHONPATH": str(root), "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
         self.label = label
         self.proc = subprocess.Popen(argv, cwd=ROOT, env=env, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      text=True)
@@ -225,6 +229,7 @@ def main() -> None:
     parser.add_argument("--mesh", default="stanford-bunny")
     parser.add_argument("--antialias", type=int, nargs="+", default=[1, 4])
     parser.add_argument("--save", type=Path, help="write each peer's frame as PNG here")
+    parser.add_argument("--baseline", type=Path, help="another code tree's inkmesh, as one more peer")
     parser.add_argument("--serve", choices=["inkmesh", "vtk"], help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.serve:
@@ -240,6 +245,9 @@ def main() -> None:
                      Peer("three.js", ["node", str(PEERS / "three_peer.mjs"), tmp], {**setup, "antialias": aa > 1},
                           setup_line=True),
                      Peer("VTK features", [*me, "vtk"], setup, setup_line=True)]
+            if args.baseline:
+                peers.append(Peer("inkmesh baseline", [*me, "inkmesh"], setup, setup_line=True,
+                                  root=args.baseline.resolve()))
             if args.save:
                 args.save.mkdir(parents=True, exist_ok=True)
                 for peer in peers:
@@ -254,9 +262,16 @@ def main() -> None:
                   f"{args.rounds} interleaved rounds x {args.frames} frames (ms)\n")
             print("| renderer | GL | ms | inkmesh / this |")
             print("|---|---|---:|---:|")
+            medians = {peer.label: statistics.median(peer.times) for peer in peers}
             for peer in peers:
-                med = statistics.median(peer.times)
-                print(f"| {peer.label} | {peer.renderer} | {med:.1f} | {ink / med:.2f}x |")
+                print(f"| {peer.label} | {peer.renderer} | {medians[peer.label]:.1f} | "
+                      f"{ink / medians[peer.label]:.2f}x |")
+            goal = {1: (("three.js", 0.8), ("VTK features", 0.8)), 4: (("three.js", 0.9),)}.get(aa, ())
+            print()
+            for label, target in goal:
+                ratio = ink / medians[label]
+                print(f"target 17.0 AA {aa}: inkmesh / {label} {ratio:.2f}x (<= {target}: "
+                      f"{'met' if ratio <= target else 'not met'})")
 
 
 if __name__ == "__main__":

@@ -1,9 +1,15 @@
 #version 330 core
 #extension GL_ARB_texture_gather : enable
 // Level 0 of the max-depth grid (renderer/raster/passes/back_faces.py): the farthest depth
-// of the CELL x CELL pixels under each texel. Texels past the frame's edge repeat its edge
-// (clamped reads): never less than what they stand for.
+// of the CELL x CELL pixels under each texel (with MULTISAMPLE: of every sample of them).
+// Texels past the frame's edge repeat its edge (clamped reads): never less than what they
+// stand for.
+#ifdef MULTISAMPLE
+uniform sampler2DMS u_depth;
+uniform int u_samples;
+#else
 uniform sampler2D u_depth;  // the frame's depth-stencil buffer: depth, nearest, clamped
+#endif
 uniform vec2 u_size;        // its pixels
 layout(location = 0) out float out_depth;
 const int CELL = 4;  // back_faces.geom
@@ -11,7 +17,17 @@ const int CELL = 4;  // back_faces.geom
 void main() {
     ivec2 base = ivec2(gl_FragCoord.xy) * CELL;
     float m = 0.0;
-#ifdef GL_ARB_texture_gather
+#if defined(MULTISAMPLE)
+    ivec2 last = ivec2(u_size) - 1;
+    for (int y = 0; y < CELL; y++) {
+        for (int x = 0; x < CELL; x++) {
+            ivec2 p = min(base + ivec2(x, y), last);
+            for (int s = 0; s < u_samples; s++) {
+                m = max(m, texelFetch(u_depth, p, s).r);
+            }
+        }
+    }
+#elif defined(GL_ARB_texture_gather)
     for (int y = 0; y < CELL; y += 2) {
         for (int x = 0; x < CELL; x += 2) {
             // the 2 x 2 texels around the corner they share

@@ -155,36 +155,48 @@ GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_NEAREST = 0x2801, 0x2800, 0x2600
 
 
-def create_depth_stencil_texture(width: int, height: int) -> int:
-    """A single-sampled GL_DEPTH24_STENCIL8 2D texture (nearest, one level), the format of
-    :func:`create_depth_stencil`, for a depth-stencil buffer a later pass samples (its depth
-    component); returns its name. The 2D binding is restored."""
+GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE = 0x9100, 0x9104
+
+
+def create_depth_stencil_texture(width: int, height: int, samples: int = 0) -> int:
+    """A GL_DEPTH24_STENCIL8 texture, the format of :func:`create_depth_stencil`, for a
+    depth-stencil buffer a later pass samples (its depth component): 2D (nearest, one level)
+    or, with ``samples``, 2D multisample (fixed sample locations, as a renderbuffer's).
+    Returns its name; the binding is restored."""
     name = _u(0)
     _fn("glGenTextures", _i, ctypes.POINTER(_u))(1, ctypes.byref(name))
+    target, binding = (GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE) if samples else (
+        GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D)
     previous = _i(0)
     get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
-    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, name.value)
-    _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
-        GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None)
-    for param in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
-        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, param, GL_NEAREST)
-    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0)
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
+    get(binding, ctypes.byref(previous))
+    _fn("glBindTexture", _u, _u)(target, name.value)
+    if samples:
+        _fn("glTexImage2DMultisample", _u, _i, _u, _i, _i, ctypes.c_ubyte)(
+            target, samples, GL_DEPTH24_STENCIL8, width, height, 1)
+    else:
+        _fn("glTexImage2D", _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p)(
+            target, 0, GL_DEPTH24_STENCIL8, width, height, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, None)
+        for param in (GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER):
+            _fn("glTexParameteri", _u, _u, _i)(target, param, GL_NEAREST)
+        _fn("glTexParameteri", _u, _u, _i)(target, GL_TEXTURE_MAX_LEVEL, 0)
+    _fn("glBindTexture", _u, _u)(target, previous.value)
     return name.value
 
 
-def attach_texture(framebuffer: int, attachment: int, texture: int, level: int = 0) -> None:
-    """Attach ``level`` of the 2D ``texture`` to ``framebuffer`` (a moderngl ``glo``) at
-    ``attachment`` (GL_COLOR_ATTACHMENT0, GL_DEPTH_STENCIL_ATTACHMENT); the binding is
-    restored."""
+def attach_texture(framebuffer: int, attachment: int, texture: int, level: int = 0, *,
+                   multisample: bool = False) -> None:
+    """Attach ``level`` of the 2D (``multisample``: 2D multisample) ``texture`` to
+    ``framebuffer`` (a moderngl ``glo``) at ``attachment`` (GL_COLOR_ATTACHMENT0,
+    GL_DEPTH_STENCIL_ATTACHMENT); the binding is restored."""
     previous = _i(0)
     get = _lib().glGetIntegerv
     get.argtypes = [_u, ctypes.POINTER(_i)]
     get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
     _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
-    _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, level)
+    _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
+        GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D_MULTISAMPLE if multisample else GL_TEXTURE_2D, texture, level)
     status = _lib().glCheckFramebufferStatus
     status.argtypes, status.restype = [_u], _u
     ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE

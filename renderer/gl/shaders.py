@@ -68,6 +68,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}_backs": ProgramSpec("surface.vert", frag, "back_faces.geom", defines=_BACKS)
        for mode, frag in _FILLS.items()},
     "depth_grid": ProgramSpec("fullscreen.vert", "depth_grid.frag"),
+    "depth_grid_ms": ProgramSpec("fullscreen.vert", "depth_grid.frag", defines=(("MULTISAMPLE", "1"),)),
     "depth_grid_reduce": ProgramSpec("fullscreen.vert", "depth_grid_reduce.frag"),
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
     **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},

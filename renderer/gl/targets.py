@@ -35,9 +35,9 @@ class RenderTarget:
     """Color (RGBA8) + depth/stencil (D24S8) framebuffer of ``size × sampling.scale`` pixels.
 
     moderngl makes no stencil buffers, so the depth-stencil buffer comes from ``gl/raw.py``;
-    moderngl then sees a color-only framebuffer whose ``depth_mask`` we own. Single-sampled,
-    it is a texture of the same format (``depth``: its depth, for passes that read what
-    was drawn; see ``renderer/raster/passes/back_faces.py``); multisampled, a renderbuffer.
+    moderngl then sees a color-only framebuffer whose ``depth_mask`` we own. It is a texture
+    (multisampled with the color): ``depth``, its depth, for passes that read what was drawn
+    (``renderer/raster/passes/back_faces.py``).
     """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, sampling: Sampling) -> None:
@@ -48,14 +48,10 @@ class RenderTarget:
         samples = sampling.samples
         self._color = ctx.renderbuffer(self.size, 4, samples=samples)
         self.fbo = ctx.framebuffer(color_attachments=[self._color])
-        self.depth: moderngl.Texture | None = None
-        if samples:
-            self._depth_stencil = raw.create_depth_stencil(*self.size, samples)
-            raw.attach_depth_stencil(self.fbo.glo, self._depth_stencil)
-        else:
-            self._depth_stencil = raw.create_depth_stencil_texture(*self.size)
-            raw.attach_texture(self.fbo.glo, raw.GL_DEPTH_STENCIL_ATTACHMENT, self._depth_stencil)
-            self.depth = ctx.external_texture(self._depth_stencil, self.size, 1, 0, "f4")
+        self._depth_stencil = raw.create_depth_stencil_texture(*self.size, samples)
+        raw.attach_texture(self.fbo.glo, raw.GL_DEPTH_STENCIL_ATTACHMENT, self._depth_stencil, multisample=samples > 0)
+        self.depth = ctx.external_texture(self._depth_stencil, self.size, 1, samples, "f4")
+        if not samples:
             self.depth.repeat_x = self.depth.repeat_y = False
         self.fbo.depth_mask = True
         self._resolve: moderngl.Framebuffer | None = None
@@ -70,7 +66,7 @@ class RenderTarget:
         if self.sampling.samples:
             raise ValueError("a multisampled target takes no single-sampled attachment")
         fbo = self.ctx.framebuffer(color_attachments=[self._color, texture])
-        raw.attach_texture(fbo.glo, raw.GL_DEPTH_STENCIL_ATTACHMENT, self._depth_stencil)
+        raw.attach_texture(fbo.glo, raw.GL_DEPTH_STENCIL_ATTACHMENT, self._depth_stencil)  # single-sampled
         return fbo
 
     def use(self) -> None:
@@ -101,10 +97,7 @@ class RenderTarget:
     def release(self) -> None:
         self.fbo.release()
         self._color.release()
-        if self.depth is None:
-            raw.delete_renderbuffer(self._depth_stencil)
-        else:
-            raw.delete_texture(self._depth_stencil)  # the external texture does not own it
+        raw.delete_texture(self._depth_stencil)  # the external texture does not own it
         if self._resolve is not None:
             self._resolve.release()
             self._resolved_color.release()

@@ -23,7 +23,7 @@ class PassTarget:
     pixel). ``with_color``: the framebuffer with a texture as
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
     where the target cannot take one (multisampled). ``depth``: the framebuffer's depth
-    as a texture to read from once drawn (not while bound); None where multisampled."""
+    as a texture (multisampled as it is) to read from once drawn, not while bound."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -35,7 +35,7 @@ class PassTarget:
     view: View
     samples: int = 0
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
-    depth: moderngl.Texture | None = None  # the depth-stencil buffer, sampled (single-sampled targets)
+    depth: moderngl.Texture | None = None  # the depth-stencil buffer, to sample
 
     def state(self, state: GLState) -> AbstractContextManager[None]:
         """``state`` on this target's framebuffer for a ``with`` block, the baseline after."""

@@ -1,4 +1,4 @@
-"""The fill's back faces where they may show, after the front faces (single-sampled targets).
+"""The fill's back faces where they may show, after the front faces.
 
 On llvmpipe a triangle costs its setup, binning and coverage whether or not its fragments
 pass the depth test, and an open mesh's back faces are half its triangles, nearly all of
@@ -8,7 +8,7 @@ pixels one pass gives:
 
 1. the front faces (``cull = back``), in face order, as the fill;
 2. the max-depth grid of what they left: level 0 the farthest depth under each
-   ``CELL`` x ``CELL`` pixels (``depth_grid.frag``), each level above the farthest of 2 x 2
+   ``CELL`` x ``CELL`` pixels, every sample of them (``depth_grid.frag``), each level above the farthest of 2 x 2
    below (``depth_grid_reduce.frag``);
 3. the back faces (``cull = front``), in face order, through ``back_faces.geom``: a
    triangle whose nearest corner lies behind the farthest depth of the grid texels under
@@ -79,17 +79,19 @@ class DepthGrid:
 def build_grid(t: PassTarget) -> DepthGrid:
     """The max-depth grid of what ``t`` holds now; ``t.fbo`` is bound again after."""
     if t.depth is None:
-        raise ValueError("the back-face test reads the depth of a single-sampled target")
+        raise ValueError("the back-face test reads the target's depth")
     cache = t.cache.lru("depth_grid", _GRID_CACHE, DepthGrid.release)
     grid: DepthGrid = cache.get_or_make(t.size, lambda: DepthGrid.make(t.ctx, t.size))
-    vao = t.cache.lru("depth_grid_vaos", 2, lambda v: v.release())
+    vao = t.cache.lru("depth_grid_vaos", 3, lambda v: v.release())
     flat = GLState(depth_test=False, depth_write=False)
-    first = t.programs["depth_grid"]
+    first = t.programs["depth_grid_ms" if t.samples else "depth_grid"]
     uniform(first, "u_depth").value = GRID_UNIT
+    if t.samples:
+        uniform(first, "u_samples").value = t.samples
     uniform(first, "u_size").value = tuple(float(s) for s in t.size)
     t.depth.use(location=GRID_UNIT)
     with gl_state(t.ctx, grid.levels[0][0], flat):
-        vao.get_or_make("first", lambda: t.ctx.vertex_array(first, [])).render(moderngl.TRIANGLES, vertices=3)
+        vao.get_or_make(first.glo, lambda: t.ctx.vertex_array(first, [])).render(moderngl.TRIANGLES, vertices=3)
     reduce = t.programs["depth_grid_reduce"]
     uniform(reduce, "u_below").value = GRID_UNIT
     grid.texture.use(location=GRID_UNIT)

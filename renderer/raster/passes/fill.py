@@ -139,7 +139,7 @@ def _back_faces_tested(t: PassTarget, surface: SurfacePlan, look: GpuAppearance 
                        carried: SilhouettePass | None) -> bool:
     """Whether the back faces are drawn after the front faces, only those that may show
     (:mod:`renderer.raster.passes.back_faces`): a fill of one of the plain programs with
-    depth writes on a single-sampled target (whose depth the test reads)."""
+    depth writes on a target whose depth the test can read."""
     return (t.depth is not None and surface.writes_depth and look is None and wire is None and carried is None
             and type(surface.fill) in _PROGRAM)
 

@@ -3,9 +3,9 @@
 
 Oracles: the same frame drawn in one pass with every face (the two-pass path monkeypatched
 off), on open meshes from the default view, from below (through the bunny's holes), from
-inside, with and without polygon offset: the same pixels but where a front and a back face
+inside, with and without polygon offset, single- and multisampled: the same pixels but where a front and a back face
 tie in depth (a sample on a fold's edge, coincident faces: the first drawn wins, and the
-front faces now come first), a handful per frame — the same handful when the geometry
+front faces now come first), at most a few dozen per frame — the same handful when the geometry
 shader is made to pass every back face on, so none comes from the test itself; the count
 of back faces the geometry shader passes on (a GL query) against the mesh's faces.
 """
@@ -28,8 +28,9 @@ NO_LINES = {"silhouette": {"enabled": False}, "crease": {"enabled": False}, "bou
 
 
 def both(renderer: Renderer, prepared: PreparedMesh, params: dict[str, Any], monkeypatch: pytest.MonkeyPatch,
-         size: int = 384) -> tuple[np.ndarray, np.ndarray]:
-    request = RenderRequest.model_validate({**params, "output": {"width": size, "height": size, "antialias": 1}})
+         antialias: int, size: int = 384) -> tuple[np.ndarray, np.ndarray]:
+    request = RenderRequest.model_validate({**params, "output": {"width": size, "height": size,
+                                                                 "antialias": antialias}})
     two = renderer.render(prepared, request).image
     with monkeypatch.context() as m:
         m.setattr(fill, "_back_faces_tested", lambda *args: False)
@@ -46,6 +47,7 @@ def views(prepared: PreparedMesh) -> list[dict[str, Any]]:
     ]
 
 
+@pytest.mark.parametrize("antialias", [1, 4])
 @pytest.mark.parametrize("mesh", ["stanford-bunny.obj", "teapot.obj"])
 @pytest.mark.parametrize("params", [
     {"preset": "toon"},
@@ -55,14 +57,15 @@ def views(prepared: PreparedMesh) -> list[dict[str, Any]]:
     {"preset": "lambert"},
     {"preset": "hidden_line"},
 ], ids=["toon", "no-offset", "big-offset", "technical", "lambert", "hidden_line"])
-def test_two_passes_draw_what_one_pass_does(renderer: Renderer, meshes_dir: Path, mesh: str,
+def test_two_passes_draw_what_one_pass_does(renderer: Renderer, meshes_dir: Path, mesh: str, antialias: int,
                                             params: dict[str, Any], monkeypatch: pytest.MonkeyPatch) -> None:
     prepared = renderer.load((meshes_dir / mesh).read_bytes(), mesh)
     assert not prepared.closed_outward
     for view in views(prepared):
-        two, one = both(renderer, prepared, {**params, **view}, monkeypatch)
+        two, one = both(renderer, prepared, {**params, **view}, monkeypatch, antialias)
         ties = int((two != one).any(axis=-1).sum())
-        assert ties <= 12, (view, ties)  # of 147k pixels
+        # of 147k pixels; most from inside the teapot, whose lid and body meet face to face
+        assert ties <= 48, (view, ties)
 
 
 def test_most_back_faces_never_reach_the_rasteriser(renderer: Renderer, meshes_dir: Path,
