@@ -253,7 +253,7 @@ class Renderer:
                                        sampling.samples)
         draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
                               sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color,
-                              occlusion),
+                              depth=target.depth, occlusion=occlusion),
                    prepared, plan, strokes or ())
         raw.flush()
         return target

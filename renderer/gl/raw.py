@@ -24,6 +24,8 @@ GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
 GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_NEAREST = 0x2801, 0x2800, 0x2600
 GL_CLAMP_TO_EDGE = 0x812F
+GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
+GL_COLOR_ATTACHMENT0 = 0x8CE0
 GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE = 0x9100, 0x9104
 GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
 
@@ -110,6 +112,7 @@ def create_depth_stencil_texture(width: int, height: int, samples: int = 0) -> i
         for pname, value in ((GL_TEXTURE_MIN_FILTER, GL_NEAREST), (GL_TEXTURE_MAG_FILTER, GL_NEAREST),
                              (GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE), (GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE)):
             _fn("glTexParameteri", _u, _u, _i)(target, pname, value)
+        _fn("glTexParameteri", _u, _u, _i)(target, GL_TEXTURE_MAX_LEVEL, 0)
     _fn("glBindTexture", _u, _u)(target, previous.value)
     return name.value
 
@@ -132,20 +135,7 @@ def delete_texture(texture: int) -> None:
 def attach_depth_stencil(framebuffer: int, texture: int, samples: int = 0) -> None:
     """Attach the depth-stencil ``texture`` (:func:`create_depth_stencil_texture` of
     ``samples``) to ``framebuffer`` (a moderngl ``glo``)."""
-    previous = _i(0)
-    get = _lib().glGetIntegerv
-    get.argtypes = [_u, ctypes.POINTER(_i)]
-    get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
-    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
-    _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
-        GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, texture_target(samples), texture, 0
-    )
-    status = _lib().glCheckFramebufferStatus
-    status.argtypes, status.restype = [_u], _u
-    ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE
-    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, previous.value)
-    if not ok:
-        raise RuntimeError("depth-stencil framebuffer incomplete")
+    attach_texture(framebuffer, GL_DEPTH_STENCIL_ATTACHMENT, texture, multisample=samples > 0)
 
 
 def stencil_test(enabled: bool) -> None:
@@ -180,4 +170,39 @@ def texture_wrap(texture: int, wrap_s: int, wrap_t: int) -> None:
     _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
     _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap_s)
     _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap_t)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
+
+
+
+
+def attach_texture(framebuffer: int, attachment: int, texture: int, level: int = 0, *,
+                   multisample: bool = False) -> None:
+    """Attach ``level`` of the 2D (``multisample``: 2D multisample) ``texture`` to
+    ``framebuffer`` (a moderngl ``glo``) at ``attachment`` (GL_COLOR_ATTACHMENT0,
+    GL_DEPTH_STENCIL_ATTACHMENT); the binding is restored."""
+    previous = _i(0)
+    get = _lib().glGetIntegerv
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(GL_FRAMEBUFFER_BINDING, ctypes.byref(previous))
+    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, framebuffer)
+    _fn("glFramebufferTexture2D", _u, _u, _u, _u, _i)(
+        GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D_MULTISAMPLE if multisample else GL_TEXTURE_2D, texture, level)
+    status = _lib().glCheckFramebufferStatus
+    status.argtypes, status.restype = [_u], _u
+    ok = status(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE
+    _fn("glBindFramebuffer", _u, _u)(GL_FRAMEBUFFER, previous.value)
+    if not ok:
+        raise RuntimeError("framebuffer incomplete")
+
+
+def texture_levels(texture: int, base: int, top: int) -> None:
+    """The mip levels ``base..top`` of the 2D ``texture`` are the ones sampled (a pass may
+    then render into a level outside them); the binding is restored."""
+    previous = _i(0)
+    get = _lib().glGetIntegerv
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
+    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, base)
+    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, top)
     _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)

@@ -36,8 +36,10 @@ class RenderTarget:
 
     moderngl makes no stencil buffers, so the depth-stencil buffer comes from ``gl/raw.py``;
     moderngl then sees a color-only framebuffer whose ``depth_mask`` we own. It is a texture
-    (multisampled with the color), so passes can read the depth (``depth_texture``: its
-    name; the line passes' occlusion tiles, :mod:`renderer.raster.passes.occlusion`).
+    (multisampled with the color), so passes can read the depth: ``depth_texture`` is its GL
+    name (the line passes' occlusion tiles, :mod:`renderer.raster.passes.occlusion`),
+    ``depth`` the same texture for moderngl, to sample once drawn
+    (``renderer/raster/passes/back_faces.py``).
     """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, sampling: Sampling) -> None:
@@ -50,6 +52,7 @@ class RenderTarget:
         self.fbo = ctx.framebuffer(color_attachments=[self._color])
         self.depth_texture = raw.create_depth_stencil_texture(*self.size, samples)
         raw.attach_depth_stencil(self.fbo.glo, self.depth_texture, samples)
+        self.depth = ctx.external_texture(self.depth_texture, self.size, 1, samples, "f4")
         self.fbo.depth_mask = True
         self._resolve: moderngl.Framebuffer | None = None
         if samples:
@@ -94,7 +97,7 @@ class RenderTarget:
     def release(self) -> None:
         self.fbo.release()
         self._color.release()
-        raw.delete_texture(self.depth_texture)
+        raw.delete_texture(self.depth_texture)  # the external texture does not own it
         if self._resolve is not None:
             self._resolve.release()
             self._resolved_color.release()

@@ -25,7 +25,8 @@ class PassTarget:
     a second color attachment (:meth:`renderer.gl.targets.RenderTarget.with_color`); None
     where the target cannot take one (multisampled). ``occlusion``: the frame's occlusion
     tiles for the line passes (:mod:`renderer.raster.passes.occlusion`); None where the
-    surface writes no depth."""
+    surface writes no depth. ``depth``: the framebuffer's depth as a texture (multisampled as
+    it is) to read from once drawn, not while bound."""
 
     ctx: moderngl.Context
     programs: ProgramRegistry
@@ -37,6 +38,7 @@ class PassTarget:
     view: View
     samples: int = 0
     with_color: Callable[[moderngl.Texture], moderngl.Framebuffer] | None = None
+    depth: moderngl.Texture | None = None  # the depth-stencil buffer, to sample
     occlusion: OcclusionTiles | None = None
 
     def occlusion_tiles(self, edges: int) -> moderngl.Texture | None:

@@ -10,11 +10,13 @@ import numpy as np
 from api_schemas.fill import Fill, FlatFill, GoochFill, HatchFill, LambertFill, NoFill, ToonFill
 from api_schemas.lines import ImageSpace, TextureSilhouette
 from renderer.camera import View, sphere_ahead
+from renderer.gl import raw
 from renderer.gl.appearance import GpuAppearance
 from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import GLState
 from renderer.plan import HatchPlan, Ink, SilhouettePass, SurfacePlan
 from renderer.prepared import PreparedMesh
+from renderer.raster.passes.back_faces import back_state, bind_back_face_test, build_grid
 from renderer.raster.passes.hatch import bind_hatch, hatch_program_name
 from renderer.raster.passes.image_space import bind_gbuffer_output, gbuffer_fill_target
 from renderer.raster.passes.lines_texture import bind_wire_texture
@@ -24,6 +26,8 @@ from renderer.raster.passes.toon import bind_toon
 from renderer.raster.target import PassTarget
 from renderer.style import gooch_tints, rgba
 
+SCENE_FACES = 1 << 14  # faces per flushed run of the fill (see draw_in_scenes)
+MAX_SCENES = 8
 _PROGRAM = {NoFill: "fill_depth", FlatFill: "fill_flat", LambertFill: "fill_lambert",
             ToonFill: "fill_toon", GoochFill: "fill_gooch"}
 
@@ -83,10 +87,12 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
         bind_gbuffer_output(t, prepared, program)
     depth_only = isinstance(fill, NoFill)
     look = t.gpu.appearance() if surface.asset else None
+    hidden = _back_faces_hidden(t, prepared, surface, look)
+    tested = not hidden and _back_faces_tested(t, surface, look, wire, carried)
     state = GLState(depth_func="<", depth_write=surface.writes_depth,
                     color_write=not (depth_only and wire is None), blend=depth_only and wire is not None,
                     polygon_offset=(surface.offset.factor, surface.offset.units),
-                    cull="back" if _back_faces_hidden(t, prepared, surface, look) else "none")
+                    cull="back" if hidden or tested else "none")
     with t.state(state):
         if look is not None:
             masked = None
@@ -99,13 +105,43 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             look.draw(program, surface.smoothing, lambda: prepared.shading_normals(surface.smoothing), masked=masked)
         elif ink is not None:
             soup = surface_buffer(t, prepared, surface)
-            t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals).render(moderngl.TRIANGLES)
+            draw_in_scenes(t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals), t.gpu.face_count)
         else:
             # the wire texture reads the corner from gl_VertexID: a soup
-            t.gpu.surface_vao(program, surface_buffer(t, prepared, surface),
-                              corners=wire is not None).render(moderngl.TRIANGLES)
+            draw_in_scenes(t.gpu.surface_vao(program, surface_buffer(t, prepared, surface), corners=wire is not None),
+                           t.gpu.face_count)
+    if tested:  # the back faces that may show past the front ones just drawn
+        grid = build_grid(t)
+        backs = t.programs[_PROGRAM[type(fill)] + "_backs"]
+        release += set_fill_uniforms(t.ctx, backs, t.view, fill, light)
+        bind_back_face_test(t, backs, grid)
+        with t.state(back_state(state)):
+            draw_in_scenes(t.gpu.surface_vao(backs, surface_buffer(t, prepared, surface)), t.gpu.face_count)
     for obj in release:
         obj.release()
+
+
+def draw_in_scenes(vao: moderngl.VertexArray, faces: int) -> None:
+    """Draw the ``faces`` triangles of ``vao`` in face order, in runs of about
+    :data:`SCENE_FACES` with a ``glFlush`` after each: llvmpipe bins a draw's triangles on
+    the calling thread and rasterises only what a flush hands its threads, so one draw is
+    binned whole before any pixel is shaded; in runs, its threads shade one run while this
+    thread bins the next. The same triangles in the same order (the fill shaders read no
+    ``gl_PrimitiveID``), so the same pixels."""
+    runs = max(1, min(MAX_SCENES, -(-faces // SCENE_FACES)))
+    step = 3 * -(-faces // runs)
+    for first in range(0, 3 * faces, step):
+        vao.render(moderngl.TRIANGLES, vertices=min(step, 3 * faces - first), first=first)
+        raw.flush()
+
+
+def _back_faces_tested(t: PassTarget, surface: SurfacePlan, look: GpuAppearance | None, wire: Ink | None,
+                       carried: SilhouettePass | None) -> bool:
+    """Whether the back faces are drawn after the front faces, only those that may show
+    (:mod:`renderer.raster.passes.back_faces`): a fill of one of the plain programs with
+    depth writes on a target whose depth the test can read."""
+    return (t.depth is not None and surface.writes_depth and look is None and wire is None and carried is None
+            and type(surface.fill) in _PROGRAM)
 
 
 def _back_faces_hidden(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan,
