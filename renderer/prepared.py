@@ -7,6 +7,8 @@ from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
+from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 
 from renderer.contours import face_edges
 from renderer.features import MeshFeatures, compute_features, material_boundary_edges
@@ -116,9 +118,10 @@ def has_colors(mesh: Mesh) -> bool:
 def is_closed_outward(mesh: Mesh, features: MeshFeatures, centroids: Points, center: np.ndarray) -> bool:
     """Whether the surface is closed (every edge on exactly two faces), consistently wound
     (each edge run one way by one face, the other way by the other) and wound outward
-    (positive volume, by the divergence theorem over the faces): then, seen from outside,
-    every back face lies behind a front face, and an opaque fill may cull back faces.
-    1-D gathers only: ~0.1 s at 1.3M faces."""
+    (positive volume, by the divergence theorem over the faces, for each connected piece: a
+    piece wound inward beside an outward one shows its back faces): then, seen from outside,
+    every back face lies behind a front face of its piece, and an opaque fill may cull back
+    faces. 1-D gathers and one connected-components pass over the face graph."""
     if len(features.edges) == 0 or not bool((features.edge_face_count == 2).all()):
         return False
     columns = [np.ascontiguousarray(mesh.faces[:, k]) for k in range(3)]
@@ -130,4 +133,9 @@ def is_closed_outward(mesh: Mesh, features: MeshFeatures, centroids: Points, cen
     if not bool((forward[0] != forward[1]).all()):
         return False
     reach = np.einsum("ij,ij->i", features.face_normals, centroids - center.astype(np.float32))
-    return float(np.dot(features.face_areas.astype(np.float64), reach.astype(np.float64))) > 0
+    volume = features.face_areas.astype(np.float64) * reach.astype(np.float64)
+    faces = len(mesh.faces)
+    pairs = features.edge_faces
+    graph = coo_matrix((np.ones(len(pairs), dtype=np.int8), (pairs[:, 0], pairs[:, 1])), shape=(faces, faces))
+    count, labels = connected_components(graph, directed=False)
+    return bool((np.bincount(labels, weights=volume, minlength=count) > 0).all())

@@ -101,3 +101,25 @@ def test_open_meshes_and_an_eye_inside_are_drawn_whole(renderer: Renderer, meshe
 
     orbit = make_view(RenderRequest.model_validate({}).camera, spot.center, spot.radius, 64, 64)
     assert sphere_ahead(orbit, spot.center, spot.radius)
+
+
+def test_a_piece_wound_inward_beside_an_outward_one_is_not_culled(renderer: Renderer) -> None:
+    """The volume is judged per connected piece: a small box wound inward beside a big
+    outward one leaves the total volume positive, yet its back faces are the ones that show."""
+    big = trimesh.creation.box(extents=(2.0, 2.0, 2.0))
+    small = trimesh.creation.box(extents=(0.5, 0.5, 0.5))
+    small.apply_translation((2.0, 0.0, 0.0))
+    small.faces = small.faces[:, ::-1]
+    both = trimesh.util.concatenate([big, small])
+    prepared = prepared_of(both)
+    assert not prepared.closed_outward
+    outward = small.copy()
+    outward.faces = outward.faces[:, ::-1]
+    assert prepared_of(trimesh.util.concatenate([big, outward])).closed_outward
+    # drawn: the inward box covers as many pixels as its outward twin
+    request = RenderRequest.model_validate({"preset": "toon", "lines": NO_LINES,
+                                            "output": {"width": 128, "height": 128, "antialias": 1,
+                                                       "background": "transparent"}})
+    inward_pixels = (renderer.render(prepared, request).image[..., 3] > 0).sum()
+    twin = renderer.render(prepared_of(trimesh.util.concatenate([big, outward])), request).image[..., 3] > 0
+    assert inward_pixels == twin.sum()
