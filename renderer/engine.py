@@ -26,6 +26,7 @@ from renderer.plan import FramePlan, HatchPlan, asset_colors, page_plan, plan_fi
 from renderer.prepared import PreparedMesh
 from renderer.provenance import provenance, provenance_json
 from renderer.raster.frame import draw_frame
+from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
@@ -220,36 +221,46 @@ class Renderer:
         out = request.output
         sampling = Sampling.choose(out.antialias, self.info.max_samples)
         plan = plan_frame(prepared, request, view, scale=sampling.scale)
-        strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] = []
-        if any(line.stroke is not None for line in plan.lines):
-            # styled strokes come from the vector drawing, so PNG and SVG agree
-            vector = only_styled(plan_frame(prepared, request, view, vector=True))
-            traced, _, _ = self._trace(prepared, vector, view, out.width, out.height, "", Fill())
-            strokes = styled_triangles(traced, vector)
-        return self._raster(prepared, plan, (out.width, out.height), sampling, strokes)
+        if all(line.stroke is None for line in plan.lines):
+            return self._raster(prepared, plan, (out.width, out.height), sampling)
+        # Styled strokes come from the vector drawing, so PNG and SVG agree. Its item pass is
+        # read first; then the frame is submitted and rasterises (llvmpipe's threads) while
+        # the strokes are traced on this one, and the strokes are drawn over it last.
+        vector = only_styled(plan_frame(prepared, request, view, vector=True))
+        items, scale, layers = self._items(prepared, vector, view, out.width, out.height)
+        target = self._submit(prepared, plan, (out.width, out.height), sampling)
+        drawing = build_drawing(prepared, vector, items, scale, (out.width, out.height), "", Fill(), layers)
+        target.use()
+        draw_strokes(self._pass_target(target, prepared, plan, sampling), styled_triangles(drawing, vector))
+        return self._read(target, plan)
 
-    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
-                strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> Image:
+    def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> Image:
         """Draw ``plan`` into a pooled target of ``size`` output pixels; read it back."""
-        image = self._submit(prepared, plan, size, sampling, strokes).read()
+        return self._read(self._submit(prepared, plan, size, sampling), plan)
+
+    @staticmethod
+    def _read(target: RenderTarget, plan: FramePlan) -> Image:
+        image = target.read()
         if plan.background == "transparent":
             image = unpremultiply(image)
         return image
 
-    def _submit(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling,
-                strokes: list[tuple[np.ndarray, tuple[float, float, float, float]]] | None = None) -> RenderTarget:
+    def _submit(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> RenderTarget:
         """Draw ``plan`` into a pooled target of ``size`` output pixels and flush: it
         rasterises (llvmpipe's threads, or the GPU) while the caller goes on; its
-        ``read()`` waits for it. Nothing may draw into that target before the read."""
+        ``read()`` waits for it. Only the caller may draw into that target before the read."""
         target = self.targets.get((*size, sampling), lambda: RenderTarget(self.ctx, *size, sampling))
         target.use()
         target.clear(plan.clear)
-        with_color = None if sampling.samples else target.with_color
-        draw_frame(PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size,
-                              sampling.scale, self._gpu(prepared), plan.view, sampling.samples, with_color),
-                   prepared, plan, strokes or ())
+        draw_frame(self._pass_target(target, prepared, plan, sampling), prepared, plan)
         raw.flush()
         return target
+
+    def _pass_target(self, target: RenderTarget, prepared: PreparedMesh, plan: FramePlan,
+                     sampling: Sampling) -> PassTarget:
+        with_color = None if sampling.samples else target.with_color
+        return PassTarget(self.ctx, self.programs, self.pass_cache, target.fbo, target.size, sampling.scale,
+                          self._gpu(prepared), plan.view, sampling.samples, with_color)
 
     def _drawing(self, prepared: PreparedMesh, request: RenderRequest, view: View, metadata: str) -> Drawing:
         """Item buffer -> visible runs -> layers; the fill layer for ``svg_fill`` (a vector

@@ -10,17 +10,15 @@
 4. Hidden lines (``dashed``/``faint``): every line set with the complementary depth test;
    by occlusion level (depth peeling) when the plan selects levels.
 5. Visible lines, depth-tested: wireframe, creases, boundaries, object-space silhouettes.
-6. Styled strokes (``lines.<type>.stroke``): triangles from the vector drawing, no depth test.
+
+Styled strokes (``lines.<type>.stroke``) come last, drawn by
+:func:`renderer.raster.passes.strokes.draw_strokes` over this frame once the vector
+drawing has traced them (the frame rasterises meanwhile).
 
 Each pass states its GL state (``renderer/gl/state.py``) and leaves the baseline behind.
 """
 
 from __future__ import annotations
-
-from collections.abc import Sequence
-
-import numpy as np
-from numpy.typing import NDArray
 
 from renderer.plan import FramePlan
 from renderer.prepared import PreparedMesh
@@ -31,15 +29,11 @@ from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
 from renderer.raster.passes.silhouette import carried_by_fill, draw_silhouette_pass
-from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.target import PassTarget
-from renderer.style import RGBA
 
 
-def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan,
-               strokes: Sequence[tuple[NDArray[np.float64], RGBA]] = ()) -> None:
-    """Draw ``plan`` into ``t`` (cleared first); ``strokes``: the styled line types'
-    triangles from the vector drawing (output pixels), drawn last."""
+def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
+    """Draw ``plan`` into ``t`` (cleared first), but for its styled strokes."""
     surface = plan.surface
     carried = carried_by_fill(t, surface, plan.silhouette_pass)
     if surface.method == "stencil_wireframe":
@@ -56,5 +50,3 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan,
     elif plan.hidden.drawn:
         draw_hidden(t, plan.lines, plan.hidden)
     draw_visible(t, plan.lines)
-    if strokes:
-        draw_strokes(t, strokes)

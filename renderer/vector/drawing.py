@@ -71,8 +71,7 @@ def build_drawing(
         seen = simplify(seen, SIMPLIFY_TOLERANCE)
         styled = None
         if line.stroke is not None:
-            o = style_strokes(seen, line.stroke, line.ink.width, depth_range(screen))
-            styled = Styled(o.outline, o.centre, o.constant, line.stroke.caps, line.stroke.opacity, o.triangles)
+            styled = Styled(style_strokes(seen, line.stroke, line.ink.width, depth_range(screen)), line.stroke.opacity)
         drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen, styled=styled))
         if plan.hidden.drawn and plan.hidden.levels and faces is not None and layers is not None:
             pieces, level = occlusion_levels(screen, line.edges, faces, runs.select(False), layers, scale, ends=ends)
@@ -116,7 +115,7 @@ def styled_triangles(drawing: Drawing, plan: FramePlan) -> list[tuple[Floats, RG
     for layer in drawing.layers:
         if layer.styled is not None:
             r, g, b, a = inks[layer.name]  # type: ignore[index]
-            out.append((layer.styled.triangles, (r, g, b, a * layer.styled.opacity)))
+            out.append((layer.styled.strokes.triangles, (r, g, b, a * layer.styled.opacity)))
     return out
 
 

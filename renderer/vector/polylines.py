@@ -235,34 +235,38 @@ def simplify(lines: Polylines, tolerance: float) -> Polylines:
 
     Each pass finds, in every span between two kept points, the point farthest from the
     span's chord and keeps it if it lies more than ``tolerance`` away; passes repeat until
-    none is added (about log2 of the longest polyline's length for typical curves).
+    none is added (about log2 of the longest polyline's length for typical curves). A span
+    that gains no point is final, so each pass looks only at the spans split by the last.
     """
     n = len(lines.points)
     if n == 0:
         return lines
-    xy = lines.points[:, :2]
+    x = np.ascontiguousarray(lines.points[:, 0])
+    y = np.ascontiguousarray(lines.points[:, 1])
     kept = np.zeros(n, bool)
     kept[lines.offsets[:-1]] = True
     kept[lines.offsets[1:] - 1] = True
-    idx = np.arange(n)
-    while True:
-        prev = np.maximum.accumulate(np.where(kept, idx, 0))
-        nxt = np.minimum.accumulate(np.where(kept, idx, n - 1)[::-1])[::-1]
-        a, b = xy[prev], xy[nxt]
-        ab = b - a
-        norm = np.hypot(ab[:, 0], ab[:, 1])
-        ap = xy - a
-        cross = np.abs(ab[:, 0] * ap[:, 1] - ab[:, 1] * ap[:, 0])
-        # Distance to the chord's line; to the point ``a`` where the chord is a point (loops).
-        dist = np.where(norm > 1e-12, cross / np.where(norm > 1e-12, norm, 1.0),
-                        np.hypot(ap[:, 0], ap[:, 1]))
-        dist[kept] = -1.0
-        span_max = np.zeros(n)
-        np.maximum.at(span_max, prev, dist)
-        add = (~kept) & (dist > tolerance) & (dist >= span_max[prev])
+    live = np.flatnonzero(~kept)  # the points of spans that may still split, in order
+    while len(live):
+        ends = np.flatnonzero(kept)
+        after = np.searchsorted(ends, live)  # each live point lies between ends[after - 1] and ends[after]
+        a, b = ends[after - 1], ends[after]
+        abx, aby = x[b] - x[a], y[b] - y[a]
+        apx, apy = x[live] - x[a], y[live] - y[a]
+        norm = np.hypot(abx, aby)
+        chord = norm > 1e-12
+        dist = np.abs(abx * apy - aby * apx) / np.where(chord, norm, 1.0)
+        if not chord.all():  # distance to the point ``a`` where the chord is a point (loops)
+            dist[~chord] = np.hypot(apx[~chord], apy[~chord])
+        opens = np.empty(len(live), bool)  # the first live point of each span
+        opens[0] = True
+        np.not_equal(a[1:], a[:-1], out=opens[1:])
+        span_max = np.maximum.reduceat(dist, np.flatnonzero(opens))[np.cumsum(opens) - 1]
+        add = (dist > tolerance) & (dist >= span_max)
         if not add.any():
             break
-        kept |= add
+        kept[live[add]] = True
+        live = live[(span_max > tolerance) & ~add]  # spans whose farthest point was kept split
     owner = lines.owner()[kept]
     sizes = np.bincount(owner, minlength=len(lines))
     offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)

@@ -13,13 +13,15 @@ A styled line type's visible polylines (output pixels, NDC depth) are densified 
 - outline: each point offset by half its width either side along its normal; caps ``round``
   (a half disc), ``square`` (half a width past the end) or ``butt``.
 
-:class:`Outlines` holds the pieces' closed outlines (SVG ``<path>``, filled) and the same
-area as triangles (PNG): the quads between consecutive offset points and the cap fans.
+:class:`Outlines` holds the pieces and makes, when asked, their closed outlines (SVG
+``<path>``, filled) or the same area as triangles (PNG): the quads between consecutive
+offset points and the cap fans.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -39,15 +41,36 @@ Ints = NDArray[np.int64]
 
 @dataclass(frozen=True, eq=False)
 class Outlines:
-    """Styled strokes: ``centre`` the pieces' centre lines with ``width`` (N,) per point;
-    ``outline`` their closed outlines; ``triangles`` (t, 3, 2) float64 pixels covering them;
-    ``constant``: every width equal (SVG may write strokes)."""
+    """Styled strokes: ``centre`` the pieces' centre lines with ``width`` (N,) per point, in
+    ``caps``; ``constant``: every width equal (SVG may write strokes).
+
+    What each output draws of them is made on first use: ``outline`` their closed outlines
+    (SVG, simplified unless ``constant``), ``triangles`` (t, 3, 2) float64 pixels covering
+    the same area (PNG). Each output pays only for what it draws.
+    """
 
     centre: Polylines
     width: Floats
-    outline: Polylines
-    triangles: Floats
+    caps: str
     constant: bool
+
+    @cached_property
+    def _sides(self) -> Sides:
+        return sides_of(self.centre, self.width, self.caps)
+
+    @cached_property
+    def outline(self) -> Polylines:
+        if len(self.centre) == 0:
+            return Polylines.empty()
+        rings = outline_of(self._sides, self.caps)
+        # what the SVG writes: points every STEP along both sides, most of them on straight runs
+        return rings if self.constant else simplify(rings, OUTLINE_TOLERANCE)
+
+    @cached_property
+    def triangles(self) -> Floats:
+        if len(self.centre) == 0:
+            return np.zeros((0, 3, 2))
+        return triangles_of(self._sides, self.caps)
 
 
 def style_strokes(lines: Polylines, style: StrokeStyle, width: float, depth_range: tuple[float, float]) -> Outlines:
@@ -55,7 +78,7 @@ def style_strokes(lines: Polylines, style: StrokeStyle, width: float, depth_rang
     mesh's nearest and farthest NDC depths (``thickness_by_depth``)."""
     constant = style.taper is None and style.thickness_by_depth is None
     if len(lines) == 0:
-        return Outlines(Polylines.empty(), np.zeros(0), Polylines.empty(), np.zeros((0, 3, 2)), constant)
+        return Outlines(Polylines.empty(), np.zeros(0), style.caps, constant)
     p, owner = densify(lines, STEP)
     s, length = arc_length(p, owner, len(lines))
     closed = lines.closed[owner]
@@ -86,11 +109,7 @@ def style_strokes(lines: Polylines, style: StrokeStyle, width: float, depth_rang
     offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
     whole = style.dash is None and style.taper is None
     is_closed = np.zeros(len(sizes), bool) if not whole or len(sizes) == 0 else closed_pieces(p, offsets)
-    centre = Polylines(p, offsets, is_closed)
-    outline, triangles = outline_of(centre, w, style.caps)
-    if not constant:  # what the SVG writes: points every STEP along both sides, most of them
-        outline = simplify(outline, OUTLINE_TOLERANCE)  # on straight runs
-    return Outlines(centre, w, outline, triangles, constant)
+    return Outlines(Polylines(p, offsets, is_closed), w, style.caps, constant)
 
 
 def densify(lines: Polylines, step: float) -> tuple[Floats, Ints]:
@@ -194,10 +213,29 @@ def closed_pieces(p: Floats, offsets: Ints) -> NDArray[np.bool_]:
     return closed
 
 
-def outline_of(centre: Polylines, w: Floats, caps: str) -> tuple[Polylines, Floats]:
-    """Closed outlines (left side, end cap, right side back, start cap) and triangles."""
-    if len(centre) == 0:
-        return Polylines.empty(), np.zeros((0, 3, 2))
+@dataclass(frozen=True, eq=False)
+class Sides:
+    """Both sides of the k pieces of N points of ``Outlines.centre``: ``p`` (N, 2) the centre
+    points, ``owner`` (N,) their piece, ``sizes`` (k,) points per piece; ``left``, ``right``
+    (N, 2) the points offset by half their width along their normal (pushed half a width past
+    open ends for ``square`` caps); ``first``, ``last`` (k,) each piece's end points;
+    ``open_`` (k,) bool; ``cap_end``, ``cap_start`` (k, CAP_STEPS + 1, 2) the half circles
+    around each end, left to right (end) and right to left (start)."""
+
+    p: Floats
+    owner: Ints
+    sizes: Ints
+    left: Floats
+    right: Floats
+    first: Ints
+    last: Ints
+    open_: NDArray[np.bool_]
+    cap_end: Floats
+    cap_start: Floats
+
+
+def sides_of(centre: Polylines, w: Floats, caps: str) -> Sides:
+    """The :class:`Sides` of ``centre`` (at least one piece) at widths ``w`` (N,)."""
     p = centre.points[:, :2]
     owner = centre.owner()
     n = normals(centre.points, owner)
@@ -212,44 +250,55 @@ def outline_of(centre: Polylines, w: Floats, caps: str) -> tuple[Polylines, Floa
         right[last] += np.where(open_[:, None], tangent_end * half[last], 0)
         left[first] -= np.where(open_[:, None], tangent_start * half[first], 0)
         right[first] -= np.where(open_[:, None], tangent_start * half[first], 0)
-    # quads between consecutive points of a piece
-    inner = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])
-    quads = np.stack([left[inner], left[inner + 1], right[inner + 1], left[inner],
-                      right[inner + 1], right[inner]], axis=1).reshape(-1, 3, 2)
     # round caps: half circles from left to right around each open end
     ang = np.linspace(0, np.pi, CAP_STEPS + 1)
     cap_end = _half_circle(p[last], n[last], half[last, 0], ang)  # (k, steps + 1, 2), left -> right
     cap_start = _half_circle(p[first], -n[first], half[first, 0], ang)  # right -> left
+    return Sides(p, owner, centre.sizes, left, right, first, last, open_, cap_end, cap_start)
+
+
+def triangles_of(sides: Sides, caps: str) -> Floats:
+    """(t, 3, 2) float64: the quads between consecutive points of each piece and, for
+    ``round`` caps, the fans of its open ends' half circles."""
+    owner, left, right = sides.owner, sides.left, sides.right
+    inner = np.flatnonzero(np.r_[owner[1:] == owner[:-1], False])
+    quads = np.stack([left[inner], left[inner + 1], right[inner + 1], left[inner],
+                      right[inner + 1], right[inner]], axis=1).reshape(-1, 3, 2)
     fans = np.zeros((0, 3, 2))
     if caps == "round":
-        rows = np.flatnonzero(open_)
+        rows = np.flatnonzero(sides.open_)
         fan = []
-        for cap, centre_pt in ((cap_end[rows], p[last][rows]), (cap_start[rows], p[first][rows])):
+        for cap, centre_pt in ((sides.cap_end[rows], sides.p[sides.last][rows]),
+                               (sides.cap_start[rows], sides.p[sides.first][rows])):
             c = np.broadcast_to(centre_pt[:, None, :], cap[:, :-1].shape)
             fan.append(np.stack([c, cap[:, :-1], cap[:, 1:]], axis=2).reshape(-1, 3, 2))
         fans = np.concatenate(fan)
-    triangles = np.concatenate([quads, fans])
-    # outlines: left forward, end cap, right backward, start cap
-    sizes = centre.sizes
+    triangles: Floats = np.concatenate([quads, fans])
+    return triangles
+
+
+def outline_of(sides: Sides, caps: str) -> Polylines:
+    """Closed outlines: left side forward, end cap, right side backward, start cap."""
+    first, open_, sizes = sides.first, sides.open_, sides.sizes
     cap_n = CAP_STEPS - 1 if caps == "round" else 0
     count = np.where(open_, 2 * sizes + 2 * cap_n, 2 * sizes)
     out_off = np.concatenate([[0], np.cumsum(count + 1)]).astype(np.int64)  # + 1: the closing point
     pts = np.zeros((int(out_off[-1]), 3))
-    idx = np.arange(len(p))
+    idx = np.arange(len(sides.p))
     rank = idx - np.repeat(first, sizes)
     base = np.repeat(out_off[:-1], sizes)
-    pts[base + rank, :2] = left
+    pts[base + rank, :2] = sides.left
     end_cap_at = out_off[:-1] + sizes
     back = base + np.repeat(sizes + np.where(open_, cap_n, 0), sizes) + (np.repeat(sizes, sizes) - 1 - rank)
-    pts[back, :2] = right
+    pts[back, :2] = sides.right
     if cap_n:
         k = np.arange(cap_n)
         rows = np.flatnonzero(open_)
-        pts[(end_cap_at[rows, None] + k[None, :]).ravel(), :2] = cap_end[rows, 1:-1].reshape(-1, 2)
+        pts[(end_cap_at[rows, None] + k[None, :]).ravel(), :2] = sides.cap_end[rows, 1:-1].reshape(-1, 2)
         start_cap_at = out_off[:-1] + 2 * sizes + cap_n
-        pts[(start_cap_at[rows, None] + k[None, :]).ravel(), :2] = cap_start[rows, 1:-1].reshape(-1, 2)
+        pts[(start_cap_at[rows, None] + k[None, :]).ravel(), :2] = sides.cap_start[rows, 1:-1].reshape(-1, 2)
     pts[out_off[1:] - 1] = pts[out_off[:-1]]  # close each outline
-    return Polylines(pts, out_off, np.ones(len(sizes), bool)), triangles
+    return Polylines(pts, out_off, np.ones(len(sizes), bool))
 
 
 def _half_circle(centre: Floats, normal: Floats, radius: Floats, ang: Floats) -> Floats:

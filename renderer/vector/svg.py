@@ -24,6 +24,7 @@ import numpy as np
 from renderer.style import hex8
 from renderer.vector.fill import Region
 from renderer.vector.polylines import Polylines
+from renderer.vector.strokes import Outlines
 
 DECIMALS = 2
 _NS = ('xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" '
@@ -48,16 +49,12 @@ class Halo:
 
 @dataclass(frozen=True, eq=False)
 class Styled:
-    """A styled layer's strokes: filled ``outlines``, or for constant widths the centre
-    ``lines`` stroked with ``caps``; in ``opacity``. ``triangles`` (t, 3, 2): the same area,
-    which the PNG of the request draws (not written)."""
+    """A styled layer's ``strokes``, in ``opacity``: written as their filled outlines, or for
+    constant widths as their centre lines stroked with their caps. The PNG of the request
+    draws ``strokes.triangles``, the same area."""
 
-    outlines: Polylines
-    lines: Polylines
-    constant: bool
-    caps: str
+    strokes: Outlines
     opacity: float
-    triangles: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)
@@ -175,13 +172,14 @@ def _styled_layer(name: str, stroke: Stroke, styled: Styled, places: int = DECIM
     (dashes and sketch passes are separate paths either way)."""
     hexes = hex8(stroke.color)  # the style's opacity times the color's alpha, per path
     color = f"#{hexes[:6]}{round(int(hexes[6:], 16) * styled.opacity):02x}"
-    if styled.constant:
+    strokes = styled.strokes
+    if strokes.constant:
         attrs = (f'fill="none" {paint("stroke", color)} stroke-width="{num(stroke.width, places)}" '
-                 f'stroke-linecap="{styled.caps}" stroke-linejoin="round"')
-        paths = path_data(styled.lines, places)
+                 f'stroke-linecap="{strokes.caps}" stroke-linejoin="round"')
+        paths = path_data(strokes.centre, places)
     else:
         attrs = f'stroke="none" {paint("fill", color)} fill-rule="nonzero"'
-        paths = path_data(styled.outlines, places)
+        paths = path_data(strokes.outline, places)
     return [_layer_open(name, attrs, prefix), *(f'<path d="{d}"/>\n' for d in paths), "</g>\n"]
 
 
