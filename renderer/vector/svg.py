@@ -216,9 +216,9 @@ def path_data(lines: Polylines, places: int = DECIMALS) -> list[str]:
     if len(lines) == 0:
         return []
     xy = np.round(lines.points[:, :2], places) + 0.0  # + 0.0: no "-0"
-    text = np.char.mod(f"%.{places}f", xy)
-    text = np.char.rstrip(np.char.rstrip(text, "0"), ".")
-    pairs = np.char.add(np.char.add(text[:, 0], " "), text[:, 1]).tolist()
+    fmt = f"%.{places}f"  # Python's own formatting: np.char.mod runs the same per element, slower
+    text = [(fmt % v).rstrip("0").rstrip(".") for v in xy.ravel().tolist()]
+    pairs = [f"{x} {y}" for x, y in zip(text[0::2], text[1::2], strict=True)]
     out = []
     for a, b, closed in zip(lines.offsets[:-1].tolist(), lines.offsets[1:].tolist(),
                             lines.closed.tolist(), strict=True):
