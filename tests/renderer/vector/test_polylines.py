@@ -113,6 +113,50 @@ def test_simplify_keeps_a_closed_loop_closed() -> None:
     assert np.allclose(r, 50)
 
 
+def _douglas_peucker(xy: np.ndarray, tolerance: float) -> list[int]:
+    """Kept indices of one polyline, span by span with a work list: in a span, every point
+    at the largest distance from the chord (from its start where the chord is a point) is
+    kept when that distance exceeds ``tolerance``, and the span's new pieces are looked at."""
+    kept = {0, len(xy) - 1}
+    spans = [(0, len(xy) - 1)]
+    while spans:
+        i, j = spans.pop()
+        if j - i < 2:
+            continue
+        a, b = xy[i], xy[j]
+        chord = float(np.hypot(*(b - a)))
+        dist = []
+        for k in range(i + 1, j):
+            ap = xy[k] - a
+            cross = abs((b - a)[0] * ap[1] - (b - a)[1] * ap[0])
+            dist.append(cross / chord if chord > 1e-12 else float(np.hypot(*ap)))
+        top = max(dist)
+        if top <= tolerance:
+            continue
+        new = [i] + [i + 1 + n for n, d in enumerate(dist) if d >= top] + [j]
+        kept.update(new)
+        spans.extend(zip(new[:-1], new[1:]))
+    return sorted(kept)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_simplify_keeps_what_a_span_by_span_douglas_peucker_keeps(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    sizes = rng.integers(2, 80, 12)
+    walk = np.cumsum(rng.normal(size=(int(sizes.sum()), 2)) * rng.choice([0.05, 0.5, 3.0], (int(sizes.sum()), 1)), axis=0)
+    offsets = np.concatenate([[0], np.cumsum(sizes)])
+    closed = rng.random(12) < 0.4
+    for k in np.flatnonzero(closed):  # loops repeat their first point last
+        walk[offsets[k + 1] - 1] = walk[offsets[k]]
+    if seed % 2:
+        walk = np.round(walk * 2) / 2  # many equal distances: ties are all kept
+    lines = Polylines(np.hstack([walk, np.zeros((len(walk), 1))]), offsets, closed)
+    for tolerance in (0.05, 0.3, 2.0):
+        want = [[tuple(q) for q in walk[a:b][_douglas_peucker(walk[a:b], tolerance)].tolist()]
+                for a, b in pairwise(offsets)]
+        assert _lines(simplify(lines, tolerance)) == want
+
+
 @pytest.mark.parametrize("cut", [0.0, 1.5, 4.0])
 def test_trim_shortens_open_lines_at_both_ends(cut: float) -> None:
     pts = _nodes([(0, 0), (3, 0), (3, 4), (10, 4)])

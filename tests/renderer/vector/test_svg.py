@@ -16,6 +16,8 @@ from svg_oracles import INKSCAPE, SVG, layer_lines, layers, metadata, parse, ras
 
 from api_schemas.request import RenderRequest
 from renderer.errors import RenderError
+from renderer.vector.polylines import Polylines
+from renderer.vector.svg import path_data
 
 SIZE = 256
 BASE: dict[str, Any] = {"output": {"format": "svg", "width": SIZE, "height": SIZE},
@@ -211,3 +213,12 @@ def test_non_object_space_silhouettes_are_still_vector_edges(renderer, meshes_di
     root = parse(_svg(renderer, (meshes_dir / "spot.obj").read_bytes(), params))
     g = layers(root)["silhouette"]
     assert g.get("stroke-width") == "3" and len(layer_lines(g)) > 0
+
+
+def test_path_data_rounds_strips_zeros_and_writes_no_minus_zero() -> None:
+    points = np.array([[1.004, -0.0001, 0], [12.5, 3.0, 0], [100.0, -2.25, 0], [7.0, 8.0, 0], [7.126, -8.0, 0],
+                       [9.999, 0.5, 0], [7.0, 8.0, 0]])
+    lines = Polylines(points, np.array([0, 3, 7]), np.array([False, True]))
+    assert path_data(lines) == ["M1 0L12.5 3L100 -2.25", "M7 8L7.13 -8L10 0.5Z"]
+    assert path_data(lines, 3) == ["M1.004 0L12.5 3L100 -2.25", "M7 8L7.126 -8L9.999 0.5Z"]
+    assert path_data(Polylines.empty()) == []
