@@ -135,7 +135,7 @@ def _douglas_peucker(xy: np.ndarray, tolerance: float) -> list[int]:
             continue
         new = [i] + [i + 1 + n for n, d in enumerate(dist) if d >= top] + [j]
         kept.update(new)
-        spans.extend(zip(new[:-1], new[1:]))
+        spans.extend(pairwise(new))
     return sorted(kept)
 
 
