@@ -240,6 +240,7 @@ class Renderer:
 
     @staticmethod
     def _read(target: RenderTarget, plan: FramePlan) -> Image:
+        """The pixels of ``target`` (waiting for it), straight alpha on a transparent plan."""
         image = target.read()
         if plan.background == "transparent":
             image = unpremultiply(image)
