@@ -69,6 +69,7 @@ def stages(size: int, runs: int) -> None:
     import renderer.engine as engine
     from api_schemas.request import RenderRequest
     from renderer import Renderer
+    from renderer.gl.targets import RenderTarget
 
     renderer = Renderer()
     prepared = renderer.load(MESH.read_bytes(), MESH.name)
@@ -92,7 +93,7 @@ def stages(size: int, runs: int) -> None:
     timed(engine.Renderer, "_submit", "frame submitted and rasterised")
     timed(engine, "build_drawing", "vector drawing (visibility, chains, strokes)")
     timed(engine, "draw_strokes", "strokes drawn")
-    timed(engine.RenderTarget, "read", "read back")
+    timed(RenderTarget, "read", "read back")
     request = RenderRequest.model_validate({**STYLED, "output": {"antialias": 1, "width": size, "height": size}})
     renderer.render(prepared, request)
     rows: dict[str, list[float]] = {}
@@ -102,8 +103,8 @@ def stages(size: int, runs: int) -> None:
         for k, v in spent.items():
             rows.setdefault(k, []).append(v)
     print("\n| stage of this tree's styled frame (GL drained around each) | ms |\n|---|---:|")
-    for k, v in rows.items():
-        print(f"| {k} | {1000 * statistics.median(v):.1f} |")
+    for label, values in rows.items():
+        print(f"| {label} | {1000 * statistics.median(values):.1f} |")
 
 
 def main() -> None:
