@@ -2,12 +2,15 @@
 tree against a baseline tree, interleaved.
 
     .venv/bin/python bench/vector_bench.py [--baseline DIR] [--rounds 5] [--size 1024]
-        [--cache /tmp/inkmesh-growth]
+        [--cache /tmp/inkmesh-growth] [--only WORD ...]
 
 Each code tree runs in its own process (this script with ``--child``, ``PYTHONPATH`` = the
 tree, as ``mesh_growth.py`` does); every case is warmed once per tree (mesh loaded, on the
 GPU, anything computed lazily made), then the rounds interleave trees and cases so
-background load hits each alike. Medians in ms; the ratios are the targets:
+background load hits each alike. Medians in ms, wall clock and this process's CPU time
+(llvmpipe's rasteriser threads and the vector path's second thread included: the steadier
+read on a loaded box); the ratios are the targets. ``--only WORD ...`` keeps the cases whose
+name holds one of the words (e.g. ``--only stanford-bunny fandisk``: the 17.1 rows):
 
   svg / png           SVG of a preset (``.svg()``) over the PNG of the same request
                       (``.png()``): bunny and fandisk, hidden_line and technical (17.1: <= 1.0)
@@ -71,13 +74,13 @@ def child(size: int, cache: Path) -> None:
             path = mesh_path(mesh, cache)
             prepared[mesh] = renderer.load(path.read_bytes(), path.name)
         request = RenderRequest.model_validate({**params, "output": {**params["output"], "width": size, "height": size}})
-        t = time.perf_counter()
+        t, cpu = time.perf_counter(), time.process_time()
         result = renderer.render(prepared[mesh], request)
         if what == "svg":
             result.svg()
         elif what == "png":
             result.png()
-        print(json.dumps(time.perf_counter() - t), flush=True)
+        print(json.dumps([time.perf_counter() - t, time.process_time() - cpu]), flush=True)
 
 
 def open_tree(label: str, root: Path, size: int, cache: Path) -> TreeChild:
@@ -91,48 +94,56 @@ def main() -> None:
     parser.add_argument("--size", type=int, default=1024)
     parser.add_argument("--baseline", type=Path, help="a second code tree, timed interleaved")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/inkmesh-growth"))
+    parser.add_argument("--only", nargs="+", default=[], help="keep the cases whose name holds one of these")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(args.size, args.cache)
         return
-    for name in {m for m, _, _ in CASES.values()}:
+    cases = [c for c in CASES if not args.only or any(word in c for word in args.only)]
+    for name in {CASES[c][0] for c in cases}:
         mesh_path(name, args.cache)  # made once, outside the timed children
     trees = [open_tree("this tree", ROOT, args.size, args.cache)]
     if args.baseline:
         trees.insert(0, open_tree("baseline", args.baseline.resolve(), args.size, args.cache))
     for tree in trees:  # warm every case (loads, lazily computed features, JIT of shaders)
-        for case in CASES:
+        for case in cases:
             tree.ask(case)
-    times: dict[tuple[str, str], list[float]] = {(t.label, c): [] for t in trees for c in CASES}
+    times: dict[tuple[str, str], list[list[float]]] = {(t.label, c): [] for t in trees for c in cases}
     for _ in range(args.rounds):
-        for case in CASES:
+        for case in cases:
             for tree in trees:
                 times[tree.label, case].append(tree.ask(case))
     for tree in trees:
         tree.close()
-    med = {key: 1000 * statistics.median(v) for key, v in times.items()}
+    med = {key: 1000 * statistics.median(w for w, _ in v) for key, v in times.items()}
+    cpu = {key: 1000 * statistics.median(c for _, c in v) for key, v in times.items()}
     labels = [t.label for t in trees]
     print(f"{trees[0].ready['ready']}; {args.size}x{args.size}, median of {args.rounds} rounds (ms)\n")
-    print("| case | " + " | ".join(labels) + " |")
-    print("|---|" + "---:|" * len(labels))
-    for case in CASES:
-        print(f"| {case} | " + " | ".join(f"{med[label, case]:,.1f}" for label in labels) + " |")
+    print("| case | " + " | ".join(f"{label} | {label} CPU" for label in labels) + " |")
+    print("|---|" + "---:|---:|" * len(labels))
+    for case in cases:
+        print(f"| {case} | " + " | ".join(f"{med[label, case]:,.1f} | {cpu[label, case]:,.1f}" for label in labels)
+              + " |")
 
     def ratio(a: str, b: str) -> str:
-        return " | ".join(f"{med[label, a] / med[label, b]:.2f}x" for label in labels)
+        return " | ".join(f"{med[label, a] / med[label, b]:.2f}x | {cpu[label, a] / cpu[label, b]:.2f}x"
+                          for label in labels)
 
-    print("\n| target | " + " | ".join(labels) + " |")
-    print("|---|" + "---:|" * len(labels))
-    for m in ("stanford-bunny", "fandisk"):
-        for p in ("hidden_line", "technical"):
-            print(f"| 17.1 {m} {p} svg / png (<= 1.0) | {ratio(f'{m} {p} svg', f'{m} {p} png')} |")
-    print(f"| 17.5 82k / bunny hidden_line svg (<= 3) | "
-          f"{ratio('icosphere6 hidden_line svg', 'stanford-bunny hidden_line svg')} |")
-    print("| 17.5 1.3M hidden_line svg (<= 1,500 ms) | "
-          + " | ".join(f"{med[label, 'icosphere8 hidden_line svg']:,.0f} ms" for label in labels) + " |")
-    print(f"| 14.9 styled frame / bare lambert (<= 2.5) | {ratio('bunny styled frame', 'bunny lambert frame')} |")
-    print(f"| 14.9 styled svg / unstyled svg (<= 1.2) | {ratio('bunny styled svg', 'bunny unstyled svg')} |")
+    rows = [(f"17.1 {m} {p} svg / png (<= 1.0)", f"{m} {p} svg", f"{m} {p} png")
+            for m in ("stanford-bunny", "fandisk") for p in ("hidden_line", "technical")]
+    rows += [("17.5 82k / bunny hidden_line svg (<= 3)", "icosphere6 hidden_line svg", "stanford-bunny hidden_line svg"),
+             ("14.9 styled frame / bare lambert (<= 2.5)", "bunny styled frame", "bunny lambert frame"),
+             ("14.9 styled svg / unstyled svg (<= 1.2)", "bunny styled svg", "bunny unstyled svg")]
+    print("\n| target | " + " | ".join(f"{label} | {label} CPU" for label in labels) + " |")
+    print("|---|" + "---:|---:|" * len(labels))
+    for name, a, b in rows:
+        if a in cases and b in cases:
+            print(f"| {name} | {ratio(a, b)} |")
+    if "icosphere8 hidden_line svg" in cases:
+        print("| 17.5 1.3M hidden_line svg (<= 1,500 ms) | " + " | ".join(
+            f"{med[label, 'icosphere8 hidden_line svg']:,.0f} ms | {cpu[label, 'icosphere8 hidden_line svg']:,.0f} ms"
+            for label in labels) + " |")
 
 
 if __name__ == "__main__":

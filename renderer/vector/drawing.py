@@ -8,13 +8,16 @@ object-space edges whatever the raster ``method``.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import partial
 
 import numpy as np
 from numpy.typing import NDArray
 
-from renderer.plan import DEEPEST, FramePlan, HaloPlan
+from renderer.plan import DEEPEST, FramePlan, HaloPlan, LinePlan
 from renderer.prepared import PreparedMesh
 from renderer.style import RGBA
+from renderer.types import Edges
+from renderer.vector import threads
 from renderer.vector.fill import Region
 from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
 from renderer.vector.strokes import style_strokes
@@ -53,36 +56,47 @@ def build_drawing(
     hidden lines: nothing is hidden). ``layers``: the peeled item layers at that size, when
     the plan draws hidden lines by occlusion level.
     """
-    features = prepared.features
     screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
     drawn: list[LineLayer] = []
     hidden: list[Polylines] = []
     by_level: list[list[Polylines]] = [[] for _ in plan.hidden.levels]
-    for line in plan.lines:
+    traced = {} if items is None else mesh_edge_runs(prepared, plan.lines, screen, items, scale)
+    sets: list[tuple[Screen, NDArray[np.int32] | None, Runs]] = []  # per line: its ends, faces, runs
+    for i, line in enumerate(plan.lines):
         ends = screen if line.points is None else Screen.ends(line.points, plan.view)
         faces = line.faces
-        if faces is None and items is not None:
-            faces = edge_faces_of(line.edges, features.edges, features.edge_faces)
-        if items is None or faces is None:
+        if i in traced:
+            faces, runs = traced[i]
+        elif items is None or faces is None:
             runs = all_visible(ends, line.edges)
         else:
             runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends, neighbours=prepared.face_neighbours)
-        seen = chain_runs(runs.select(True), line.edges, ends.points, snap=SNAP)
-        seen = simplify(seen, SIMPLIFY_TOLERANCE)
+        sets.append((ends, faces, runs))
+    by_levels = plan.hidden.drawn and bool(plan.hidden.levels) and layers is not None
+    # every line's visible and hidden runs chained and simplified, each on its own: shared
+    # out between both cores (threads.run_each), in this order whichever finishes first
+    jobs = [(i, True) for i in range(len(sets))]
+    jobs += [(i, False) for i, (_, faces, _) in enumerate(sets)
+             if plan.hidden.drawn and not (by_levels and faces is not None)]
+    chained = threads.run_each(
+        [partial(chained_runs, sets[i][2].select(v), plan.lines[i].edges, sets[i][0].points) for i, v in jobs],
+        [float(np.count_nonzero(sets[i][2].visible == v)) for i, v in jobs])
+    chains = dict(zip(jobs, chained, strict=True))
+    for i, (line, (ends, faces, runs)) in enumerate(zip(plan.lines, sets, strict=True)):
+        seen = chains[i, True]
         styled = None
         if line.stroke is not None:
             o = style_strokes(seen, line.stroke, line.ink.width, depth_range(screen))
             styled = Styled(o.outline, o.centre, o.constant, line.stroke.caps, line.stroke.opacity, o.triangles)
         drawn.append(LineLayer(line.kind, Stroke(line.ink.color, line.ink.width), seen, styled=styled))
-        if plan.hidden.drawn and plan.hidden.levels and faces is not None and layers is not None:
+        if by_levels and faces is not None and layers is not None:
             pieces, level = occlusion_levels(screen, line.edges, faces, runs.select(False), layers, scale, ends=ends)
             for out, lp in zip(by_level, plan.hidden.levels, strict=True):
                 keep = (level >= lp.lo) & (level <= lp.hi)
                 picked = Runs(pieces.edge[keep], pieces.t0[keep], pieces.t1[keep], pieces.visible[keep])
-                out.append(simplify(chain_runs(picked, line.edges, ends.points, snap=SNAP), SIMPLIFY_TOLERANCE))
+                out.append(chained_runs(picked, line.edges, ends.points))
         elif plan.hidden.drawn:
-            behind = chain_runs(runs.select(False), line.edges, ends.points, snap=SNAP)
-            hidden.append(simplify(behind, SIMPLIFY_TOLERANCE))
+            hidden.append(chains[i, False])
     if plan.halo is not None:
         color = HALO_COLOR_ON_TRANSPARENT if plan.background == "transparent" else plan.background
         drawn = [with_halo(layer, plan.halo, color) for layer in drawn]
@@ -100,6 +114,35 @@ def build_drawing(
         background=None if plan.background == "transparent" else plan.background,
         layers=drawn, raster_fill=fill.raster, vector_fill=fill.vector,
     )
+
+
+def chained_runs(runs: Runs, edges: Edges, points: Floats) -> Polylines:
+    """Runs (one state) on ``edges`` (vertex positions ``points``) chained, their free ends
+    within ``SNAP`` joined, simplified to ``SIMPLIFY_TOLERANCE``."""
+    return simplify(chain_runs(runs, edges, points, snap=SNAP), SIMPLIFY_TOLERANCE)
+
+
+def mesh_edge_runs(prepared: PreparedMesh, lines: tuple[LinePlan, ...], screen: Screen, items: NDArray[np.uint32],
+                   scale: int) -> dict[int, tuple[NDArray[np.int32], Runs]]:
+    """Per line set of mesh edges (index in ``lines``), its edges' faces and runs against
+    ``items``, traced as one job (both cores, one scan for the vertex rings): an edge's runs
+    depend on that edge alone, so they are those of a job per set."""
+    at = [i for i, line in enumerate(lines) if line.points is None and line.faces is None]
+    if not at:
+        return {}
+    features = prepared.features
+    edges = np.concatenate([lines[i].edges for i in at])
+    faces = edge_faces_of(edges, features.edges, features.edge_faces)
+    runs = edge_runs(screen, edges, faces, items, scale, neighbours=prepared.face_neighbours)
+    bounds = np.cumsum([0, *(len(lines[i].edges) for i in at)])
+    cut = np.searchsorted(runs.edge, bounds)  # runs are in edge order
+    out = {}
+    for k, i in enumerate(at):
+        part = slice(int(cut[k]), int(cut[k + 1]))
+        first = int(bounds[k])
+        out[i] = (faces[first:int(bounds[k + 1])],
+                  Runs(runs.edge[part] - first, runs.t0[part], runs.t1[part], runs.visible[part]))
+    return out
 
 
 def depth_range(screen: Screen) -> tuple[float, float]:

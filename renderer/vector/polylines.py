@@ -257,9 +257,11 @@ def simplify(lines: Polylines, tolerance: float) -> Polylines:
         dist = np.where(norm > 1e-12, cross / np.where(norm > 1e-12, norm, 1.0),
                         np.hypot(ap[:, 0], ap[:, 1]))
         dist[kept] = -1.0
-        span_max = np.zeros(n)
-        np.maximum.at(span_max, prev, dist)
-        add = (~kept) & (dist > tolerance) & (dist >= span_max[prev])
+        # the points of a span (one ``prev``) are contiguous from its kept start: the span's
+        # farthest is a reduceat over the kept points' positions (not ufunc.at, ~10x slower)
+        starts = np.flatnonzero(kept)
+        span_max = np.maximum(np.maximum.reduceat(dist, starts), 0.0)
+        add = (~kept) & (dist > tolerance) & (dist >= np.repeat(span_max, np.diff(np.append(starts, n))))
         if not add.any():
             break
         kept |= add

@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from renderer.vector.intervals import clip_linear, contains, drop_short, pieces, union
-from renderer.vector.visibility import Screen, _occluded_intervals
+from renderer.vector.occluders import occluded_intervals
+from renderer.vector.screen import Screen
 
 GRID = np.linspace(0.0, 1.0, 2001)
 
@@ -77,7 +78,7 @@ def test_occluded_intervals_match_point_tests_on_random_triangles() -> None:
     screen = Screen(points, np.ones(len(points), bool), np.arange(3 * n, dtype=np.int32).reshape(n, 3))
     a, b = rng.uniform(0, 10, (n, 3)), rng.uniform(0, 10, (n, 3))
     edge = np.arange(n)
-    c_lo, c_hi, n_lo, n_hi = _occluded_intervals(screen, edge, edge, a, b, np.zeros(n), np.ones(n))
+    c_lo, c_hi, n_lo, n_hi = occluded_intervals(screen, edge, edge, a, b, np.zeros(n), np.ones(n))
     for i in range(n):
         p = a[i] + (b[i] - a[i]) * GRID[:, None]
         cov = _inside(tris[i], p[:, :2])

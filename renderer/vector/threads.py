@@ -1,0 +1,92 @@
+"""The vector path's big array work on every core: numpy releases the GIL inside its loops
+(arithmetic, gathers, sorts), so two threads on two halves of a large job run side by side,
+while llvmpipe's rasteriser threads, which the PNG uses, stand idle.
+
+The work is split into contiguous parts of about equal weight; the calling thread does the
+first part, a lazily made pool the others, and the results come back in order. Parts are
+only made when each gets at least ``min_weight`` (below that, the threads' hand-off and the
+smaller arrays cost more than the second core gives).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from typing import TypeVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+T = TypeVar("T")
+
+MAX_THREADS = 2  # the arrays of one request are not large enough to feed more
+
+
+def thread_count() -> int:
+    """Threads for one job: the CPUs this process may run on, at most ``MAX_THREADS``."""
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):  # not on Linux
+        cpus = os.cpu_count() or 1
+    return max(1, min(MAX_THREADS, cpus))
+
+
+_pool: ThreadPoolExecutor | None = None
+
+
+def _executor() -> ThreadPoolExecutor:
+    global _pool
+    if _pool is None:
+        _pool = ThreadPoolExecutor(max(1, thread_count() - 1), thread_name_prefix="inkmesh-vector")
+    return _pool
+
+
+def split(weight: NDArray[np.float64] | NDArray[np.int64], min_weight: float,
+          parts: int | None = None) -> list[slice]:
+    """Contiguous slices of ``weight`` (k,) of about equal sums, as many as ``parts``
+    (default: :func:`thread_count`) allows with each at least ``min_weight``; one slice
+    covering everything when the job is small."""
+    total = float(weight.sum()) if len(weight) else 0.0
+    n = min(parts if parts is not None else thread_count(), int(total // max(min_weight, 1e-9)), len(weight))
+    if n <= 1:
+        return [slice(0, len(weight))]
+    cuts = np.searchsorted(np.cumsum(weight), total * np.arange(1, n) / n).tolist()
+    bounds = [0, *(int(c) for c in cuts), len(weight)]
+    return [slice(lo, hi) for lo, hi in zip(bounds[:-1], bounds[1:], strict=True) if hi > lo]
+
+
+def map_parts(fn: Callable[[slice], T], parts: list[slice]) -> list[T]:
+    """``[fn(p) for p in parts]``, the parts after the first on the pool's threads."""
+    if len(parts) <= 1:
+        return [fn(p) for p in parts]
+    pending = [_executor().submit(fn, p) for p in parts[1:]]
+    first = fn(parts[0])
+    return [first, *(f.result() for f in pending)]
+
+
+def run_each(calls: list[Callable[[], T]], weights: list[float] | None = None) -> list[T]:
+    """``[call() for call in calls]``, the calls shared out between the calling thread and
+    the pool's as each becomes free, heaviest first (``weights``, e.g. sizes); results in
+    the order of ``calls``."""
+    if thread_count() <= 1 or len(calls) <= 1:
+        return [call() for call in calls]
+    order = sorted(range(len(calls)), key=lambda i: -(weights[i] if weights is not None else 0.0))
+    results: list[T | None] = [None] * len(calls)
+    queue = iter(order)
+    lock = threading.Lock()
+
+    def worker() -> None:
+        while True:
+            with lock:
+                i = next(queue, None)
+            if i is None:
+                return
+            results[i] = calls[i]()
+
+    helpers = [_executor().submit(worker) for _ in range(thread_count() - 1)]
+    worker()
+    for helper in helpers:
+        helper.result()
+    return [r for r in results]  # type: ignore[misc]
