@@ -49,13 +49,16 @@ class MeshFeatures:
     corner_normals : (f, 3, 3) float32
         Shading normal at each triangle corner: the area-weighted mean of the faces around
         that vertex whose normal is within ``SMOOTH_ANGLE_DEG`` of this face's, unit.
+    face_sides : (f, 3) int32
+        Per face, the rows of ``edges`` of its sides (v0, v1), (v1, v2), (v2, v0): the
+        inverse of the edge sort (smooth and light contours, the SVG's face neighbours).
     """
 
     # the attributes, in the order above: what a serializer stores (vertex_normals made if lazy)
     FIELDS: ClassVar[tuple[str, ...]] = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas",
-                                         "dihedral_deg", "vertex_normals", "corner_normals")
+                                         "dihedral_deg", "vertex_normals", "corner_normals", "face_sides")
     __slots__ = ("edges", "edge_faces", "edge_face_count", "face_normals", "face_areas", "dihedral_deg",
-                 "corner_normals", "_vertex_normals")
+                 "corner_normals", "face_sides", "_vertex_normals")
     edges: Edges
     edge_faces: NDArray[np.int32]
     edge_face_count: NDArray[np.int32]
@@ -63,14 +66,16 @@ class MeshFeatures:
     face_areas: NDArray[np.float32]
     dihedral_deg: NDArray[np.float32]
     corner_normals: NDArray[np.float32]
+    face_sides: NDArray[np.int32]
     _vertex_normals: Normals | Callable[[], Normals]
 
     def __init__(self, *, edges: Edges, edge_faces: NDArray[np.int32], edge_face_count: NDArray[np.int32],
                  face_normals: Normals, face_areas: NDArray[np.float32], dihedral_deg: NDArray[np.float32],
-                 vertex_normals: Normals | Callable[[], Normals], corner_normals: NDArray[np.float32]) -> None:
+                 vertex_normals: Normals | Callable[[], Normals], corner_normals: NDArray[np.float32],
+                 face_sides: NDArray[np.int32]) -> None:
         fields = {"edges": edges, "edge_faces": edge_faces, "edge_face_count": edge_face_count,
                   "face_normals": face_normals, "face_areas": face_areas, "dihedral_deg": dihedral_deg,
-                  "corner_normals": corner_normals, "_vertex_normals": vertex_normals}
+                  "corner_normals": corner_normals, "face_sides": face_sides, "_vertex_normals": vertex_normals}
         for name, value in fields.items():
             object.__setattr__(self, name, value)
 
@@ -147,7 +152,7 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
         area = twice_area[start:start + BLOCK]
         np.divide(cross[start:start + BLOCK], np.where(area > 0, area, 1.0)[:, None],
                   out=face_normals[start:start + BLOCK])
-    edges, edge_faces, counts = _edges(faces, n_vertices)
+    edges, edge_faces, counts, sides = _edges(faces, n_vertices)
 
     # dihedral = acos(n0 . n1) on manifold edges; rounding can push |cos| past 1
     dihedral = np.full(len(edges), np.nan, dtype=np.float32)
@@ -173,6 +178,7 @@ def compute_features(mesh: Mesh) -> MeshFeatures:
         dihedral_deg=_frozen(dihedral),
         vertex_normals=lambda: _vertex_normals(mesh, normals32, first_face),
         corner_normals=_frozen(corner.reshape(-1, 3, 3)),
+        face_sides=_frozen(sides.reshape(-1, 3)),
     )
 
 
@@ -193,8 +199,9 @@ def _vertex_normals(mesh: Mesh, face_normals: Normals, first_face: NDArray[np.in
 
 def _edges(
     faces: Faces, n_vertices: int
-) -> tuple[Edges, NDArray[np.int32], NDArray[np.int32]]:
-    """Unique edges, their first two faces and face counts, from one sort of half-edge keys.
+) -> tuple[Edges, NDArray[np.int32], NDArray[np.int32], NDArray[np.int32]]:
+    """Unique edges, their first two faces and face counts, and the edge of each half-edge
+    (3f,) (half-edge ``3i + k`` is side k of face i), from one sort of half-edge keys.
 
     The sort need not be stable (an unstable one is several times faster): the two lowest
     faces of each edge are its two lowest half-edge ids (half-edge ``3i + k`` is on face
@@ -214,7 +221,13 @@ def _edges(
     starts[:1] = True
     np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
     first = np.flatnonzero(starts)
+    # the edge of each half-edge: its sorted position's rank among the distinct keys
+    rank = np.cumsum(starts, dtype=np.int32)
+    rank -= 1
     del starts
+    sides = np.empty(len(rank), dtype=np.int32)
+    sides[order] = rank
+    del rank
     counts = np.empty(len(first), dtype=np.int32)
     np.subtract(first[1:], first[:-1], out=counts[:-1], casting="unsafe")
     counts[-1:] = len(sorted_key) - first[-1:]
@@ -243,7 +256,7 @@ def _edges(
     edges[:, 1] = unique % n_vertices
     unique //= n_vertices
     edges[:, 0] = unique
-    return edges, edge_faces, counts
+    return edges, edge_faces, counts, sides
 
 
 def _vertex_corners(

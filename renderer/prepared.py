@@ -8,7 +8,6 @@ from functools import cached_property
 import numpy as np
 from numpy.typing import NDArray
 
-from renderer.contours import face_edges
 from renderer.features import MeshFeatures, compute_features, material_boundary_edges
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
@@ -56,16 +55,16 @@ class PreparedMesh:
         return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh),
                             is_closed_outward(mesh, features, centroids, center))
 
-    @cached_property
+    @property
     def sides(self) -> NDArray[np.int32]:
-        """(f, 3) int32: each face's edges as rows of ``features.edges`` (made on first use,
-        by the smooth contours)."""
-        return face_edges(self.mesh.faces, self.features.edges, len(self.mesh.vertices))
+        """(f, 3) int32: each face's edges as rows of ``features.edges`` (made with them)."""
+        return self.features.face_sides
 
     @cached_property
     def face_neighbours(self) -> NDArray[np.int32]:
         """(f, 3) int32: the face across each of a face's edges, -1 where none (a boundary;
-        one of the others at a non-manifold edge). Made on first use, by the SVG visibility."""
+        one of the others at a non-manifold edge). Made on first use, by the SVG visibility where
+        the item buffer resolves the faces (not on meshes of faces about a pixel or smaller)."""
         across = self.features.edge_faces[self.sides]  # (f, 3, 2): the faces of each side
         own = np.arange(len(across), dtype=np.int32)[:, None]
         out: NDArray[np.int32] = np.where(across[..., 0] == own, across[..., 1], across[..., 0])

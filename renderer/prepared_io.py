@@ -23,8 +23,8 @@ an array is ``{"$a": index}``, an enum ``{"$e": class, "v": value}``, a dataclas
 ``_CLASSES`` are ever built, through their constructors (a dataclass's own checks run), so an
 entry can hold data but never code. Fields whose name starts with ``_`` are per-process
 caches (``PreparedMesh._smoothed``) and are not written; a :class:`Texture` is written as its
-decoded pixels. Cached properties (``sides``, ``intersections``) are made on first use, as
-after a build.
+decoded pixels. Cached properties (``face_neighbours``, ``intersections``) are made on first use,
+as after a build.
 
 Arrays read back are read-only views of the entry's buffer (no copy); every value is
 bit-identical to the built one, so renders are byte-identical. :func:`decode` raises
@@ -54,7 +54,7 @@ from renderer.mesh import Mesh
 from renderer.prepared import PreparedMesh
 
 MAGIC = b"INKPREP\0"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2  # 2: MeshFeatures.face_sides
 ALIGN = 64
 BLOCK = 4 * 2**20  # bytes per checksum
 _PARALLEL_BYTES = 4 * BLOCK  # below this, checksums run in the calling thread

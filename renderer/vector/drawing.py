@@ -70,7 +70,8 @@ def build_drawing(
         elif items is None or faces is None:
             runs = all_visible(ends, line.edges)
         else:
-            runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends, neighbours=prepared.face_neighbours)
+            runs = edge_runs(screen, line.edges, faces, items, scale, ends=ends,
+                             neighbours=lambda: prepared.face_neighbours)
         sets.append((ends, faces, runs))
     by_levels = plan.hidden.drawn and bool(plan.hidden.levels) and layers is not None
     # every line's visible and hidden runs chained and simplified, each on its own: shared
@@ -133,7 +134,7 @@ def mesh_edge_runs(prepared: PreparedMesh, lines: tuple[LinePlan, ...], screen: 
     features = prepared.features
     edges = np.concatenate([lines[i].edges for i in at])
     faces = edge_faces_of(edges, features.edges, features.edge_faces)
-    runs = edge_runs(screen, edges, faces, items, scale, neighbours=prepared.face_neighbours)
+    runs = edge_runs(screen, edges, faces, items, scale, neighbours=lambda: prepared.face_neighbours)
     bounds = np.cumsum([0, *(len(lines[i].edges) for i in at)])
     cut = np.searchsorted(runs.edge, bounds)  # runs are in edge order
     out = {}

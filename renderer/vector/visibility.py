@@ -28,6 +28,8 @@ behind the eye are in neither state (no run).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -70,7 +72,7 @@ def edge_faces_of(edges: Edges, all_edges: Edges, all_edge_faces: NDArray[np.int
 def edge_runs(
     screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
     scale: int, *, step: float = GATHER_STEP, ends: Screen | None = None,
-    neighbours: NDArray[np.int32] | None = None,
+    neighbours: NDArray[np.int32] | Callable[[], NDArray[np.int32]] | None = None,
 ) -> Runs:
     """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``.
 
@@ -86,7 +88,8 @@ def edge_runs(
         across faces: no vertex rings); ``screen`` itself or None for mesh edges.
     neighbours : (f, 3) int32, optional
         The face across each edge of each face (-1: none,
-        :attr:`renderer.prepared.PreparedMesh.face_neighbours`): the buffer's candidates'
+        :attr:`renderer.prepared.PreparedMesh.face_neighbours`), or a function making them
+        (called only where the buffer resolves the faces): the buffer's candidates'
         neighbours are candidates too.
 
     An edge's runs depend on that edge alone, so a large job is cut into contiguous parts
@@ -109,7 +112,7 @@ def edge_runs(
     # pixels already sample the sheets as finely as they are drawn: no rings, no neighbours.
     resolved = bool(2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1)) >= RESOLVED_AREA)
     rings = (ends is None or ends is screen) and resolved
-    across = neighbours if resolved else None
+    across = (neighbours() if callable(neighbours) else neighbours) if resolved else None
     samples = np.maximum(1, np.ceil(length[kept] * (hi - lo)[kept] / step))  # as gather() takes them
 
     def part(at: slice) -> tuple[Runs, Ints]:

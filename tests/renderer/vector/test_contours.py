@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from meshgen import torus_obj, torus_point, uv_sphere_obj
+from meshgen import open_box_obj, torus_obj, torus_point, uv_sphere_obj
 from oracles import dark, dilate, outline, project
 from scipy.spatial import cKDTree
 from svg_oracles import layer_lines, layers, parse
@@ -95,6 +95,24 @@ def test_face_edges_name_each_faces_three_sides() -> None:
     f = mesh.faces
     want = np.sort(np.stack([f[:, 0], f[:, 1], f[:, 1], f[:, 2], f[:, 2], f[:, 0]], axis=1), axis=1)
     assert (got == want).all()
+
+
+@pytest.mark.parametrize("source", ["sphere", "open box", "fan", "bunny"])
+def test_features_carry_each_faces_sides_as_the_edge_search_finds_them(source: str, meshes_dir) -> None:  # type: ignore[no-untyped-def]
+    # the sides come out of the edge sort (features._edges) for free; the oracle is the
+    # search of each side's key among the sorted edges (face_edges), on a closed mesh, one
+    # with boundaries, a non-manifold fan (three faces on one edge) and a scan
+    if source == "fan":
+        obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"
+    elif source == "bunny":
+        obj = (meshes_dir / BUNNY).read_bytes()
+    else:
+        obj = uv_sphere_obj(6, 8) if source == "sphere" else open_box_obj()
+    mesh = load_mesh(obj, "obj")
+    features = compute_features(mesh)
+    want = face_edges(mesh.faces, features.edges, len(mesh.vertices))
+    assert features.face_sides.dtype == np.int32 and features.face_sides.shape == (len(mesh.faces), 3)
+    assert features.face_sides.tobytes() == want.tobytes()
 
 
 @pytest.mark.parametrize("camera", [{"azimuth": 30.0, "elevation": 20.0}, {"azimuth": 0.0, "elevation": 75.0}])
