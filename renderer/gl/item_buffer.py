@@ -10,6 +10,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.shaders import write_matrix
 from renderer.gl.state import BASELINE, gl_state
@@ -43,7 +44,11 @@ class ItemTarget:
             self.ctx.viewport = (0, 0, *self.size)
             self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             write_matrix(program, "u_mvp", mvp)
-            gpu.surface_vao(program).render(moderngl.TRIANGLES)
+            # moderngl binds the program and the vertex array (drawing nothing); the draw
+            # itself goes through ctypes, without the GIL: the caller's other threads work
+            # while the driver shades and bins the faces (the same triangles, the same pixels)
+            gpu.surface_vao(program).render(moderngl.TRIANGLES, vertices=0)
+            raw.draw_indexed_triangles(3 * gpu.face_count)
         w, h = self.size
         if box is None:
             box = (0, 0, w, h)

@@ -1,5 +1,6 @@
 """The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
-buffers, mirrored texture wrapping, glFlush, which EGL context is current).
+buffers, mirrored texture wrapping, glFlush, which EGL context is current) or does with
+the GIL held (an indexed draw).
 
 GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
 one moderngl made current); EGL calls through ``libEGL.so.1``, the library glcontext loads.
@@ -23,6 +24,7 @@ GL_KEEP, GL_REPLACE, GL_ZERO = 0x1E00, 0x1E01, 0
 GL_FRAMEBUFFER_BINDING = 0x8CA6
 GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D = 0x0DE1, 0x8069
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T = 0x2802, 0x2803
+GL_TRIANGLES, GL_UNSIGNED_INT = 0x0004, 0x1405
 
 _u = ctypes.c_uint
 _i = ctypes.c_int
@@ -124,6 +126,14 @@ def stencil_func(func: int, ref: int, mask: int) -> None:
 
 def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
     _fn("glStencilOp", _u, _u, _u)(sfail, dpfail, dppass)
+
+
+def draw_indexed_triangles(count: int) -> None:
+    """glDrawElements of ``count`` uint32 indices from the start of the bound vertex array's
+    index buffer, with the bound program. ctypes lets go of the GIL for the call, which
+    moderngl's ``render`` keeps: other Python threads run while the driver shades and bins
+    the triangles (llvmpipe does that in the calling thread, rasterising later)."""
+    _fn("glDrawElements", _u, _i, _u, ctypes.c_void_p)(GL_TRIANGLES, count, GL_UNSIGNED_INT, None)
 
 
 def flush() -> None:

@@ -48,15 +48,18 @@ class Fill:
 
 def build_drawing(
     prepared: PreparedMesh, plan: FramePlan, items: NDArray[np.uint32] | None, scale: int,
-    size: tuple[int, int], metadata: str, fill: Fill, layers: list[NDArray[np.uint32]] | None = None,
+    size: tuple[int, int], metadata: str, fill: Fill, layers: list[NDArray[np.uint32]] | None = None, *,
+    screen: Screen | None = None,
 ) -> Drawing:
     """The drawing of a vector ``plan`` (widths in output pixels) at ``size`` output pixels.
 
     ``items``: the item buffer at ``scale`` × ``size`` (``None`` when the plan removes no
     hidden lines: nothing is hidden). ``layers``: the peeled item layers at that size, when
-    the plan draws hidden lines by occlusion level.
+    the plan draws hidden lines by occlusion level. ``screen``: the mesh projected for the
+    plan's view, when the caller has it (:meth:`Screen.project`).
     """
-    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
+    if screen is None:
+        screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
     drawn: list[LineLayer] = []
     hidden: list[Polylines] = []
     by_level: list[list[Polylines]] = [[] for _ in plan.hidden.levels]

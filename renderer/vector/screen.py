@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from renderer.camera import View
+from renderer.triangles import BLOCK
 from renderer.types import Faces, Points
 
 Floats = NDArray[np.float64]
@@ -34,14 +35,22 @@ class Screen:
     @staticmethod
     def project(vertices: Points, faces: Faces, view: View) -> Screen:
         m = view.mvp
-        homo = vertices.astype(np.float64) @ m[:, :3].T + m[:, 3]
-        w = homo[:, 3]
-        in_front = w > 1e-12
-        safe = np.where(in_front, w, 1.0)[:, None]
-        ndc = homo[:, :3] / safe
-        x = (ndc[:, 0] * 0.5 + 0.5) * view.width
-        y = (0.5 - ndc[:, 1] * 0.5) * view.height
-        return Screen(np.stack([x, y, ndc[:, 2]], axis=1), in_front, faces)
+        homo = vertices.astype(np.float64) @ m[:, :3].T
+        homo += m[:, 3]
+        in_front = homo[:, 3] > 1e-12
+        # x, y, NDC depth into one (n, 3) array, a block of rows at a time: on a mesh of a
+        # million vertices the whole-array temporaries (fresh memory each) cost more than the
+        # arithmetic; per element the operations are those of the whole-array expressions
+        # x = (ndc_x / 2 + 1/2) * width, y = (1/2 - ndc_y / 2) * height, z = ndc_z
+        out = np.empty((len(homo), 3))
+        for start in range(0, len(homo), BLOCK):
+            rows = slice(start, start + BLOCK)
+            h = homo[rows]
+            safe = np.where(in_front[rows], h[:, 3], 1.0)[:, None]
+            ndc = np.divide(h[:, :3], safe, out=out[rows])
+            ndc[:, 0] = (ndc[:, 0] * 0.5 + 0.5) * view.width
+            ndc[:, 1] = (0.5 - ndc[:, 1] * 0.5) * view.height
+        return Screen(out, in_front, faces)
 
     @staticmethod
     def ends(points: Points, view: View) -> Screen:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 import threading
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from typing import TypeVar
 
 import numpy as np
@@ -90,3 +90,13 @@ def run_each(calls: list[Callable[[], T]], weights: list[float] | None = None) -
     for helper in helpers:
         helper.result()
     return [r for r in results]  # type: ignore[misc]
+
+
+def start(fn: Callable[[], T]) -> Future[T]:
+    """``fn`` begun on the pool (run at once, here, when this process has one CPU): its
+    result is the future's."""
+    if thread_count() <= 1:
+        done: Future[T] = Future()
+        done.set_result(fn())
+        return done
+    return _executor().submit(fn)
