@@ -53,11 +53,11 @@ class ItemTarget:
         if box is None:
             box = (0, 0, w, h)
         x, y, bw, bh = box
-        out = np.zeros((h, w), dtype=np.uint32)
+        out = np.zeros((h, w), dtype=np.uint32)  # C-contiguous, row 0 the top: flat indices work
         if bw > 0 and bh > 0:
             data = self.fbo.read(viewport=box, components=1, dtype="u4", alignment=1)
-            out[y : y + bh, x : x + bw] = np.frombuffer(data, dtype=np.uint32).reshape(bh, bw)
-        return out[::-1]
+            out[h - y - bh : h - y, x : x + bw] = np.frombuffer(data, dtype=np.uint32).reshape(bh, bw)[::-1]
+        return out
 
     def release(self) -> None:
         self.fbo.release()

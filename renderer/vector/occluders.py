@@ -36,7 +36,7 @@ def gather(
     cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
     t = lo[edge] + (hi - lo)[edge] * (cell + 0.5) / cells[edge]
     px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
-    return edge, t, items[py, px].astype(np.int64) - 1
+    return edge, t, _seen(items, py, px) - 1
 
 
 def _pixel(items: NDArray[np.uint32], pos: Floats, scale: int) -> tuple[Ints, Ints]:
@@ -53,7 +53,18 @@ def items_around(items: NDArray[np.uint32], edge: Ints, t: Floats, a: Floats, b:
     px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
     ys = np.clip(py[:, None] + np.repeat(np.arange(-1, 2), 3), 0, h - 1)
     xs = np.clip(px[:, None] + np.tile(np.arange(-1, 2), 3), 0, w - 1)
-    out: Ints = items[ys, xs].astype(np.int64) - 1
+    return _seen(items, ys, xs) - 1
+
+
+def _seen(items: NDArray[np.uint32], ys: Ints, xs: Ints) -> Ints:
+    """``items[ys, xs]`` as int64: one flat gather where the buffer is C-contiguous (the
+    item buffer is), faster than numpy's two-index fancy indexing."""
+    if not items.flags.c_contiguous:
+        seen: Ints = items[ys, xs].astype(np.int64)
+        return seen
+    flat = ys * items.shape[1]
+    flat += xs
+    out: Ints = np.take(items.reshape(-1), flat).astype(np.int64)
     return out
 
 

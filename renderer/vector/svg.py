@@ -218,9 +218,11 @@ def path_data(lines: Polylines, places: int = DECIMALS) -> list[str]:
     if len(lines) == 0:
         return []
     xy = np.round(lines.points[:, :2], places) + 0.0  # + 0.0: no "-0"
-    text = np.char.mod(f"%.{places}f", xy)
-    text = np.char.rstrip(np.char.rstrip(text, "0"), ".")
-    pairs = np.char.add(np.char.add(text[:, 0], " "), text[:, 1]).tolist()
+    # each number as "%.{places}f" without trailing zeros: Python's formatting per float,
+    # as np.char.mod does it, without numpy's string arrays (a third faster)
+    fmt = f"%.{places}f"
+    text = iter([(fmt % v).rstrip("0").rstrip(".") for v in xy.ravel().tolist()])
+    pairs = [x + " " + y for x, y in zip(text, text, strict=True)]
     out = []
     for a, b, closed in zip(lines.offsets[:-1].tolist(), lines.offsets[1:].tolist(),
                             lines.closed.tolist(), strict=True):
