@@ -49,6 +49,7 @@ class ItemTarget:
             # while the driver shades and bins the faces (the same triangles, the same pixels)
             gpu.surface_vao(program).render(moderngl.TRIANGLES, vertices=0)
             raw.draw_indexed_triangles(3 * gpu.face_count)
+        raw.finish()  # the wait for the rasteriser, also without the GIL
         w, h = self.size
         if box is None:
             box = (0, 0, w, h)

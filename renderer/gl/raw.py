@@ -136,6 +136,12 @@ def draw_indexed_triangles(count: int) -> None:
     _fn("glDrawElements", _u, _i, _u, ctypes.c_void_p)(GL_TRIANGLES, count, GL_UNSIGNED_INT, None)
 
 
+def finish() -> None:
+    """glFinish, without the GIL: other Python threads run while this one waits for the
+    rasteriser (moderngl's read would wait holding it)."""
+    _fn("glFinish")()
+
+
 def flush() -> None:
     """glFlush: what is drawn so far starts to rasterise (llvmpipe's threads) without a wait."""
     _fn("glFlush")()

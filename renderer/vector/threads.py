@@ -23,17 +23,29 @@ T = TypeVar("T")
 
 MAX_THREADS = 2  # the arrays of one request are not large enough to feed more
 
+_limit: int | None = None  # set by limit(): this process's share of the CPUs
+_pool: ThreadPoolExecutor | None = None
+
+
+def limit(threads: int | None) -> None:
+    """At most ``threads`` per job from now on (None: as many as the CPUs allow): a service
+    worker gives its share of the CPUs, as it gives llvmpipe, so that workers side by side
+    do not oversubscribe the cores."""
+    global _limit, _pool
+    _limit = threads
+    if _pool is not None:
+        _pool.shutdown(wait=False)
+        _pool = None
+
 
 def thread_count() -> int:
-    """Threads for one job: the CPUs this process may run on, at most ``MAX_THREADS``."""
+    """Threads for one job: the CPUs this process may run on, at most ``MAX_THREADS`` and
+    the :func:`limit`."""
     try:
         cpus = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):  # not on Linux
         cpus = os.cpu_count() or 1
-    return max(1, min(MAX_THREADS, cpus))
-
-
-_pool: ThreadPoolExecutor | None = None
+    return max(1, min(MAX_THREADS, cpus, _limit or cpus))
 
 
 def _executor() -> ThreadPoolExecutor:

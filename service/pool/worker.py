@@ -29,6 +29,7 @@ from renderer.engine import Renderer
 from renderer.errors import InkmeshError, LimitExceeded, RenderError
 from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
+from renderer.vector import threads
 from renderer.vector.svg import Drawing
 from renderer.views import ViewsResult
 from service import logs
@@ -114,6 +115,7 @@ class Worker:
             resource.setrlimit(resource.RLIMIT_DATA, (limit, limit))
         if config.llvmpipe_threads:  # read by Mesa when the context is made, so set it first
             os.environ["LP_NUM_THREADS"] = str(config.llvmpipe_threads)
+            threads.limit(config.llvmpipe_threads)  # the SVG's array work: the same share of the CPUs
         self.stopping = False
         self.renderer = Renderer(cache_size=config.cache_size, device_index=config.egl_device,
                                  max_faces=config.max_faces, max_bytes=config.max_bytes,

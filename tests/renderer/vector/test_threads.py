@@ -117,3 +117,15 @@ def test_projection_in_blocks_is_the_whole_array_expression(monkeypatch) -> None
     want = np.stack([(ndc[:, 0] * 0.5 + 0.5) * 300, (0.5 - ndc[:, 1] * 0.5) * 200, ndc[:, 2]], axis=1)
     assert not in_front.all() and in_front.any()
     assert got.points.tobytes() == want.tobytes() and np.array_equal(got.in_front, in_front)
+
+
+def test_a_workers_limit_caps_the_threads(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr(threads.os, "sched_getaffinity", lambda pid: {0, 1, 2, 3})
+    try:
+        threads.limit(1)
+        assert threads.thread_count() == 1
+        assert threads.split(np.ones(100), 1.0) == [slice(0, 100)]  # one thread: one part
+        threads.limit(None)
+        assert threads.thread_count() == min(threads.MAX_THREADS, 4)
+    finally:
+        threads.limit(None)
