@@ -235,7 +235,9 @@ def simplify(lines: Polylines, tolerance: float) -> Polylines:
 
     Each pass finds, in every span between two kept points, the point farthest from the
     span's chord and keeps it if it lies more than ``tolerance`` away; passes repeat until
-    none is added (about log2 of the longest polyline's length for typical curves).
+    none is added (about log2 of the longest polyline's length for typical curves). A
+    polyline where a pass added nothing is done (its spans are the same next time), so
+    each pass takes only the points of the polylines still changing.
     """
     n = len(lines.points)
     if n == 0:
@@ -244,29 +246,35 @@ def simplify(lines: Polylines, tolerance: float) -> Polylines:
     kept = np.zeros(n, bool)
     kept[lines.offsets[:-1]] = True
     kept[lines.offsets[1:] - 1] = True
-    idx = np.arange(n)
-    while True:
-        prev = np.maximum.accumulate(np.where(kept, idx, 0))
-        nxt = np.minimum.accumulate(np.where(kept, idx, n - 1)[::-1])[::-1]
-        a, b = xy[prev], xy[nxt]
+    owner = lines.owner()
+    sel = np.arange(n)  # the points of the polylines still changing, whole and in order
+    while len(sel):
+        k, p, m = kept[sel], xy[sel], len(sel)
+        local = np.arange(m)
+        # every polyline's ends are kept, so no span crosses from one polyline to the next
+        prev = np.maximum.accumulate(np.where(k, local, 0))
+        nxt = np.minimum.accumulate(np.where(k, local, m - 1)[::-1])[::-1]
+        a, b = p[prev], p[nxt]
         ab = b - a
         norm = np.hypot(ab[:, 0], ab[:, 1])
-        ap = xy - a
+        ap = p - a
         cross = np.abs(ab[:, 0] * ap[:, 1] - ab[:, 1] * ap[:, 0])
         # Distance to the chord's line; to the point ``a`` where the chord is a point (loops).
         dist = np.where(norm > 1e-12, cross / np.where(norm > 1e-12, norm, 1.0),
                         np.hypot(ap[:, 0], ap[:, 1]))
-        dist[kept] = -1.0
+        dist[k] = -1.0
         # the points of a span (one ``prev``) are contiguous from its kept start: the span's
         # farthest is a reduceat over the kept points' positions (not ufunc.at, ~10x slower)
-        starts = np.flatnonzero(kept)
+        starts = np.flatnonzero(k)
         span_max = np.maximum(np.maximum.reduceat(dist, starts), 0.0)
-        add = (~kept) & (dist > tolerance) & (dist >= np.repeat(span_max, np.diff(np.append(starts, n))))
+        add = (~k) & (dist > tolerance) & (dist >= np.repeat(span_max, np.diff(np.append(starts, m))))
         if not add.any():
             break
-        kept |= add
-    owner = lines.owner()[kept]
-    sizes = np.bincount(owner, minlength=len(lines))
+        kept[sel[add]] = True
+        changed = np.zeros(len(lines), bool)
+        changed[owner[sel[add]]] = True
+        sel = sel[changed[owner[sel]]]
+    sizes = np.bincount(owner[kept], minlength=len(lines))
     offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
     return Polylines(lines.points[kept], offsets, lines.closed)
 

@@ -113,6 +113,41 @@ def test_simplify_keeps_a_closed_loop_closed() -> None:
     assert np.allclose(r, 50)
 
 
+def _douglas_peucker(xy: np.ndarray, tolerance: float) -> list[int]:
+    """Recursive Douglas-Peucker on one polyline: the kept indices (ends always)."""
+    def farthest(lo: int, hi: int) -> list[int]:
+        a, b = xy[lo], xy[hi]
+        ab = b - a
+        norm = float(np.hypot(*ab))
+        inner = xy[lo + 1:hi] - a
+        dist = (np.abs(ab[0] * inner[:, 1] - ab[1] * inner[:, 0]) / norm if norm > 1e-12
+                else np.hypot(inner[:, 0], inner[:, 1]))
+        if len(dist) == 0 or dist.max() <= tolerance:
+            return []
+        k = lo + 1 + int(np.argmax(dist))
+        return [*farthest(lo, k), k, *farthest(k, hi)]
+    return [0, *farthest(0, len(xy) - 1), len(xy) - 1]
+
+
+def test_simplify_keeps_what_recursive_douglas_peucker_keeps_per_polyline() -> None:
+    # many polylines at once, open and closed (a chord that is a point), some done after a
+    # pass and some after many: each as the textbook recursion on it alone
+    rng = np.random.default_rng(2)
+    sizes = rng.integers(2, 300, 60)
+    closed = rng.random(60) < 0.3
+    parts = []
+    for size, loop in zip(sizes, closed, strict=True):
+        walk = np.cumsum(rng.normal(size=(size, 3)) * rng.uniform(0.05, 3.0), axis=0)
+        if loop:
+            walk[-1] = walk[0]
+        parts.append(walk)
+    p = Polylines(np.vstack(parts), np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64), closed)
+    out = simplify(p, 0.5)
+    for i, part in enumerate(parts):
+        want = part[_douglas_peucker(part[:, :2], 0.5)]
+        assert np.array_equal(out.points[out.offsets[i]:out.offsets[i + 1]], want), i
+
+
 @pytest.mark.parametrize("cut", [0.0, 1.5, 4.0])
 def test_trim_shortens_open_lines_at_both_ends(cut: float) -> None:
     pts = _nodes([(0, 0), (3, 0), (3, 4), (10, 4)])
