@@ -216,18 +216,19 @@ def _edges(
     del b
     order = np.argsort(key)
     sorted_key = np.take(key, order)
-    del key
     starts = np.empty(len(sorted_key), dtype=bool)
     starts[:1] = True
     np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
     first = np.flatnonzero(starts)
-    # the edge of each half-edge: its sorted position's rank among the distinct keys
-    rank = np.cumsum(starts, dtype=np.int32)
+    # the edge of each half-edge: its sorted position's rank among the distinct keys (the
+    # ranks in the first half of the keys' memory, done with: no fresh memory for them)
+    rank = key.view(np.int32)[:len(key)]
+    np.cumsum(starts, dtype=np.int32, out=rank)
     rank -= 1
     del starts
     sides = np.empty(len(rank), dtype=np.int32)
     sides[order] = rank
-    del rank
+    del rank, key
     counts = np.empty(len(first), dtype=np.int32)
     np.subtract(first[1:], first[:-1], out=counts[:-1], casting="unsafe")
     counts[-1:] = len(sorted_key) - first[-1:]
