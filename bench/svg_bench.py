@@ -4,7 +4,7 @@
 
 Stages (medians over ``--repeat`` runs, mesh already loaded and on the GPU):
   visibility buffer  item buffer drawn and read back (``scale`` × the output size)
-  edge sampling      line sets for the view, every edge sampled against it, runs
+  edge sampling      the mesh projected, every line set's edges against the buffer: runs
   chaining           runs -> chained polylines -> simplified (visible and hidden)
   writing            the SVG text
   end to end         ``Renderer.render(...).svg()``, as the service calls it
@@ -25,7 +25,7 @@ from renderer import Renderer
 from renderer.camera import make_view, screen_box
 from renderer.gl.item_buffer import ItemTarget
 from renderer.plan import plan_frame
-from renderer.vector.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, visibility_scale
+from renderer.vector.drawing import SIMPLIFY_TOLERANCE, Fill, build_drawing, mesh_edge_runs, visibility_scale
 from renderer.vector.polylines import chain_runs, simplify
 from renderer.vector.svg import write_svg
 from renderer.vector.visibility import Screen, edge_faces_of, edge_runs
@@ -64,12 +64,14 @@ def bench(r: Renderer, name: str, size: int, repeat: int, params: dict[str, Any]
             target = r.items.get(item_size, lambda: ItemTarget(r.ctx, *item_size))
             state["items"] = target.draw(r.programs["item"], gpu, view.mvp, box)
 
-    def sampling() -> None:
+    def sampling() -> None:  # as build_drawing does it: the mesh-edge sets as one job, on both cores
         screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
         state["screen"] = screen
-        state["runs"] = [edge_runs(screen, s.edges, edge_faces_of(s.edges, features.edges, features.edge_faces),
+        traced = mesh_edge_runs(prepared, plan.lines, screen, state["items"], scale)
+        state["runs"] = [traced[i][1] if i in traced else
+                         edge_runs(screen, s.edges, edge_faces_of(s.edges, features.edges, features.edge_faces),
                                    state["items"], scale, neighbours=prepared.face_neighbours)
-                         for s in plan.lines]
+                         for i, s in enumerate(plan.lines)]
 
     def chaining() -> None:
         state["lines"] = [simplify(chain_runs(runs.select(v), s.edges, state["screen"].points), SIMPLIFY_TOLERANCE)
