@@ -90,9 +90,12 @@ def vertex_rings(screen: Screen, edges: Edges) -> tuple[Ints, Ints]:
 
 def unique_pairs(edge: Ints, face: Ints, mine: Ints, n_faces: int) -> tuple[Ints, Ints]:
     """The distinct (edge, face) pairs, background and the edge's own faces left out."""
-    keep = (face >= 0) & (face != mine[edge, 0]) & (face != mine[edge, 1])
+    keep = face >= 0
+    keep &= face != np.take(mine[:, 0], edge)
+    keep &= face != np.take(mine[:, 1], edge)
     key = distinct(edge[keep] * n_faces + face[keep])
-    return key // n_faces, key % n_faces
+    pair_edge, pair_face = np.divmod(key, n_faces)
+    return pair_edge, pair_face
 
 
 def occluded_intervals(
