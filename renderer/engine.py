@@ -294,7 +294,7 @@ class Renderer:
         if plan.hidden.removed:
             size = (width * scale, height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
-            box = screen_box(view, prepared.mesh.bounds, size, margin=2)
+            box = screen_box(view, prepared.bounds, size, margin=2)
             mesh = prepared.mesh
             projecting = threads.start(partial(Screen.project, mesh.vertices, mesh.faces, plan.view))
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)

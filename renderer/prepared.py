@@ -83,6 +83,11 @@ class PreparedMesh:
         return FacingTest.of(self.features, self.centroids, self.manifold)
 
     @cached_property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) float64 :attr:`Mesh.bounds`, made once (the SVG's item buffer box, per render)."""
+        return self.mesh.bounds
+
+    @cached_property
     def edge_length(self) -> float:
         """Mean edge length, mesh units (made on first use)."""
         e = self.features.edges

@@ -19,7 +19,7 @@ from renderer.style import RGBA
 from renderer.types import Edges
 from renderer.vector import threads
 from renderer.vector.fill import Region
-from renderer.vector.polylines import Polylines, chain_runs, simplify, trim
+from renderer.vector.polylines import Polylines, chain_runs, simplify, simplify_each, trim
 from renderer.vector.strokes import style_strokes
 from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke, Styled
 from renderer.vector.visibility import Runs, Screen, all_visible, edge_faces_of, edge_runs, occlusion_levels
@@ -28,6 +28,7 @@ Floats = NDArray[np.float64]
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
 SNAP = 0.75  # output pixels: free ends of runs this close are joined (see polylines.snap_ends)
 HALO_COLOR_ON_TRANSPARENT = "#ffffff"
+CHAIN_THREADS_RUNS = 20_000  # runs in all: fewer are chained in one thread (small arrays keep the GIL)
 
 
 def visibility_scale(width: int, height: int) -> int:
@@ -77,14 +78,15 @@ def build_drawing(
                              neighbours=lambda: prepared.face_neighbours)
         sets.append((ends, faces, runs))
     by_levels = plan.hidden.drawn and bool(plan.hidden.levels) and layers is not None
-    # every line's visible and hidden runs chained and simplified, each on its own: shared
-    # out between both cores (threads.run_each), in this order whichever finishes first
+    # every line's visible and hidden runs chained, each on its own (shared out between both
+    # cores when there are many: threads.run_each), then all simplified in one call
     jobs = [(i, True) for i in range(len(sets))]
     jobs += [(i, False) for i, (_, faces, _) in enumerate(sets)
              if plan.hidden.drawn and not (by_levels and faces is not None)]
-    chained = threads.run_each(
-        [partial(chained_runs, sets[i][2].select(v), plan.lines[i].edges, sets[i][0].points) for i, v in jobs],
-        [float(np.count_nonzero(sets[i][2].visible == v)) for i, v in jobs])
+    chained = simplify_each(threads.run_each(
+        [partial(chain_runs, sets[i][2].select(v), plan.lines[i].edges, sets[i][0].points, snap=SNAP)
+         for i, v in jobs],
+        [float(np.count_nonzero(sets[i][2].visible == v)) for i, v in jobs], CHAIN_THREADS_RUNS), SIMPLIFY_TOLERANCE)
     chains = dict(zip(jobs, chained, strict=True))
     for i, (line, (ends, faces, runs)) in enumerate(zip(plan.lines, sets, strict=True)):
         seen = chains[i, True]

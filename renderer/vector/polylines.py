@@ -279,6 +279,14 @@ def simplify(lines: Polylines, tolerance: float) -> Polylines:
     return Polylines(lines.points[kept], offsets, lines.closed)
 
 
+def simplify_each(parts: list[Polylines], tolerance: float) -> list[Polylines]:
+    """:func:`simplify` of each of ``parts``, in one call (the passes' fixed cost once):
+    every polyline is simplified on its own, so each part comes out as alone."""
+    whole = simplify(Polylines.concat(parts), tolerance)
+    bounds = np.cumsum([0, *(len(p) for p in parts)])
+    return [whole.take(np.arange(a, b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
+
+
 def trim(lines: Polylines, length: float) -> tuple[Polylines, Ints]:
     """Open polylines shortened by ``length`` pixels at both ends (halo shortening); those
     shorter than ``2 × length`` vanish. Closed loops are kept whole.

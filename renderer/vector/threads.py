@@ -78,13 +78,15 @@ def map_parts(fn: Callable[[slice], T], parts: list[slice]) -> list[T]:
     return [first, *(f.result() for f in pending)]
 
 
-def run_each(calls: list[Callable[[], T]], weights: list[float] | None = None) -> list[T]:
+def run_each(calls: list[Callable[[], T]], weights: list[float], min_weight: float) -> list[T]:
     """``[call() for call in calls]``, the calls shared out between the calling thread and
     the pool's as each becomes free, heaviest first (``weights``, e.g. sizes); results in
-    the order of ``calls``."""
-    if thread_count() <= 1 or len(calls) <= 1:
+    the order of ``calls``. In the calling thread alone when the weights sum to less than
+    ``min_weight``: on small arrays numpy keeps the GIL, and two threads then take turns
+    at the interpreter's switch interval (5 ms), slower than one."""
+    if thread_count() <= 1 or len(calls) <= 1 or sum(weights) < min_weight:
         return [call() for call in calls]
-    order = sorted(range(len(calls)), key=lambda i: -(weights[i] if weights is not None else 0.0))
+    order = sorted(range(len(calls)), key=lambda i: -weights[i])
     results: list[T | None] = [None] * len(calls)
     queue = iter(order)
     lock = threading.Lock()

@@ -7,7 +7,7 @@ from itertools import pairwise
 import numpy as np
 import pytest
 
-from renderer.vector.polylines import Polylines, chain, chain_runs, simplify, trim
+from renderer.vector.polylines import Polylines, chain, chain_runs, simplify, simplify_each, trim
 from renderer.vector.visibility import Runs
 
 
@@ -146,6 +146,19 @@ def test_simplify_keeps_what_recursive_douglas_peucker_keeps_per_polyline() -> N
     for i, part in enumerate(parts):
         want = part[_douglas_peucker(part[:, :2], 0.5)]
         assert np.array_equal(out.points[out.offsets[i]:out.offsets[i + 1]], want), i
+
+
+def test_simplify_each_is_each_simplified_alone() -> None:
+    rng = np.random.default_rng(4)
+    parts = [Polylines.empty()]
+    for count in (1, 5, 0, 12):
+        sizes = rng.integers(2, 80, count)
+        pts = np.cumsum(rng.normal(size=(int(sizes.sum()), 3)), axis=0)
+        parts.append(Polylines(pts, np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64), rng.random(count) < 0.2))
+    for got, part in zip(simplify_each(parts, 0.3), parts, strict=True):
+        want = simplify(part, 0.3)
+        assert got.points.tobytes() == want.points.tobytes() and np.array_equal(got.offsets, want.offsets)
+        assert np.array_equal(got.closed, want.closed)
 
 
 @pytest.mark.parametrize("cut", [0.0, 1.5, 4.0])

@@ -41,7 +41,8 @@ def test_map_parts_and_run_each_keep_the_callers_order() -> None:
     parts = threads.split(np.ones(100), 1.0, parts=2)
     assert threads.map_parts(lambda p: (p.start, p.stop), parts) == [(p.start, p.stop) for p in parts]
     calls = [lambda i=i: i * i for i in range(9)]  # type: ignore[misc]
-    assert threads.run_each(calls, [float(i % 4) for i in range(9)]) == [i * i for i in range(9)]
+    for least in (0.0, 1e9):  # shared out, and in one thread
+        assert threads.run_each(calls, [float(i % 4) for i in range(9)], least) == [i * i for i in range(9)]
 
 
 def _bunny_case(renderer: Any, meshes_dir: Path) -> tuple[Any, Any, Screen, np.ndarray]:
