@@ -54,7 +54,8 @@ __all__ = ["COVER_EPS", "DEPTH_EPS", "GATHER_STEP", "MIN_RUN", "RESOLVED_AREA", 
 MIN_RUN = 0.25  # output pixels: shorter visible or hidden pieces are noise
 GATHER_STEP = 1.0  # output pixels between the samples that gather candidate occluders
 RESOLVED_AREA = 1.5  # square output pixels: faces this large on average are resolved by the buffer
-PART_SAMPLES = 4000  # gather samples per thread at least: smaller jobs run in one part
+PART_SAMPLES = 8000  # gather samples per thread at least: smaller jobs run in one part (on small
+# arrays numpy keeps the GIL, and two threads would take turns)
 
 Floats = NDArray[np.float64]
 Ints = NDArray[np.int64]
