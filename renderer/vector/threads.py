@@ -55,6 +55,15 @@ def _executor() -> ThreadPoolExecutor:
     return _pool
 
 
+def _forget_pool() -> None:
+    """In a forked child: the parent's pool threads are not there, make a new pool on use."""
+    global _pool
+    _pool = None
+
+
+os.register_at_fork(after_in_child=_forget_pool)
+
+
 def split(weight: NDArray[np.float64] | NDArray[np.int64], min_weight: float,
           parts: int | None = None) -> list[slice]:
     """Contiguous slices of ``weight`` (k,) of about equal sums, as many as ``parts``

@@ -130,3 +130,18 @@ def test_a_workers_limit_caps_the_threads(monkeypatch) -> None:  # type: ignore[
         assert threads.thread_count() == min(threads.MAX_THREADS, 4)
     finally:
         threads.limit(None)
+
+
+def test_a_forked_child_makes_its_own_pool() -> None:
+    import multiprocessing
+
+    parts = threads.split(np.ones(100), 1.0, parts=2)
+    here = threads.map_parts(lambda p: p.stop, parts)  # the parent's pool exists now
+    ctx = multiprocessing.get_context("fork")
+    with ctx.Pool(1) as pool:  # a child that uses the threads must not wait on the parent's
+        assert pool.apply_async(_child_job).get(timeout=30) == here
+
+
+def _child_job() -> list[int]:
+    parts = threads.split(np.ones(100), 1.0, parts=2)
+    return threads.map_parts(lambda p: p.stop, parts)
