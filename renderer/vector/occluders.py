@@ -27,16 +27,17 @@ Ints = NDArray[np.int64]
 def gather(
     items: NDArray[np.uint32], scale: int, a: Floats, b: Floats, length: Floats, lo: Floats, hi: Floats,
     step: float,
-) -> tuple[Ints, Floats, Ints]:
+) -> tuple[Ints, Floats, Ints, Ints]:
     """Samples every ``step`` output pixels along each edge's part in the frame (cell
-    centres): their edge (s,), parameter t (s,) and the face seen at their pixel (s,), -1
-    for the background."""
+    centres): their edge (s,), parameter t (s,), the face seen at their pixel (s,), -1 for
+    the background, and the faces seen in the 3x3 buffer pixels around them (s, 9), as
+    :func:`items_around`."""
     cells = np.maximum(1, np.ceil(length * (hi - lo) / step)).astype(np.int64)
     edge = np.repeat(np.arange(len(a)), cells)
     cell = np.arange(len(edge)) - np.repeat(np.cumsum(cells) - cells, cells)
     t = lo[edge] + (hi - lo)[edge] * (cell + 0.5) / cells[edge]
     px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
-    return edge, t, _seen(items, py, px) - 1
+    return edge, t, _seen(items, py, px) - 1, _around(items, px, py)
 
 
 def _pixel(items: NDArray[np.uint32], pos: Floats, scale: int) -> tuple[Ints, Ints]:
@@ -49,8 +50,12 @@ def _pixel(items: NDArray[np.uint32], pos: Floats, scale: int) -> tuple[Ints, In
 def items_around(items: NDArray[np.uint32], edge: Ints, t: Floats, a: Floats, b: Floats, scale: int) -> Ints:
     """(s, 9) int64: the faces seen in the 3x3 buffer pixels around each sample ``t`` on
     ``edge`` (s,), -1 for the background."""
-    h, w = items.shape
     px, py = _pixel(items, a[edge] + (b - a)[edge] * t[:, None], scale)
+    return _around(items, px, py)
+
+
+def _around(items: NDArray[np.uint32], px: Ints, py: Ints) -> Ints:
+    h, w = items.shape
     ys = np.clip(py[:, None] + np.repeat(np.arange(-1, 2), 3), 0, h - 1)
     xs = np.clip(px[:, None] + np.tile(np.arange(-1, 2), 3), 0, w - 1)
     return _seen(items, ys, xs) - 1

@@ -138,9 +138,8 @@ def _runs(
     # each edge and the faces across their edges (grazing faces at an occluder's rim are
     # slivers that win no pixel); for mesh edges, the faces around its two vertices
     # (sub-pixel folds at a contour hide it without winning a pixel).
-    sample_edge, sample_t, centre = gather(items, scale, a, b, length, lo, hi, step)
-    around = items_around(items, sample_edge, sample_t, a, b, scale).ravel()
-    pe, pf = unique_pairs(np.repeat(sample_edge, 9), around, mine, len(screen.faces))
+    sample_edge, sample_t, centre, around = gather(items, scale, a, b, length, lo, hi, step)
+    pe, pf = unique_pairs(np.repeat(sample_edge, 9), around.ravel(), mine, len(screen.faces))
     pair_edge, pair_face = [pe], [pf]
     if neighbours is not None:
         pair_edge.append(np.repeat(pe, 3))
