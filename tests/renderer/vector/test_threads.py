@@ -4,6 +4,9 @@ projection is the whole-array expression."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +28,7 @@ from renderer.vector.screen import Screen
 from renderer.vector.visibility import edge_faces_of, edge_runs
 
 SIZE = 512
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def test_split_makes_contiguous_parts_of_about_equal_weight() -> None:
@@ -133,15 +137,20 @@ def test_a_workers_limit_caps_the_threads(monkeypatch) -> None:  # type: ignore[
 
 
 def test_a_forked_child_makes_its_own_pool() -> None:
-    import multiprocessing
-
-    parts = threads.split(np.ones(100), 1.0, parts=2)
-    here = threads.map_parts(lambda p: p.stop, parts)  # the parent's pool exists now
-    ctx = multiprocessing.get_context("fork")
-    with ctx.Pool(1) as pool:  # a child that uses the threads must not wait on the parent's
-        assert pool.apply_async(_child_job).get(timeout=30) == here
-
-
-def _child_job() -> list[int]:
-    parts = threads.split(np.ones(100), 1.0, parts=2)
-    return threads.map_parts(lambda p: p.stop, parts)
+    # in a fresh interpreter (forking this test process, with its GL context and threads,
+    # is unsafe in itself): the parent's pool exists, the forked child uses the threads
+    script = """
+import os, sys
+import numpy as np
+from renderer.vector import threads
+parts = threads.split(np.ones(100), 1.0, parts=2)
+here = threads.map_parts(lambda p: p.stop, parts)
+pid = os.fork()
+if pid == 0:
+    os._exit(0 if threads.map_parts(lambda p: p.stop, parts) == here else 3)
+_, status = os.waitpid(pid, 0)
+sys.exit(os.waitstatus_to_exitcode(status))
+"""
+    done = subprocess.run([sys.executable, "-c", script], cwd=ROOT, timeout=60, capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert done.returncode == 0, done.stderr[-2000:]
