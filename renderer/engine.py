@@ -31,7 +31,15 @@ from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
 from renderer.vector import threads
-from renderer.vector.drawing import Fill, build_drawing, only_styled, styled_triangles, visibility_scale
+from renderer.vector.drawing import (
+    Ahead,
+    Fill,
+    build_drawing,
+    only_styled,
+    styled_triangles,
+    visibility_scale,
+    work_ahead,
+)
 from renderer.vector.fill import (
     VECTOR_SCALE,
     material_color_index,
@@ -52,7 +60,6 @@ from renderer.vector.hatch import (
 )
 from renderer.vector.page import on_page
 from renderer.vector.polylines import Polylines
-from renderer.vector.screen import Screen
 from renderer.vector.svg import Drawing, LineLayer, Stroke, write_svg
 from renderer.views import Progress, ViewsResult, view_request, view_specs
 
@@ -264,11 +271,11 @@ class Renderer:
             drawing, _, _ = self._trace(prepared, plan, view, out.width, out.height, metadata,
                                         self._svg_fill(prepared, request))
             return on_page(drawing, page_plan(out))
-        items, scale, layers, screen = self._items(prepared, plan, view, out.width, out.height)
+        items, scale, layers, ahead = self._items(prepared, plan, view, out.width, out.height)
         # the band image rasterises while the lines are traced (CPU): it is read after them
         bands = self._band_image(prepared, request, fill)
         drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, Fill(), layers,
-                                screen=screen)
+                                ahead=ahead)
         drawn = {layer.name: layer.lines for layer in drawing.layers}
         layer = self._svg_hatch(prepared, request, fill, hatch, band_index(bands.read()), items, scale, drawn)
         return on_page(replace(drawing, layers=[layer, *drawing.layers]), page_plan(out))  # hatch: the bottom pen
@@ -277,34 +284,32 @@ class Renderer:
                metadata: str, fill: Fill) -> tuple[Drawing, np.ndarray | None, int]:
         """The drawing of the vector ``plan`` at ``width`` × ``height`` output pixels, the item
         buffer it was traced against (None: nothing hidden) and that buffer's scale."""
-        items, scale, layers, screen = self._items(prepared, plan, view, width, height)
-        drawing = build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers, screen=screen)
+        items, scale, layers, ahead = self._items(prepared, plan, view, width, height)
+        drawing = build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers, ahead=ahead)
         return drawing, items, scale
 
     def _items(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int,
-               height: int) -> tuple[np.ndarray | None, int, list[np.ndarray] | None, Screen | None]:
-        """The item buffer the vector ``plan`` is traced against (None: nothing hidden), its
-        scale, the depth-peeled layers of the occlusion levels (None: not asked for), and the
-        mesh projected for the plan's view: on another core while the driver draws the buffer
-        (None when nothing is hidden: no buffer to wait for)."""
+               height: int) -> tuple[np.ndarray | None, int, list[np.ndarray] | None, Ahead | None]:
+        """The item buffer the vector ``plan`` is traced against, its scale, the peeled layers
+        of the occlusion levels, and the drawing's work that needs no buffer (:func:`work_ahead`,
+        on another core while the driver draws it); None for what is not made."""
         items = None
         layers = None
         scale = visibility_scale(width, height)
-        screen = None
+        ahead = None
         if plan.hidden.removed:
             size = (width * scale, height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.bounds, size, margin=2)
-            mesh = prepared.mesh
-            projecting = threads.start(partial(Screen.project, mesh.vertices, mesh.faces, plan.view))
+            working = threads.start(partial(work_ahead, prepared, plan, (size[1], size[0]), scale))
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
-            screen = projecting.result()
+            ahead = working.result()
             if plan.hidden.drawn and plan.hidden.levels:
                 peel = self.pass_cache.lru("depth_peel", 2, lambda p: p.release()).get_or_make(
                     size, lambda: DepthPeel(self.ctx, *size))
                 peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
                 layers = peel.items()
-        return items, scale, layers, screen
+        return items, scale, layers, ahead
 
     def _band_image(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill) -> RenderTarget:
         """The hatch's bands drawn at ``HATCH_SCALE`` × the size as exact tones

@@ -22,7 +22,17 @@ from renderer.vector.fill import Region
 from renderer.vector.polylines import Polylines, chain_runs, simplify, simplify_each, trim
 from renderer.vector.strokes import style_strokes
 from renderer.vector.svg import Drawing, Halo, LineLayer, Stroke, Styled
-from renderer.vector.visibility import Runs, Screen, all_visible, edge_faces_of, edge_runs, occlusion_levels
+from renderer.vector.visibility import (
+    RESOLVED_AREA,
+    Prepass,
+    Runs,
+    Screen,
+    all_visible,
+    edge_faces_of,
+    edge_prepass,
+    edge_runs,
+    occlusion_levels,
+)
 
 Floats = NDArray[np.float64]
 SIMPLIFY_TOLERANCE = 0.1  # output pixels
@@ -50,21 +60,20 @@ class Fill:
 def build_drawing(
     prepared: PreparedMesh, plan: FramePlan, items: NDArray[np.uint32] | None, scale: int,
     size: tuple[int, int], metadata: str, fill: Fill, layers: list[NDArray[np.uint32]] | None = None, *,
-    screen: Screen | None = None,
+    ahead: Ahead | None = None,
 ) -> Drawing:
     """The drawing of a vector ``plan`` (widths in output pixels) at ``size`` output pixels.
 
     ``items``: the item buffer at ``scale`` × ``size`` (``None`` when the plan removes no
     hidden lines: nothing is hidden). ``layers``: the peeled item layers at that size, when
-    the plan draws hidden lines by occlusion level. ``screen``: the mesh projected for the
-    plan's view, when the caller has it (:meth:`Screen.project`).
+    the plan draws hidden lines by occlusion level. ``ahead``: :func:`work_ahead` of this
+    plan and buffer, when the caller made it (while the buffer was drawn).
     """
-    if screen is None:
-        screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
+    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view) if ahead is None else ahead.screen
     drawn: list[LineLayer] = []
     hidden: list[Polylines] = []
     by_level: list[list[Polylines]] = [[] for _ in plan.hidden.levels]
-    traced = {} if items is None else mesh_edge_runs(prepared, plan.lines, screen, items, scale)
+    traced = {} if items is None else mesh_edge_runs(prepared, plan.lines, screen, items, scale, ahead)
     sets: list[tuple[Screen, NDArray[np.int32] | None, Runs]] = []  # per line: its ends, faces, runs
     for i, line in enumerate(plan.lines):
         ends = screen if line.points is None else Screen.ends(line.points, plan.view)
@@ -128,18 +137,59 @@ def chained_runs(runs: Runs, edges: Edges, points: Floats) -> Polylines:
     return simplify(chain_runs(runs, edges, points, snap=SNAP), SIMPLIFY_TOLERANCE)
 
 
+@dataclass(frozen=True, eq=False)
+class Ahead:
+    """The drawing's work that needs no item buffer (:func:`work_ahead`): the mesh
+    projected, and its mesh-edge line sets' edges (k, 2), faces (k, 2) and
+    :class:`~renderer.vector.visibility.Prepass` (None: the plan has none)."""
+
+    screen: Screen
+    edges: Edges | None = None
+    faces: NDArray[np.int32] | None = None
+    prepass: Prepass | None = None
+
+
+def work_ahead(prepared: PreparedMesh, plan: FramePlan, shape: tuple[int, int], scale: int) -> Ahead:
+    """:class:`Ahead` of ``plan`` for an item buffer of ``shape`` (H, W) at ``scale``: what
+    a caller does on another core while the driver draws the buffer. The vertex rings are
+    made unless the buffer cannot resolve the faces (its covered pixels are at most the
+    projected mesh's box: fewer than ``RESOLVED_AREA`` per front face there, none made)."""
+    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, plan.view)
+    at = [i for i, line in enumerate(plan.lines) if line.points is None and line.faces is None]
+    if not at:
+        return Ahead(screen)
+    features = prepared.features
+    edges = np.concatenate([plan.lines[i].edges for i in at])
+    faces = edge_faces_of(edges, features.edges, features.edge_faces)
+    xy = screen.points[screen.in_front, :2]
+    h, w = shape
+    box = 0.0
+    if len(xy):
+        x0, y0 = np.maximum(xy.min(axis=0), 0.0)
+        x1, y1 = np.minimum(xy.max(axis=0) + 1.0, (w / scale, h / scale))
+        box = max(float(x1 - x0), 0.0) * max(float(y1 - y0), 0.0)
+    may_resolve = 2.0 * box / max(len(prepared.mesh.faces), 1) >= RESOLVED_AREA
+    return Ahead(screen, edges, faces, edge_prepass(screen, edges, shape, scale, rings=may_resolve))
+
+
 def mesh_edge_runs(prepared: PreparedMesh, lines: tuple[LinePlan, ...], screen: Screen, items: NDArray[np.uint32],
-                   scale: int) -> dict[int, tuple[NDArray[np.int32], Runs]]:
+                   scale: int, ahead: Ahead | None = None) -> dict[int, tuple[NDArray[np.int32], Runs]]:
     """Per line set of mesh edges (index in ``lines``), its edges' faces and runs against
     ``items``, traced as one job (both cores, one scan for the vertex rings): an edge's runs
-    depend on that edge alone, so they are those of a job per set."""
+    depend on that edge alone, so they are those of a job per set. ``ahead``: the
+    :func:`work_ahead` of these lines, when made."""
     at = [i for i, line in enumerate(lines) if line.points is None and line.faces is None]
     if not at:
         return {}
     features = prepared.features
-    edges = np.concatenate([lines[i].edges for i in at])
-    faces = edge_faces_of(edges, features.edges, features.edge_faces)
-    runs = edge_runs(screen, edges, faces, items, scale, neighbours=lambda: prepared.face_neighbours)
+    if ahead is not None and ahead.edges is not None and ahead.faces is not None:
+        edges, faces, prepass = ahead.edges, ahead.faces, ahead.prepass
+    else:
+        edges = np.concatenate([lines[i].edges for i in at])
+        faces = edge_faces_of(edges, features.edges, features.edge_faces)
+        prepass = None
+    runs = edge_runs(screen, edges, faces, items, scale, neighbours=lambda: prepared.face_neighbours,
+                     prepass=prepass)
     bounds = np.cumsum([0, *(len(lines[i].edges) for i in at)])
     cut = np.searchsorted(runs.edge, bounds)  # runs are in edge order
     out = {}

@@ -29,6 +29,7 @@ behind the eye are in neither state (no run).
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -48,8 +49,9 @@ from renderer.vector.occluders import (
 )
 from renderer.vector.screen import Runs, Screen
 
-__all__ = ["COVER_EPS", "DEPTH_EPS", "GATHER_STEP", "MIN_RUN", "RESOLVED_AREA", "Runs", "Screen", "all_visible",
-           "contour_edges", "edge_faces_of", "edge_runs", "items_around", "occlusion_levels"]
+__all__ = ["COVER_EPS", "DEPTH_EPS", "GATHER_STEP", "MIN_RUN", "RESOLVED_AREA", "Prepass", "Runs", "Screen",
+           "all_visible", "contour_edges", "edge_faces_of", "edge_prepass", "edge_runs", "items_around",
+           "occlusion_levels"]
 
 MIN_RUN = 0.25  # output pixels: shorter visible or hidden pieces are noise
 GATHER_STEP = 1.0  # output pixels between the samples that gather candidate occluders
@@ -70,10 +72,44 @@ def edge_faces_of(edges: Edges, all_edges: Edges, all_edge_faces: NDArray[np.int
     return all_edge_faces[np.clip(rows, 0, max(len(keys) - 1, 0))]
 
 
+@dataclass(frozen=True, eq=False)
+class Prepass:
+    """What :func:`edge_runs` computes before it looks at the buffer's pixels: the usable
+    edges ``kept`` (k,) (rows of the edge list), their projected ends ``a, b`` (k, 3),
+    lengths and in-frame parts ``lo, hi`` (k,), and the vertex rings' (kept index, face)
+    pairs, in edge order (None: not made; :func:`edge_runs` makes them if it needs them)."""
+
+    kept: Ints
+    a: Floats
+    b: Floats
+    length: Floats
+    lo: Floats
+    hi: Floats
+    rings: tuple[Ints, Ints] | None = None
+
+
+def edge_prepass(screen: Screen, edges: Edges, shape: tuple[int, int], scale: int, *, ends: Screen | None = None,
+                 rings: bool = False) -> Prepass:
+    """:class:`Prepass` of ``edges`` for an item buffer of ``shape`` (H, W) at ``scale``;
+    ``rings``: make the vertex rings (mesh edges only) whether or not the buffer will
+    resolve the faces."""
+    own = screen if ends is None else ends
+    p = own.points
+    a, b = p[edges[:, 0]], p[edges[:, 1]]
+    length = np.hypot(*(b - a)[:, :2].T)
+    h, w = shape
+    lo, hi = _in_frame(a, b - a, w / scale, h / scale)
+    usable = own.in_front[edges[:, 0]] & own.in_front[edges[:, 1]] & np.isfinite(length) & (lo < hi)
+    kept = np.flatnonzero(usable)
+    made = vertex_rings(screen, edges[kept]) if rings and (ends is None or ends is screen) and len(kept) else None
+    return Prepass(kept, a[kept], b[kept], length[kept], lo[kept], hi[kept], made)
+
+
 def edge_runs(
     screen: Screen, edges: Edges, edge_faces: NDArray[np.int32], items: NDArray[np.uint32],
     scale: int, *, step: float = GATHER_STEP, ends: Screen | None = None,
     neighbours: NDArray[np.int32] | Callable[[], NDArray[np.int32]] | None = None,
+    prepass: Prepass | None = None,
 ) -> Runs:
     """Visible and hidden runs of ``edges`` (k, 2) against the item buffer ``items``.
 
@@ -92,19 +128,16 @@ def edge_runs(
         :attr:`renderer.prepared.PreparedMesh.face_neighbours`), or a function making them
         (called only where the buffer resolves the faces): the buffer's candidates'
         neighbours are candidates too.
+    prepass : Prepass, optional
+        :func:`edge_prepass` of the same arguments, made before the buffer was (while the
+        driver drew it).
 
     An edge's runs depend on that edge alone, so a large job is cut into contiguous parts
     of about equal sample counts, traced on both cores (:mod:`renderer.vector.threads`)
     and put back in order: the same runs as in one part.
     """
-    own = screen if ends is None else ends
-    p = own.points
-    a, b = p[edges[:, 0]], p[edges[:, 1]]
-    length = np.hypot(*(b - a)[:, :2].T)
-    h, w = items.shape
-    lo, hi = _in_frame(a, b - a, w / scale, h / scale)
-    usable = own.in_front[edges[:, 0]] & own.in_front[edges[:, 1]] & np.isfinite(length) & (lo < hi)
-    kept = np.flatnonzero(usable)
+    pre = prepass if prepass is not None else edge_prepass(screen, edges, items.shape, scale, ends=ends)
+    kept, a, b, length, lo, hi = pre.kept, pre.a, pre.b, pre.length, pre.lo, pre.hi
     if len(kept) == 0:
         empty = np.zeros(0, np.int64)
         return Runs(empty, empty.astype(np.float64), empty.astype(np.float64), empty.astype(bool))
@@ -114,12 +147,20 @@ def edge_runs(
     resolved = bool(2.0 * np.count_nonzero(items) / (scale * scale * max(len(screen.faces), 1)) >= RESOLVED_AREA)
     rings = (ends is None or ends is screen) and resolved
     across = (neighbours() if callable(neighbours) else neighbours) if resolved else None
-    samples = np.maximum(1, np.ceil(length[kept] * (hi - lo)[kept] / step))  # as gather() takes them
+    samples = np.maximum(1, np.ceil(length * (hi - lo) / step))  # as gather() takes them
+    made = pre.rings if rings else None
+    first_ring = None if made is None else np.searchsorted(made[0], np.arange(len(kept) + 1))
 
     def part(at: slice) -> tuple[Runs, Ints]:
         rows = kept[at]
-        runs = _runs(screen, edges[rows], edge_faces[rows], a[rows], b[rows], length[rows], lo[rows], hi[rows],
-                     items, scale, step, across, rings)
+        ring_pairs = None
+        if made is not None and first_ring is not None:  # the prepass's, this part's edges renumbered
+            span = slice(int(first_ring[at.start]), int(first_ring[at.stop]))
+            ring_pairs = (made[0][span] - at.start, made[1][span])
+        elif rings:
+            ring_pairs = vertex_rings(screen, edges[rows])
+        runs = _runs(screen, edges[rows], edge_faces[rows], a[at], b[at], length[at], lo[at], hi[at],
+                     items, scale, step, across, ring_pairs)
         return runs, rows
 
     return Runs.concat(threads.map_parts(part, threads.split(samples, PART_SAMPLES)))
@@ -128,11 +169,12 @@ def edge_runs(
 def _runs(
     screen: Screen, edges: Edges, faces: NDArray[np.int32], a: Floats, b: Floats, length: Floats, lo: Floats,
     hi: Floats, items: NDArray[np.uint32], scale: int, step: float, neighbours: NDArray[np.int32] | None,
-    rings: bool,
+    rings: tuple[Ints, Ints] | None,
 ) -> Runs:
     """:func:`edge_runs` of usable edges (k, 2) whose faces (k, 2), projected ends ``a, b``
-    (k, 3), lengths and in-frame parts ``lo, hi`` (k,) are given; ``neighbours`` and
-    ``rings`` as the buffer resolves the faces. Runs number the edges 0..k-1."""
+    (k, 3), lengths and in-frame parts ``lo, hi`` (k,) are given; ``neighbours`` and the
+    vertex rings' (edge, face) pairs (:func:`vertex_rings`) where the buffer resolves the
+    faces. Runs number the edges 0..k-1."""
     mine = faces.astype(np.int64)
     # Candidate occluders: the faces seen in the 3x3 buffer pixels around samples along
     # each edge and the faces across their edges (grazing faces at an occluder's rim are
@@ -144,10 +186,9 @@ def _runs(
     if neighbours is not None:
         pair_edge.append(np.repeat(pe, 3))
         pair_face.append(neighbours[pf].ravel().astype(np.int64))
-    if rings:
-        ring_edge, ring_face = vertex_rings(screen, edges)
-        pair_edge.append(ring_edge)
-        pair_face.append(ring_face)
+    if rings is not None:
+        pair_edge.append(rings[0])
+        pair_face.append(rings[1])
     if len(pair_edge) > 1:
         pe, pf = unique_pairs(np.concatenate(pair_edge), np.concatenate(pair_face), mine, len(screen.faces))
 

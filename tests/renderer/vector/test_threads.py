@@ -23,9 +23,10 @@ from renderer.plan import plan_frame
 from renderer.vector import screen as screen_module
 from renderer.vector import threads
 from renderer.vector import visibility as visibility_module
-from renderer.vector.drawing import mesh_edge_runs
+from renderer.vector.drawing import Fill, build_drawing, mesh_edge_runs, work_ahead
 from renderer.vector.screen import Screen
-from renderer.vector.visibility import edge_faces_of, edge_runs
+from renderer.vector.svg import write_svg
+from renderer.vector.visibility import edge_faces_of, edge_prepass, edge_runs
 
 SIZE = 512
 ROOT = Path(__file__).resolve().parents[3]
@@ -154,3 +155,28 @@ sys.exit(os.waitstatus_to_exitcode(status))
     done = subprocess.run([sys.executable, "-c", script], cwd=ROOT, timeout=60, capture_output=True, text=True,
                           env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+@pytest.mark.parametrize("size", [512, 48])  # the buffer resolves the bunny's faces, and does not
+@pytest.mark.parametrize("rings", [True, False])
+def test_runs_from_a_prepass_made_ahead_are_the_runs(renderer, meshes_dir, size: int, rings: bool) -> None:  # type: ignore[no-untyped-def]
+    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
+    request = RenderRequest.model_validate({"preset": "hidden_line", "output": {"format": "svg",
+                                                                                 "width": size, "height": size}})
+    view = make_view(request.camera, prepared.center, prepared.radius, size, size)
+    plan = plan_frame(prepared, request, view, vector=True)
+    with renderer.current:
+        target = renderer.items.get((size, size), lambda: ItemTarget(renderer.ctx, size, size))
+        items = target.draw(renderer.programs["item"], renderer._gpu(prepared), view.mvp)
+    screen = Screen.project(prepared.mesh.vertices, prepared.mesh.faces, view)
+    f = prepared.features
+    edges = np.concatenate([line.edges for line in plan.lines])
+    faces = edge_faces_of(edges, f.edges, f.edge_faces)
+    want = edge_runs(screen, edges, faces, items, 1, neighbours=prepared.face_neighbours)
+    ahead = edge_prepass(screen, edges, items.shape, 1, rings=rings)
+    got = edge_runs(screen, edges, faces, items, 1, neighbours=prepared.face_neighbours, prepass=ahead)
+    assert len(want.edge) > 0 and _same(want, got)
+    drawn = build_drawing(prepared, plan, items, 1, (size, size), "{}", Fill())
+    again = build_drawing(prepared, plan, items, 1, (size, size), "{}", Fill(),
+                          ahead=work_ahead(prepared, plan, items.shape, 1))
+    assert write_svg(drawn) == write_svg(again)
