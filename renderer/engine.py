@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -31,7 +32,16 @@ from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.types import Image
-from renderer.vector.drawing import Fill, build_drawing, only_styled, styled_triangles, visibility_scale
+from renderer.vector import threads
+from renderer.vector.drawing import (
+    Ahead,
+    Fill,
+    build_drawing,
+    only_styled,
+    styled_triangles,
+    visibility_scale,
+    work_ahead,
+)
 from renderer.vector.fill import (
     VECTOR_SCALE,
     material_color_index,
@@ -228,9 +238,10 @@ class Renderer:
         # read first; then the frame is submitted and rasterises (llvmpipe's threads) while
         # the strokes are traced on this one, and the strokes are drawn over it last.
         vector = only_styled(plan_frame(prepared, request, view, vector=True))
-        items, scale, layers = self._items(prepared, vector, view, out.width, out.height)
+        items, scale, layers, ahead = self._items(prepared, vector, view, out.width, out.height)
         target = self._submit(prepared, plan, (out.width, out.height), sampling)
-        drawing = build_drawing(prepared, vector, items, scale, (out.width, out.height), "", Fill(), layers)
+        drawing = build_drawing(prepared, vector, items, scale, (out.width, out.height), "", Fill(), layers,
+                                ahead=ahead)
         target.use()
         draw_strokes(self._pass_target(target, prepared, plan, sampling), styled_triangles(drawing, vector))
         return self._read(target, plan)
@@ -279,10 +290,11 @@ class Renderer:
             drawing, _, _ = self._trace(prepared, plan, view, out.width, out.height, metadata,
                                         self._svg_fill(prepared, request))
             return on_page(drawing, page_plan(out))
-        items, scale, layers = self._items(prepared, plan, view, out.width, out.height)
+        items, scale, layers, ahead = self._items(prepared, plan, view, out.width, out.height)
         # the band image rasterises while the lines are traced (CPU): it is read after them
         bands = self._band_image(prepared, request, fill)
-        drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, Fill(), layers)
+        drawing = build_drawing(prepared, plan, items, scale, (out.width, out.height), metadata, Fill(), layers,
+                                ahead=ahead)
         drawn = {layer.name: layer.lines for layer in drawing.layers}
         layer = self._svg_hatch(prepared, request, fill, hatch, band_index(bands.read()), items, scale, drawn)
         return on_page(replace(drawing, layers=[layer, *drawing.layers]), page_plan(out))  # hatch: the bottom pen
@@ -291,27 +303,32 @@ class Renderer:
                metadata: str, fill: Fill) -> tuple[Drawing, np.ndarray | None, int]:
         """The drawing of the vector ``plan`` at ``width`` × ``height`` output pixels, the item
         buffer it was traced against (None: nothing hidden) and that buffer's scale."""
-        items, scale, layers = self._items(prepared, plan, view, width, height)
-        return build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers), items, scale
+        items, scale, layers, ahead = self._items(prepared, plan, view, width, height)
+        drawing = build_drawing(prepared, plan, items, scale, (width, height), metadata, fill, layers, ahead=ahead)
+        return drawing, items, scale
 
     def _items(self, prepared: PreparedMesh, plan: FramePlan, view: View, width: int,
-               height: int) -> tuple[np.ndarray | None, int, list[np.ndarray] | None]:
-        """The item buffer the vector ``plan`` is traced against (None: nothing hidden), its
-        scale, and the depth-peeled layers of the occlusion levels (None: not asked for)."""
+               height: int) -> tuple[np.ndarray | None, int, list[np.ndarray] | None, Ahead | None]:
+        """The item buffer the vector ``plan`` is traced against, its scale, the peeled layers
+        of the occlusion levels, and the drawing's work that needs no buffer (:func:`work_ahead`,
+        on another core while the driver draws it); None for what is not made."""
         items = None
         layers = None
         scale = visibility_scale(width, height)
+        ahead = None
         if plan.hidden.removed:
             size = (width * scale, height * scale)
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
-            box = screen_box(view, prepared.mesh.bounds, size, margin=2)
+            box = screen_box(view, prepared.bounds, size, margin=2)
+            working = threads.start(partial(work_ahead, prepared, plan, (size[1], size[0]), scale))
             items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
+            ahead = working.result()
             if plan.hidden.drawn and plan.hidden.levels:
                 peel = self.pass_cache.lru("depth_peel", 2, lambda p: p.release()).get_or_make(
                     size, lambda: DepthPeel(self.ctx, *size))
                 peel.peel(self.programs["peel"], self._gpu(prepared), view.mvp)
                 layers = peel.items()
-        return items, scale, layers
+        return items, scale, layers, ahead
 
     def _band_image(self, prepared: PreparedMesh, request: RenderRequest, fill: HatchFill) -> RenderTarget:
         """The hatch's bands drawn at ``HATCH_SCALE`` × the size as exact tones

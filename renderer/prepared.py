@@ -10,7 +10,6 @@ from numpy.typing import NDArray
 from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
 from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 
-from renderer.contours import face_edges
 from renderer.features import MeshFeatures, compute_features, material_boundary_edges
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
@@ -58,16 +57,16 @@ class PreparedMesh:
         return PreparedMesh(mesh, features, centroids, center, radius, manifold, boundary, has_colors(mesh),
                             is_closed_outward(mesh, features, centroids, center))
 
-    @cached_property
+    @property
     def sides(self) -> NDArray[np.int32]:
-        """(f, 3) int32: each face's edges as rows of ``features.edges`` (made on first use,
-        by the smooth contours)."""
-        return face_edges(self.mesh.faces, self.features.edges, len(self.mesh.vertices))
+        """(f, 3) int32: each face's edges as rows of ``features.edges`` (made with them)."""
+        return self.features.face_sides
 
     @cached_property
     def face_neighbours(self) -> NDArray[np.int32]:
         """(f, 3) int32: the face across each of a face's edges, -1 where none (a boundary;
-        one of the others at a non-manifold edge). Made on first use, by the SVG visibility."""
+        one of the others at a non-manifold edge). Made on first use, by the SVG visibility where
+        the item buffer resolves the faces (not on meshes of faces about a pixel or smaller)."""
         across = self.features.edge_faces[self.sides]  # (f, 3, 2): the faces of each side
         own = np.arange(len(across), dtype=np.int32)[:, None]
         out: NDArray[np.int32] = np.where(across[..., 0] == own, across[..., 1], across[..., 0])
@@ -84,6 +83,11 @@ class PreparedMesh:
         """The per-frame front-facing and silhouette test's view-independent part (made on
         first use, by the object-space silhouettes)."""
         return FacingTest.of(self.features, self.centroids, self.manifold)
+
+    @cached_property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) float64 :attr:`Mesh.bounds`, made once (the SVG's item buffer box, per render)."""
+        return self.mesh.bounds
 
     @cached_property
     def edge_length(self) -> float:

@@ -10,6 +10,7 @@ import moderngl
 import numpy as np
 from numpy.typing import NDArray
 
+from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.shaders import write_matrix
 from renderer.gl.state import BASELINE, gl_state
@@ -43,16 +44,21 @@ class ItemTarget:
             self.ctx.viewport = (0, 0, *self.size)
             self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             write_matrix(program, "u_mvp", mvp)
-            gpu.surface_vao(program).render(moderngl.TRIANGLES)
+            # moderngl binds the program and the vertex array (drawing nothing); the draw
+            # itself goes through ctypes, without the GIL: the caller's other threads work
+            # while the driver shades and bins the faces (the same triangles, the same pixels)
+            gpu.surface_vao(program).render(moderngl.TRIANGLES, vertices=0)
+            raw.draw_indexed_triangles(3 * gpu.face_count)
+        raw.finish()  # the wait for the rasteriser, also without the GIL
         w, h = self.size
         if box is None:
             box = (0, 0, w, h)
         x, y, bw, bh = box
-        out = np.zeros((h, w), dtype=np.uint32)
+        out = np.zeros((h, w), dtype=np.uint32)  # C-contiguous, row 0 the top: flat indices work
         if bw > 0 and bh > 0:
             data = self.fbo.read(viewport=box, components=1, dtype="u4", alignment=1)
-            out[y : y + bh, x : x + bw] = np.frombuffer(data, dtype=np.uint32).reshape(bh, bw)
-        return out[::-1]
+            out[h - y - bh : h - y, x : x + bw] = np.frombuffer(data, dtype=np.uint32).reshape(bh, bw)[::-1]
+        return out
 
     def release(self) -> None:
         self.fbo.release()

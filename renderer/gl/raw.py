@@ -1,5 +1,6 @@
 """The only ctypes GL and EGL calls: what moderngl has no API for (stencil, depth-stencil
-buffers, mirrored texture wrapping, glFlush, which EGL context is current).
+buffers, mirrored texture wrapping, glFlush, which EGL context is current) or does with
+the GIL held (an indexed draw).
 
 GL calls go through glvnd's ``libOpenGL.so.0``, which dispatches to the current context (the
 one moderngl made current); EGL calls through ``libEGL.so.1``, the library glcontext loads.
@@ -28,6 +29,7 @@ GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
 GL_COLOR_ATTACHMENT0 = 0x8CE0
 GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_BINDING_2D_MULTISAMPLE = 0x9100, 0x9104
 GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8 = 0x84F9, 0x84FA
+GL_TRIANGLES, GL_UNSIGNED_INT = 0x0004, 0x1405
 
 _u = ctypes.c_uint
 _i = ctypes.c_int
@@ -148,6 +150,20 @@ def stencil_func(func: int, ref: int, mask: int) -> None:
 
 def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
     _fn("glStencilOp", _u, _u, _u)(sfail, dpfail, dppass)
+
+
+def draw_indexed_triangles(count: int) -> None:
+    """glDrawElements of ``count`` uint32 indices from the start of the bound vertex array's
+    index buffer, with the bound program. ctypes lets go of the GIL for the call, which
+    moderngl's ``render`` keeps: other Python threads run while the driver shades and bins
+    the triangles (llvmpipe does that in the calling thread, rasterising later)."""
+    _fn("glDrawElements", _u, _i, _u, ctypes.c_void_p)(GL_TRIANGLES, count, GL_UNSIGNED_INT, None)
+
+
+def finish() -> None:
+    """glFinish, without the GIL: other Python threads run while this one waits for the
+    rasteriser (moderngl's read would wait holding it)."""
+    _fn("glFinish")()
 
 
 def flush() -> None:

@@ -7,7 +7,7 @@ from itertools import pairwise
 import numpy as np
 import pytest
 
-from renderer.vector.polylines import Polylines, chain, chain_runs, simplify, trim
+from renderer.vector.polylines import Polylines, chain, chain_runs, simplify, simplify_each, trim
 from renderer.vector.visibility import Runs
 
 
@@ -155,6 +155,54 @@ def test_simplify_keeps_what_a_span_by_span_douglas_peucker_keeps(seed: int) -> 
         want = [[tuple(q) for q in walk[a:b][_douglas_peucker(walk[a:b], tolerance)].tolist()]
                 for a, b in pairwise(offsets)]
         assert _lines(simplify(lines, tolerance)) == want
+
+
+def _recursive_douglas_peucker(xy: np.ndarray, tolerance: float) -> list[int]:
+    """Recursive Douglas-Peucker on one polyline: the kept indices (ends always)."""
+    def farthest(lo: int, hi: int) -> list[int]:
+        a, b = xy[lo], xy[hi]
+        ab = b - a
+        norm = float(np.hypot(*ab))
+        inner = xy[lo + 1:hi] - a
+        dist = (np.abs(ab[0] * inner[:, 1] - ab[1] * inner[:, 0]) / norm if norm > 1e-12
+                else np.hypot(inner[:, 0], inner[:, 1]))
+        if len(dist) == 0 or dist.max() <= tolerance:
+            return []
+        k = lo + 1 + int(np.argmax(dist))
+        return [*farthest(lo, k), k, *farthest(k, hi)]
+    return [0, *farthest(0, len(xy) - 1), len(xy) - 1]
+
+
+def test_simplify_keeps_what_recursive_douglas_peucker_keeps_per_polyline() -> None:
+    # many polylines at once, open and closed (a chord that is a point), some done after a
+    # pass and some after many: each as the textbook recursion on it alone
+    rng = np.random.default_rng(2)
+    sizes = rng.integers(2, 300, 60)
+    closed = rng.random(60) < 0.3
+    parts = []
+    for size, loop in zip(sizes, closed, strict=True):
+        walk = np.cumsum(rng.normal(size=(size, 3)) * rng.uniform(0.05, 3.0), axis=0)
+        if loop:
+            walk[-1] = walk[0]
+        parts.append(walk)
+    p = Polylines(np.vstack(parts), np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64), closed)
+    out = simplify(p, 0.5)
+    for i, part in enumerate(parts):
+        want = part[_recursive_douglas_peucker(part[:, :2], 0.5)]
+        assert np.array_equal(out.points[out.offsets[i]:out.offsets[i + 1]], want), i
+
+
+def test_simplify_each_is_each_simplified_alone() -> None:
+    rng = np.random.default_rng(4)
+    parts = [Polylines.empty()]
+    for count in (1, 5, 0, 12):
+        sizes = rng.integers(2, 80, count)
+        pts = np.cumsum(rng.normal(size=(int(sizes.sum()), 3)), axis=0)
+        parts.append(Polylines(pts, np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64), rng.random(count) < 0.2))
+    for got, part in zip(simplify_each(parts, 0.3), parts, strict=True):
+        want = simplify(part, 0.3)
+        assert got.points.tobytes() == want.points.tobytes() and np.array_equal(got.offsets, want.offsets)
+        assert np.array_equal(got.closed, want.closed)
 
 
 @pytest.mark.parametrize("cut", [0.0, 1.5, 4.0])
