@@ -10,9 +10,10 @@ Long-lived programs (workers) make their own ``Renderer`` and keep it.
 from __future__ import annotations
 
 from api_schemas.request import RenderRequest
-from renderer.engine import Renderer, RenderResult
+from renderer.engine import Renderer
 from renderer.errors import InkmeshError, LimitExceeded, MeshError, RenderError, RenderTimeout, UnsupportedFormat
 from renderer.mesh import Mesh, load_mesh
+from renderer.result import RenderResult
 
 __all__ = [
     "InkmeshError", "LimitExceeded", "Mesh", "MeshError", "RenderError", "RenderRequest",

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import replace
 from functools import partial
-from typing import Any
 
 import numpy as np
 
@@ -31,6 +29,7 @@ from renderer.raster.passes.occlusion import OcclusionTiles
 from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
+from renderer.result import RenderResult, unpremultiply
 from renderer.types import Image
 from renderer.vector import threads
 from renderer.vector.drawing import (
@@ -62,48 +61,8 @@ from renderer.vector.hatch import (
 )
 from renderer.vector.page import on_page
 from renderer.vector.polylines import Polylines
-from renderer.vector.svg import Drawing, LineLayer, Stroke, write_svg
+from renderer.vector.svg import Drawing, LineLayer, Stroke
 from renderer.views import Progress, ViewsResult, view_request, view_specs
-
-
-class RenderResult:
-    """One render: the raster ``image``, its ``provenance`` and, for ``output.format = svg``,
-    the vector ``drawing``. An SVG render makes its raster image only when asked for it, in
-    its renderer's context (made current for the call, the caller's restored after)."""
-
-    def __init__(self, current: CurrentContext, image: Image | Callable[[], Image],
-                 provenance: dict[str, Any], drawing: Drawing | None = None) -> None:
-        self.current = current
-        self._image = image
-        self.provenance = provenance
-        self.drawing = drawing
-
-    @property
-    def image(self) -> Image:
-        """(h, w, 4) uint8 RGBA, row 0 the top, straight (not premultiplied) alpha."""
-        if callable(self._image):
-            with self.current:
-                self._image = self._image()
-        return self._image
-
-    def png(self, *, level: int = 1) -> bytes:
-        return encode_png(self.image, text={"inkmesh": provenance_json(self.provenance)}, level=level)
-
-    def svg(self) -> bytes:
-        if self.drawing is None:
-            raise RenderError("this render has no vector drawing; request output.format 'svg'")
-        return write_svg(self.drawing)
-
-    @property
-    def headers(self) -> dict[str, str]:
-        """Response headers that belong to the bytes: none for one view."""
-        return {}
-
-    def encode(self, *, level: int = 1) -> tuple[bytes, str]:
-        """The bytes the request's ``output.format`` asks for, and their media type."""
-        if self.provenance["request"]["output"]["format"] == "svg":
-            return self.svg(), "image/svg+xml"
-        return self.png(level=level), "image/png"
 
 
 class _Cached:
@@ -406,17 +365,3 @@ class Renderer:
             self.items.release()
             self.programs.release()
         release_context(self.ctx)
-
-
-def unpremultiply(image: Image) -> Image:
-    """RGB / alpha where 0 < alpha < 255 (blending over a transparent clear premultiplies)."""
-    a = image[..., 3]
-    if not ((a > 0) & (a < 255)).any():  # nothing partly covered (unantialiased layers): the same, cheaper
-        out = image.copy()
-        out[a == 0] = 0
-        return out
-    alpha = image[..., 3:4].astype(np.float32)
-    rgb = image[..., :3].astype(np.float32)
-    safe = np.where(alpha > 0, alpha, 1.0)
-    out = np.where(alpha > 0, np.clip(rgb * 255.0 / safe + 0.5, 0, 255), 0)
-    return np.concatenate([out.astype(np.uint8), image[..., 3:4]], axis=-1)

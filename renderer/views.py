@@ -34,7 +34,7 @@ from renderer.types import Image
 from renderer.vector.sheet import write_sheet_svg
 
 if TYPE_CHECKING:
-    from renderer.engine import RenderResult
+    from renderer.result import RenderResult
 
 SPRITE_HEADER = "X-Inkmesh-Sprite"
 ISO_ELEVATION = math.degrees(math.atan(1 / math.sqrt(2)))  # 35.26°: the cube's diagonal toward the eye
