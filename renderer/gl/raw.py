@@ -176,19 +176,27 @@ def clear_stencil(value: int = 0) -> None:
     _fn("glClear", _u)(GL_STENCIL_BUFFER_BIT)
 
 
+def _integer(pname: int) -> int:
+    value = _i(0)
+    get = _lib().glGetIntegerv
+    get.argtypes = [_u, ctypes.POINTER(_i)]
+    get(pname, ctypes.byref(value))
+    return value.value
+
+
+def _texture_parameters(texture: int, params: tuple[tuple[int, int], ...]) -> None:
+    """glTexParameteri of each (name, value) on the 2D ``texture``; the binding is restored."""
+    previous = _integer(GL_TEXTURE_BINDING_2D)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
+    for pname, value in params:
+        _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, pname, value)
+    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous)
+
+
 def texture_wrap(texture: int, wrap_s: int, wrap_t: int) -> None:
     """Set the wrap modes (GL enums, e.g. GL_MIRRORED_REPEAT, which moderngl's ``repeat_x``
     cannot say) of the 2D texture ``texture`` (a moderngl ``glo``); the binding is restored."""
-    previous = _i(0)
-    get = _lib().glGetIntegerv
-    get.argtypes = [_u, ctypes.POINTER(_i)]
-    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
-    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap_s)
-    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap_t)
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
-
-
+    _texture_parameters(texture, ((GL_TEXTURE_WRAP_S, wrap_s), (GL_TEXTURE_WRAP_T, wrap_t)))
 
 
 def attach_texture(framebuffer: int, attachment: int, texture: int, level: int = 0, *,
@@ -214,11 +222,4 @@ def attach_texture(framebuffer: int, attachment: int, texture: int, level: int =
 def texture_levels(texture: int, base: int, top: int) -> None:
     """The mip levels ``base..top`` of the 2D ``texture`` are the ones sampled (a pass may
     then render into a level outside them); the binding is restored."""
-    previous = _i(0)
-    get = _lib().glGetIntegerv
-    get.argtypes = [_u, ctypes.POINTER(_i)]
-    get(GL_TEXTURE_BINDING_2D, ctypes.byref(previous))
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, texture)
-    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, base)
-    _fn("glTexParameteri", _u, _u, _i)(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, top)
-    _fn("glBindTexture", _u, _u)(GL_TEXTURE_2D, previous.value)
+    _texture_parameters(texture, ((GL_TEXTURE_BASE_LEVEL, base), (GL_TEXTURE_MAX_LEVEL, top)))
