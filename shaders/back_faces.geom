@@ -13,7 +13,7 @@ out vec3 v_view_pos;
 uniform sampler2D u_grid;
 uniform vec2 u_size;  // framebuffer pixels
 uniform int u_top;    // the grid's last level, one texel
-const int CELL = 4;   // pixels per level-0 texel, each way (depth_grid.frag)
+const int CELL = 4;   // pixels per level-0 texel, each way (depth_max.frag's BLOCK in the depth_grid programs)
 const float SLACK = 1e-6;  // depth: > 16 steps of the 24-bit buffer, and float rounding
 
 bool may_show() {

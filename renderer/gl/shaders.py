@@ -40,6 +40,18 @@ _SILHOUETTE = (("SILHOUETTE_TEXTURE", "1"),)
 _GBUFFER = (("IMAGE_SPACE_GBUFFER", "1"),)
 _BACKS = (("BACK_FACE_TEST", "1"),)
 _HATCH = ("screen", "object")
+
+
+def _depth_max(name: str, block: int) -> dict[str, ProgramSpec]:
+    """``name`` (and ``name_ms2``, ``name_ms4``: the MSAA sample counts a request can ask
+    for): the farthest depth of each ``block`` x ``block`` pixels (``depth_max.frag``)."""
+    specs = {name: ProgramSpec("fullscreen.vert", "depth_max.frag", defines=(("BLOCK", str(block)),))}
+    for n in (2, 4):
+        specs[f"{name}_ms{n}"] = ProgramSpec("fullscreen.vert", "depth_max.frag",
+                                             defines=(("BLOCK", str(block)), ("MULTISAMPLE", str(n))))
+    return specs
+
+
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
@@ -67,8 +79,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     # the back faces that may show past the front ones (renderer/raster/passes/back_faces.py)
     **{f"fill_{mode}_backs": ProgramSpec("surface.vert", frag, "back_faces.geom", defines=_BACKS)
        for mode, frag in _FILLS.items()},
-    "depth_grid": ProgramSpec("fullscreen.vert", "depth_grid.frag"),
-    "depth_grid_ms": ProgramSpec("fullscreen.vert", "depth_grid.frag", defines=(("MULTISAMPLE", "1"),)),
+    **_depth_max("depth_grid", 4),  # level 0 of its max-depth grid (back_faces.CELL)
     "depth_grid_reduce": ProgramSpec("fullscreen.vert", "depth_grid_reduce.frag"),
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).
     **{f"fill_hatch_{space}": ProgramSpec("hatch.vert", f"hatch_{space}.frag") for space in _HATCH},
@@ -87,9 +98,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     "image_space_gbuffer": ProgramSpec("surface.vert", "image_space_gbuffer.frag"),
     "image_space_cracks": ProgramSpec("fullscreen.vert", "image_space_cracks.frag"),
     # the farthest depth per tile, for the line passes' occlusion test (renderer/raster/passes/occlusion.py)
-    "occlusion_tiles": ProgramSpec("fullscreen.vert", "occlusion_tiles.frag"),
-    **{f"occlusion_tiles_ms{n}": ProgramSpec("fullscreen.vert", "occlusion_tiles.frag", defines=(("MULTISAMPLE", str(n)),))
-       for n in (2, 4)},  # the MSAA sample counts a request can ask for
+    **_depth_max("occlusion_tiles", 8),  # occlusion.TILE
     "image_space_ink": ProgramSpec("image_space_ink.vert", "image_space_ink.frag", "image_space_ink.geom"),
 }
 

@@ -8,7 +8,7 @@ pixels one pass gives:
 
 1. the front faces (``cull = back``), in face order, as the fill;
 2. the max-depth grid of what they left: level 0 the farthest depth under each
-   ``CELL`` x ``CELL`` pixels, every sample of them (``depth_grid.frag``), each level above the farthest of 2 x 2
+   ``CELL`` x ``CELL`` pixels, every sample of them (``depth_max.frag``), each level above the farthest of 2 x 2
    below (``depth_grid_reduce.frag``);
 3. the back faces (``cull = front``), in face order, through ``back_faces.geom``: a
    triangle whose nearest corner lies behind the farthest depth of the grid texels under
@@ -35,7 +35,7 @@ from renderer.gl.shaders import uniform
 from renderer.gl.state import GLState, gl_state
 from renderer.raster.target import PassTarget
 
-CELL = 4  # pixels per level-0 texel, each way (depth_grid.frag, back_faces.geom)
+CELL = 4  # pixels per level-0 texel, each way (the depth_grid programs, back_faces.geom)
 GRID_UNIT = 5  # texture unit of the grid in the back-face pass (the fills use 0..1)
 _GRID_CACHE = 2  # sizes kept per context
 
@@ -84,11 +84,8 @@ def build_grid(t: PassTarget) -> DepthGrid:
     grid: DepthGrid = cache.get_or_make(t.size, lambda: DepthGrid.make(t.ctx, t.size))
     vao = t.cache.lru("depth_grid_vaos", 3, lambda v: v.release())
     flat = GLState(depth_test=False, depth_write=False)
-    first = t.programs["depth_grid_ms" if t.samples else "depth_grid"]
+    first = t.programs["depth_grid" + (f"_ms{t.samples}" if t.samples else "")]
     uniform(first, "u_depth").value = GRID_UNIT
-    if t.samples:
-        uniform(first, "u_samples").value = t.samples
-    uniform(first, "u_size").value = tuple(float(s) for s in t.size)
     t.depth.use(location=GRID_UNIT)
     with gl_state(t.ctx, grid.levels[0][0], flat):
         vao.get_or_make(first.glo, lambda: t.ctx.vertex_array(first, [])).render(moderngl.TRIANGLES, vertices=3)

@@ -54,13 +54,19 @@ def _analytic(prepared, params: dict[str, Any], width: float) -> tuple[np.ndarra
     return coverage, where
 
 
-@pytest.mark.parametrize("width", [1.0, 1.5, 2.5, 4.0])
-def test_single_sampled_line_pixels_are_the_analytic_coverage(renderer, width: float) -> None:  # type: ignore[no-untyped-def]
+def _ink_and_coverage(renderer, width: float, antialias: int):  # type: ignore[no-untyped-def]
+    """The square's line drawn at ``width`` and ``antialias``: its ink per pixel (0..1), the
+    analytic coverage and the pixels judged (see :func:`_analytic`)."""
     prepared = renderer.load(_square_obj(), "square.obj")
-    params = _request(width, 1)
+    params = _request(width, antialias)
     image = renderer.render(prepared, RenderRequest.model_validate(params)).image
     ink = 1.0 - image[..., :3].astype(float).mean(axis=2) / 255.0
-    coverage, where = _analytic(prepared, params, width)
+    return (ink, *_analytic(prepared, params, width))
+
+
+@pytest.mark.parametrize("width", [1.0, 1.5, 2.5, 4.0])
+def test_single_sampled_line_pixels_are_the_analytic_coverage(renderer, width: float) -> None:  # type: ignore[no-untyped-def]
+    ink, coverage, where = _ink_and_coverage(renderer, width, 1)
     assert where.sum() > 100
     # the ramp's last fringe pixels (coverage just above 0) are drawn too
     fringe = where & (coverage > 0) & (coverage < 0.25)
@@ -72,11 +78,7 @@ def test_single_sampled_line_pixels_are_the_analytic_coverage(renderer, width: f
 def test_multisampled_line_pixels_keep_their_fringe(renderer, width: float) -> None:  # type: ignore[no-untyped-def]
     # Under MSAA the fragment's coverage lands on the samples inside the quad: a quad cut at
     # the ramp's end would lose the fringe pixels' outer samples (ink well under the ramp).
-    prepared = renderer.load(_square_obj(), "square.obj")
-    params = _request(width, 4)
-    image = renderer.render(prepared, RenderRequest.model_validate(params)).image
-    ink = 1.0 - image[..., :3].astype(float).mean(axis=2) / 255.0
-    coverage, where = _analytic(prepared, params, width)
+    ink, coverage, where = _ink_and_coverage(renderer, width, 4)
     fringe = where & (coverage > 0.1) & (coverage < 0.5)
     assert fringe.sum() > 20
     assert np.median((coverage - ink)[fringe]) <= 0.02

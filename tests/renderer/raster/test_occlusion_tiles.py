@@ -200,3 +200,13 @@ def test_x_ray_frames_and_small_passes_draw_every_quad(
     with monkeypatch.context() as m:
         m.setattr(target, "MIN_EDGES", edges + 1)
         assert _quads(renderer, prepared, _request({"lines": lines}), monkeypatch) == 2 * edges
+
+
+def test_the_block_max_programs_reduce_the_blocks_their_passes_read() -> None:
+    """One shader (depth_max.frag) makes both max-depth maps; its BLOCK must be the size the
+    reading code assumes: occlusion.TILE for the tiles, back_faces.CELL for the grid."""
+    from renderer.gl.shaders import PROGRAMS
+    from renderer.raster.passes.back_faces import CELL
+    for name, block in (("occlusion_tiles", TILE), ("depth_grid", CELL)):
+        for suffix in ("", "_ms2", "_ms4"):
+            assert ("BLOCK", str(block)) in PROGRAMS[name + suffix].defines
