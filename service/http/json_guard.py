@@ -6,7 +6,9 @@ preset merge and pydantic recurse too. No render request needs more than a few l
 number longer than a float's repr, so anything past :data:`MAX_DEPTH` or
 :data:`MAX_NUMBER_CHARS` is an :class:`~service.errors.InvalidParams` (422) naming the bound,
 found without recursing: strings are blanked, then brackets are summed (numpy), so even a
-64 MB body is scanned in milliseconds.
+64 MB body is scanned in milliseconds. A body with at most :data:`MAX_DEPTH` opening brackets
+cannot nest deeper, so a render request (a handful of brackets) skips the sum: it cost a
+quarter of a millisecond per request, the API process's largest single cost on a render by id.
 """
 
 from __future__ import annotations
@@ -34,16 +36,20 @@ def check_json(raw: bytes, loc: tuple[str, ...]) -> None:
     except UnicodeDecodeError as exc:
         _refuse(loc, f"invalid JSON: not UTF-8 text (invalid byte at position {exc.start})", "json_invalid")
     bare = _STRING.sub(b'""', raw)
-    codes = np.frombuffer(bare, np.uint8)
-    # depth after each byte: +1 at [ or {, -1 at ] or }
-    steps = np.isin(codes, (ord("["), ord("{"))).astype(np.int32) - np.isin(codes, (ord("]"), ord("}")))
-    depth = int(np.cumsum(steps).max(initial=0))
-    if depth > MAX_DEPTH:
+    if bare.count(b"[") + bare.count(b"{") > MAX_DEPTH and (depth := _depth(bare)) > MAX_DEPTH:
         _refuse(loc, f"JSON nested {depth} levels deep; at most {MAX_DEPTH} levels are accepted", "json_too_deep")
     number = _LONG_NUMBER.search(bare)
     if number is not None:
         _refuse(loc, f"JSON number {len(number.group()):,} characters long; at most "
                 f"{MAX_NUMBER_CHARS} characters are accepted", "json_number_too_long")
+
+
+def _depth(bare: bytes) -> int:
+    """The deepest nesting of ``bare`` (JSON text with its strings blanked)."""
+    codes = np.frombuffer(bare, np.uint8)
+    # depth after each byte: +1 at [ or {, -1 at ] or }
+    steps = np.isin(codes, (ord("["), ord("{"))).astype(np.int32) - np.isin(codes, (ord("]"), ord("}")))
+    return int(np.cumsum(steps).max(initial=0))
 
 
 def loads(text: str, loc: tuple[str, ...]) -> Any:

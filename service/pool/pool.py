@@ -123,7 +123,8 @@ class RenderPool:
         if self._closing:
             self.metrics.rejected.labels("shutting_down").inc()
             raise Unavailable("the service is shutting down", retry_after_s=retry)
-        quarantined = self._poison.remaining(fingerprint(job), loop.time())
+        # the fingerprint (the request as JSON, hashed) only when something is quarantined
+        quarantined = self._poison.remaining(fingerprint(job), loop.time()) if self._poison else 0.0
         if quarantined:
             self.metrics.rejected.labels("quarantined").inc()
             raise WorkerCrashed(

@@ -71,3 +71,11 @@ def test_the_params_parser_answers_every_text_with_a_request_or_a_422(text: str)
         response = problem_for(exc, "/v1/render")
         assert response.status_code == 422
         assert json.loads(response.body)["errors"]
+
+
+def test_many_shallow_brackets_are_counted_by_depth_not_by_number() -> None:
+    """More opening brackets than MAX_DEPTH takes the full scan: shallow passes, deep fails."""
+    check_json(json.dumps([{"a": [1]} for _ in range(10 * MAX_DEPTH)]).encode(), ("body",))
+    nested = "[" * (MAX_DEPTH + 1) + "]" * (MAX_DEPTH + 1)
+    with pytest.raises(InvalidParams, match=f"nested {MAX_DEPTH + 2} levels deep"):
+        check_json(("[" + "[1]," * (10 * MAX_DEPTH) + nested + "]").encode(), ("body",))
