@@ -1,11 +1,14 @@
 #version 330 core
 // Transforms mesh positions to clip space and normals to view space. The surface buffer is
 // a triangle soup, so gl_VertexID % 3 is the corner: v_bary is its barycentric coordinate.
+// With WIRE_EDGES each corner also takes its face's sides to ink (wire_edges.glsl).
 // With SILHOUETTE_TEXTURE the smooth normal (a second buffer) feeds the folded-in ink.
 // With BACK_FACE_TEST the outputs go through back_faces.geom, which passes them on as v_*.
 #ifdef BACK_FACE_TEST
 #define v_normal vs_normal
 #define v_view_pos vs_view_pos
+#define v_wire_bary vs_wire_bary
+#define v_wire_sides vs_wire_sides
 #endif
 uniform mat4 u_mvp;
 uniform mat4 u_view;
@@ -22,6 +25,11 @@ out vec2 v_uv;
 in vec4 in_color;
 out vec4 v_color;
 #endif
+#ifdef WIRE_EDGES
+uniform usampler2D u_wire_sides;  // per face (gl_VertexID / 3 of the soup): its sides to ink
+noperspective out vec3 v_wire_bary;
+flat out uint v_wire_sides;
+#endif
 #ifdef SILHOUETTE_TEXTURE
 in vec3 in_smooth_normal;
 centroid out vec3 v_sil_normal;
@@ -34,6 +42,12 @@ void main() {
     v_view_pos = (u_view * vec4(in_position, 1.0)).xyz;
     int corner = gl_VertexID % 3;
     v_bary = vec3(corner == 0, corner == 1, corner == 2);
+#ifdef WIRE_EDGES
+    v_wire_bary = v_bary;
+    int face = gl_VertexID / 3;
+    int row = textureSize(u_wire_sides, 0).x;
+    v_wire_sides = texelFetch(u_wire_sides, ivec2(face % row, face / row), 0).r;
+#endif
 #ifdef ASSET_COLOR
     v_uv = in_uv;
 #endif

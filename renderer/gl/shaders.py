@@ -33,6 +33,7 @@ class ProgramSpec:
 _FILLS = {"flat": "flat.frag", "lambert": "lambert.frag", "toon": "toon.frag",
           "gooch": "gooch.frag", "depth": "depth_only.frag"}
 _WIRE_TEXTURE = (("WIRE_TEXTURE", "1"),)
+_WIRE_EDGES = (("WIRE_EDGES", "1"),)
 _ASSET = (("ASSET_COLOR", "1"),)
 _MASK = (("ALPHA_MASK", "1"),)
 _VERTEX_COLOR = (("VERTEX_COLOR", "1"),)
@@ -55,7 +56,8 @@ def _depth_max(name: str, block: int) -> dict[str, ProgramSpec]:
 _LIT = ("flat", "lambert", "toon", "gooch")  # the fills that can show an asset's colors
 
 # Every program, listed once; compiled at worker start. ``fill_<mode>`` shades the surface;
-# ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in; ``_asset`` takes
+# ``fill_<mode>_wire`` is the same with the 1D-texture wireframe compiled in, ``_edges`` with the
+# polygon-offset wireframe's edges inked in the fill (wire_edges.glsl); ``_asset`` takes
 # the color from the asset (material, texture) instead of a uniform, ``_vc`` times its vertex
 # colors (compiled in only for meshes that have them: two varyings less otherwise); ``_mask``
 # adds the alphaMode MASK discard (only MASK materials are drawn with it); ``_sil`` folds the
@@ -66,6 +68,7 @@ PROGRAMS: dict[str, ProgramSpec] = {
     **{f"fill_{mode}": ProgramSpec("surface.vert", frag) for mode, frag in _FILLS.items()},
     **{f"fill_{mode}_wire": ProgramSpec("surface.vert", frag, defines=_WIRE_TEXTURE)
        for mode, frag in _FILLS.items()},
+    **{f"fill_{mode}_edges": ProgramSpec("surface.vert", _FILLS[mode], defines=_WIRE_EDGES) for mode in _LIT},
     **{f"fill_{mode}_asset{vc}{mask}{wire}": ProgramSpec("surface.vert", _FILLS[mode],
                                                         defines=_ASSET + vc_defs + mask_defs + wire_defs)
        for mode in _LIT
@@ -79,6 +82,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     # the back faces that may show past the front ones (renderer/raster/passes/back_faces.py)
     **{f"fill_{mode}_backs": ProgramSpec("surface.vert", frag, "back_faces.geom", defines=_BACKS)
        for mode, frag in _FILLS.items()},
+    **{f"fill_{mode}_backs_edges": ProgramSpec("surface.vert", _FILLS[mode], "back_faces.geom",
+                                               defines=_BACKS + _WIRE_EDGES) for mode in _LIT},
     **_depth_max("depth_grid", 4),  # level 0 of its max-depth grid (back_faces.CELL)
     "depth_grid_reduce": ProgramSpec("fullscreen.vert", "depth_grid_reduce.frag"),
     # Hatch fills: tone from lines fixed to the image or to the model (renderer/raster/passes/hatch.py).

@@ -31,18 +31,23 @@ from renderer.raster.passes.hidden_line import draw_hidden
 from renderer.raster.passes.lines import draw_visible
 from renderer.raster.passes.lines_stencil import draw_stencil_wireframe
 from renderer.raster.passes.silhouette import carried_by_fill, draw_silhouette_pass
+from renderer.raster.passes.wire_edges import folds_wireframe, quad_lines, split_wireframe
 from renderer.raster.target import PassTarget
 
 
 def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
     """Draw ``plan`` into ``t`` (cleared first), but for its styled strokes."""
     surface = plan.surface
+    lines = plan.lines
     carried = carried_by_fill(t, surface, plan.silhouette_pass)
     if surface.method == "stencil_wireframe":
         assert surface.wire is not None
         draw_stencil_wireframe(t, prepared, surface, plan.light, surface.wire)
     elif surface.method != "none":
-        draw_fill(t, prepared, surface, plan.light, plan.silhouette_pass if carried else None)
+        sides = split_wireframe(prepared, plan) if folds_wireframe(t, plan, carried) else None
+        draw_fill(t, prepared, surface, plan.light, plan.silhouette_pass if carried else None, sides)
+        if sides is not None:
+            lines = quad_lines(plan, sides)
     if plan.silhouette_pass is not None:
         draw_silhouette_pass(t, prepared, plan.silhouette_pass, plan.line_offset, carried=carried)
     if plan.halo is not None:
@@ -51,4 +56,4 @@ def draw_frame(t: PassTarget, prepared: PreparedMesh, plan: FramePlan) -> None:
         draw_hidden_levels(t, plan.lines, plan.hidden)
     elif plan.hidden.drawn:
         draw_hidden(t, plan.lines, plan.hidden)
-    draw_visible(t, plan.lines)
+    draw_visible(t, lines)

@@ -3,7 +3,9 @@
 // surface.vert); the distance in pixels to the nearest edge, divided by u_wire_reach, is
 // the coordinate into a 1D ramp whose dark end is the line. The ramp modulates the shading:
 // mix(shade, line color, ramp), i.e. shade x (1 - ramp) for black lines.
-#ifdef WIRE_TEXTURE
+#ifdef WIRE_EDGES
+#include "wire_edges.glsl"
+#elif defined(WIRE_TEXTURE)
 uniform sampler2D u_wire_ramp;
 uniform vec4 u_wire_color;
 uniform float u_wire_reach;  // pixels covered by the ramp's [0, 1]

@@ -23,6 +23,7 @@ from renderer.raster.passes.lines_texture import bind_wire_texture
 from renderer.raster.passes.silhouette import carried_by_fill
 from renderer.raster.passes.silhouette_texture import bind_folded_ink
 from renderer.raster.passes.toon import bind_toon
+from renderer.raster.passes.wire_edges import WireSides, bind_wire_sides
 from renderer.raster.target import PassTarget
 from renderer.style import gooch_tints, rgba
 
@@ -56,30 +57,36 @@ def surface_buffer(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan) 
 
 
 def draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
-              carried: SilhouettePass | None = None) -> None:
+              carried: SilhouettePass | None = None, sides: WireSides | None = None) -> None:
     """Fill the surface, writing depth unless ``surface.writes_depth`` is off, pushed back by
     ``surface.offset`` (glPolygonOffset). The ``texture_wireframe`` method draws its 1D-texture
     wireframe (``surface.wire``) in the same pass; ``carried``: a silhouette whose surface
     work this pass does too (:func:`renderer.raster.passes.silhouette.carried_by_fill`): the
-    texture method's ink, or the image-space method's G-buffer."""
+    texture method's ink, or the image-space method's G-buffer. ``sides``: the polygon-offset
+    wireframe's edges this pass inks (:mod:`renderer.raster.passes.wire_edges`)."""
     if carried is not None and not carried_by_fill(t, surface, carried):
         raise ValueError("this fill cannot carry the silhouette: draw it as its own pass")
     with ExitStack() as stack:
         if carried is not None and isinstance(carried.style, ImageSpace):
             t = stack.enter_context(gbuffer_fill_target(t, prepared, carried))
-        _draw_fill(t, prepared, surface, light, carried)
+        _draw_fill(t, prepared, surface, light, carried, sides)
 
 
 def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, light: np.ndarray,
-               carried: SilhouettePass | None) -> None:
+               carried: SilhouettePass | None, sides: WireSides | None) -> None:
     fill = surface.fill
     wire: Ink | None = surface.wire if surface.method == "texture_wireframe" else None
     vertex_color = surface.asset and t.gpu.appearance().vertex_colors
-    program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset, vertex_color=vertex_color,
-                           hatch=surface.hatch, carried=carried)
+    if sides is not None:
+        program = t.programs[_PROGRAM[type(fill)] + "_edges"]
+    else:
+        program = fill_program(t.programs, fill, wire=wire is not None, asset=surface.asset,
+                               vertex_color=vertex_color, hatch=surface.hatch, carried=carried)
     release = set_fill_uniforms(t.ctx, program, t.view, fill, light, asset=surface.asset, hatch=surface.hatch)
     if wire is not None:
         release += bind_wire_texture(t.ctx, program, wire)
+    if sides is not None:
+        release += bind_wire_sides(t.ctx, program, sides)
     ink = carried if carried is not None and isinstance(carried.style, TextureSilhouette) else None
     if ink is not None:
         bind_folded_ink(t, program, ink)
@@ -107,16 +114,20 @@ def _draw_fill(t: PassTarget, prepared: PreparedMesh, surface: SurfacePlan, ligh
             soup = surface_buffer(t, prepared, surface)
             draw_in_scenes(t.gpu.surface_ink_vao(program, soup, prepared.features.vertex_normals), t.gpu.face_count)
         else:
-            # the wire texture reads the corner from gl_VertexID: a soup
-            draw_in_scenes(t.gpu.surface_vao(program, surface_buffer(t, prepared, surface), corners=wire is not None),
+            # the wire texture and the inked sides read the corner from gl_VertexID: a soup
+            corners = wire is not None or sides is not None
+            draw_in_scenes(t.gpu.surface_vao(program, surface_buffer(t, prepared, surface), corners=corners),
                            t.gpu.face_count)
     if tested:  # the back faces that may show past the front ones just drawn
         grid = build_grid(t)
-        backs = t.programs[_PROGRAM[type(fill)] + "_backs"]
+        backs = t.programs[_PROGRAM[type(fill)] + "_backs" + ("" if sides is None else "_edges")]
         release += set_fill_uniforms(t.ctx, backs, t.view, fill, light)
+        if sides is not None:
+            release += bind_wire_sides(t.ctx, backs, sides)
         bind_back_face_test(t, backs, grid)
         with t.state(back_state(state)):
-            draw_in_scenes(t.gpu.surface_vao(backs, surface_buffer(t, prepared, surface)), t.gpu.face_count)
+            draw_in_scenes(t.gpu.surface_vao(backs, surface_buffer(t, prepared, surface), corners=sides is not None),
+                           t.gpu.face_count)
     for obj in release:
         obj.release()
 
