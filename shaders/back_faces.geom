@@ -14,8 +14,10 @@ out vec3 v_view_pos;
 #ifdef WIRE_EDGES
 noperspective in vec3 vs_wire_bary[];
 flat in uint vs_wire_sides[];
+flat in uvec3 vs_wire_fans[];
 noperspective out vec3 v_wire_bary;
 flat out uint v_wire_sides;
+flat out uvec3 v_wire_fans;
 #endif
 uniform sampler2D u_grid;
 uniform vec2 u_size;  // framebuffer pixels
@@ -61,6 +63,7 @@ void main() {
 #ifdef WIRE_EDGES
         v_wire_bary = vs_wire_bary[i];
         v_wire_sides = vs_wire_sides[i];
+        v_wire_fans = vs_wire_fans[i];
 #endif
         EmitVertex();
     }

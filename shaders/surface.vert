@@ -9,6 +9,7 @@
 #define v_view_pos vs_view_pos
 #define v_wire_bary vs_wire_bary
 #define v_wire_sides vs_wire_sides
+#define v_wire_fans vs_wire_fans
 #endif
 uniform mat4 u_mvp;
 uniform mat4 u_view;
@@ -29,6 +30,7 @@ out vec4 v_color;
 uniform usampler2D u_wire_sides;  // per face (gl_VertexID / 3 of the soup): its sides to ink
 noperspective out vec3 v_wire_bary;
 flat out uint v_wire_sides;
+flat out uvec3 v_wire_fans;
 #endif
 #ifdef SILHOUETTE_TEXTURE
 in vec3 in_smooth_normal;
@@ -46,7 +48,9 @@ void main() {
     v_wire_bary = v_bary;
     int face = gl_VertexID / 3;
     int row = textureSize(u_wire_sides, 0).x;
-    v_wire_sides = texelFetch(u_wire_sides, ivec2(face % row, face / row), 0).r;
+    uvec4 texel = texelFetch(u_wire_sides, ivec2(face % row, face / row), 0);
+    v_wire_sides = texel.r;
+    v_wire_fans = texel.gba;
 #endif
 #ifdef ASSET_COLOR
     v_uv = in_uv;

@@ -11,6 +11,7 @@ uniform vec4 u_wire_color;
 uniform float u_wire_width;  // pixels of the framebuffer
 noperspective in vec3 v_wire_bary;
 flat in uint v_wire_sides;
+flat in uvec3 v_wire_fans;  // per corner: the other inked edges at its vertex
 
 float side_coverage(vec2 p, vec2 a, vec2 b) {
     vec2 d = b - a;
@@ -39,5 +40,13 @@ vec4 apply_wire(vec4 color) {
     if ((v_wire_sides & 1u) != 0u) color = ink_side(color, side_coverage(p, c0, c1));
     if ((v_wire_sides & 2u) != 0u) color = ink_side(color, side_coverage(p, c1, c2));
     if ((v_wire_sides & 4u) != 0u) color = ink_side(color, side_coverage(p, c2, c0));
-    return color;
+    // the round caps of the other faces' inked edges at each corner, each as one more
+    // blend of the coverage at the corner's distance (no edge through a corner is farther)
+    vec3 fans = vec3(v_wire_fans);
+    vec3 k = u_wire_color.a * vec3(stroke_coverage(length(p - c0), 0.5 * u_wire_width),
+                                   stroke_coverage(length(p - c1), 0.5 * u_wire_width),
+                                   stroke_coverage(length(p - c2), 0.5 * u_wire_width));
+    vec3 keep = pow(vec3(1.0) - k, fans);
+    float left = keep.x * keep.y * keep.z;
+    return vec4(mix(u_wire_color.rgb, color.rgb, left), 1.0 - (1.0 - color.a) * left);
 }

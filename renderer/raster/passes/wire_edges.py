@@ -47,9 +47,10 @@ _LIT = (FlatFill, LambertFill, ToonFill, GoochFill)
 
 @dataclass(frozen=True, eq=False)
 class WireSides:
-    """One frame's split of the wireframe: ``sides`` (f,) uint8, bit s set where face f inks
-    its side s (corners s, s + 1 mod 3) in the fill; ``quads``: the edges the line pass
-    still draws, in the order of the mesh's edges; ``ink``: the wireframe's ink."""
+    """One frame's split of the wireframe: ``sides`` (f, 4) uint8 per face: bit s of the
+    first set where the face inks its side s (corners s, s + 1 mod 3) in the fill, then per
+    corner the other inked edges at its vertex; ``quads``: the edges the line pass still
+    draws, in the order of the mesh's edges; ``ink``: the wireframe's ink."""
 
     sides: NDArray[np.uint8]
     quads: Edges
@@ -58,13 +59,14 @@ class WireSides:
 
 @dataclass(frozen=True, eq=False)
 class _Shared:
-    """Per mesh, view-independent: each side's face across (``f``, one past the last face,
-    where the side's edge is not manifold: never inked), the rows of ``features.edges``
-    of the edges that are not manifold and of the manifold ones, in order."""
+    """Per mesh, view-independent: the edges that are not manifold (``singular``, (k,)
+    bool), the manifold ones' rows of ``features.edges`` (FacingTest's order), the edges at
+    each vertex (``degree``) and the faces' corners as contiguous columns."""
 
-    across: NDArray[np.int32]  # (f, 3)
-    singular: NDArray[np.intp]  # rows of the edges with one face or more than two
-    manifold: NDArray[np.intp]  # rows of the manifold edges (FacingTest.face0/face1 order)
+    singular: NDArray[np.bool_]
+    manifold: NDArray[np.intp]
+    degree: NDArray[np.int32]
+    corners: tuple[NDArray[np.int32], ...]
 
 
 _SHARED: weakref.WeakKeyDictionary[PreparedMesh, _Shared] = weakref.WeakKeyDictionary()
@@ -73,9 +75,11 @@ _SHARED: weakref.WeakKeyDictionary[PreparedMesh, _Shared] = weakref.WeakKeyDicti
 def _shared(prepared: PreparedMesh) -> _Shared:
     shared = _SHARED.get(prepared)
     if shared is None:
-        two = prepared.features.edge_face_count == 2
-        across = np.where(two[prepared.sides], prepared.face_neighbours, len(prepared.sides)).astype(np.int32)
-        shared = _SHARED[prepared] = _Shared(across, np.flatnonzero(~two), np.flatnonzero(two))
+        features = prepared.features
+        two = features.edge_face_count == 2
+        degree = np.bincount(features.edges.ravel(), minlength=len(prepared.mesh.vertices)).astype(np.int32)
+        corners = tuple(np.ascontiguousarray(prepared.mesh.faces[:, c], dtype=np.int32) for c in range(3))
+        shared = _SHARED[prepared] = _Shared(~two, np.flatnonzero(two), degree, corners)
     return shared
 
 
@@ -100,22 +104,29 @@ def folds_wireframe(t: PassTarget, plan: FramePlan, carried: bool) -> bool:
 
 
 def split_wireframe(prepared: PreparedMesh, plan: FramePlan) -> WireSides:
-    """The fill's sides and the line pass's quads of this frame's wireframe: a side is
-    inked by its face where the face across faces the same way (both halves of the edge's
-    quad lie over the edge's own faces); the other edges keep their quads."""
+    """The fill's sides and the line pass's quads of this frame's wireframe. An edge keeps
+    its quad where its two faces do not hold its two halves: not manifold, or a silhouette
+    (the faces face opposite ways); each face inks its other sides, and per corner counts
+    the inked edges at its vertex that are not its own sides (their round caps,
+    ``wire_edges.glsl``)."""
     line = wire_line(plan)
     assert line is not None
     shared = _shared(prepared)
     test = prepared.facing
-    facing = front_facing(prepared.features, prepared.centroids, plan.view, test)
-    ext = np.empty(len(facing) + 1, np.uint8)  # 2 past the end: the sides of singular edges
-    ext[:-1] = facing
-    ext[-1] = 2
-    same = (np.take(ext, shared.across) == ext[:-1, None]).view(np.uint8)
-    sides = same[:, 0] | (same[:, 1] << 1) | (same[:, 2] << 2)
-    contour = shared.manifold[np.take(facing, test.face0) != np.take(facing, test.face1)]
-    rows = np.sort(np.concatenate([shared.singular, contour]))
-    return WireSides(sides, np.take(prepared.features.edges, rows, axis=0), line.ink)
+    features = prepared.features
+    facing = front_facing(features, prepared.centroids, plan.view, test)
+    quad = shared.singular.copy()
+    quad[shared.manifold[np.take(facing, test.face0) != np.take(facing, test.face1)]] = True
+    quads = features.edges[quad]
+    inked = ~np.take(quad, features.face_sides)  # (f, 3): side s from corner s to s + 1
+    bits = inked.view(np.uint8)
+    at_vertex = shared.degree - np.bincount(quads.ravel(), minlength=len(shared.degree)).astype(np.int32)
+    texels = np.empty((len(facing), 4), np.uint8)
+    texels[:, 0] = bits[:, 0] | (bits[:, 1] << 1) | (bits[:, 2] << 2)
+    for c in range(3):  # corner c: the inked edges at its vertex but its sides c and c - 1
+        fans = np.take(at_vertex, shared.corners[c]) - bits[:, c] - bits[:, c - 1]
+        texels[:, 1 + c] = np.minimum(fans, 255)
+    return WireSides(texels, quads, line.ink)
 
 
 def quad_lines(plan: FramePlan, split: WireSides) -> tuple[LinePlan, ...]:
@@ -129,9 +140,9 @@ def bind_wire_sides(ctx: moderngl.Context, program: moderngl.Program, split: Wir
     program); returns the texture, to release after drawing."""
     faces = len(split.sides)
     rows = max(1, -(-faces // _ROW))
-    data = np.zeros(rows * _ROW, np.uint8)
+    data = np.zeros((rows * _ROW, 4), np.uint8)
     data[:faces] = split.sides
-    tex = ctx.texture((_ROW, rows), 1, data.tobytes(), dtype="u1")
+    tex = ctx.texture((_ROW, rows), 4, data.tobytes(), dtype="u1")
     tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
     tex.use(location=3)
     uniform(program, "u_wire_sides").value = 3

@@ -3,9 +3,12 @@
 Oracle: the same frame drawn by the two passes (fill, then every edge as a quad), with
 ``folds_wireframe`` patched off, and the frame without its wireframe. The tolerance the
 one pass is held to (see the module): where the two passes put no ink it changes no byte;
-it never puts more ink than they do (2 levels of rounding); it differs by more than those
-2 levels only near a mesh vertex, where other faces' sides reach into a face (their round
-caps at the shared vertex, sides of the faces beside it); and its quads are exactly the
+it puts more ink than they do (by more than 2 levels of
+rounding) in a few pixels, a few levels (CAP_*); it differs by more than those
+2 levels only near a mesh vertex, where other faces' sides reach into a face (the sides
+of the faces round the vertex, which it leaves lighter; the round caps it inks at the
+corner's distance, which may take a little more ink where the two passes' caps failed the
+depth test); and its quads are exactly the
 silhouette, boundary and non-manifold edges, the sides it inks exactly the others.
 """
 
@@ -28,10 +31,18 @@ from renderer.silhouettes import silhouette_edges
 SIZE = 320
 ROUNDING = 2  # levels: the blend of a pixel's sides rounded once, not once per quad
 # px from the nearest projected vertex within which another face's side may ink a pixel the
-# one pass leaves lighter: the round caps reach a line's reach (1 px at width 1) past the
-# vertex, the sides of the faces round it farther along sliver faces (measured: 2.35 px at
-# most on the shared meshes at 320 px, 99 % within 1.4 px).
-NEAR_VERTEX = 3.0
+# one pass leaves lighter: the sides of the faces round a vertex reach into a face as far as
+# those faces stay narrower than the line's reach (1 px at width 1) from the vertex, farther
+# at sharper corners (measured on the cases below at 320 px: at most 3.2 px, 99 % within
+# 1.8 px; the shared meshes at 1024 px: at most 4.6 px, 99 % within 3.2 px).
+NEAR_VERTEX = 4.0
+# A corner's cap is inked once per other inked edge at its vertex, at the corner's distance
+# (the nearest any edge through it can be); the two passes' quad of such an edge may fail
+# the depth test there (its depth extrapolated past the vertex, behind a steep face), so a
+# few pixels take more ink than they did: measured at most 53 pixels (0.07 % of the ink),
+# 14 levels, on the shared meshes at 320 to 1024 px.
+CAP_PIXELS = 0.002
+CAP_LEVELS = 24
 
 
 def _request(params: dict[str, Any], size: int = SIZE) -> RenderRequest:
@@ -70,17 +81,23 @@ def _window_vertices(prepared: Any, view: View, size: int) -> np.ndarray:
 
 
 def _assert_within_tolerance(one: np.ndarray, two: np.ndarray, bare: np.ndarray, prepared: Any,
-                             view: View) -> tuple[int, int]:
-    """The module's tolerance; returns (pixels more than rounding apart, ink pixels)."""
+                             view: View, near_vertex: float | None = NEAR_VERTEX) -> tuple[int, int]:
+    """The module's tolerance; returns (pixels more than rounding apart, ink pixels).
+    ``near_vertex``: None for a mesh with corners of small angles (a face narrower than the
+    line's reach for farther than that from its corner)."""
     inked = (two != bare).any(-1)
-    # no ink where the two passes put none, byte for byte
-    np.testing.assert_array_equal(one[~inked], bare[~inked])
-    # never more ink (black lines: never darker) than the two passes
-    assert (one >= two - ROUNDING).all()
+    # where the two passes put no ink: none, byte for byte, but a corner's cap where theirs
+    # failed the depth test
+    stray = (one != bare).any(-1) & ~inked
+    assert stray.sum() <= CAP_PIXELS * inked.sum()
+    # more ink (black lines: darker) than the two passes only there
+    darker = (two - one).max(-1)
+    assert (darker > ROUNDING).sum() <= CAP_PIXELS * inked.sum() and darker.max() <= CAP_LEVELS
     # more than rounding apart only near a vertex
     ys, xs = np.nonzero(np.abs(one - two).max(-1) > ROUNDING)
-    far, _ = cKDTree(_window_vertices(prepared, view, SIZE)).query(np.c_[xs + 0.5, SIZE - ys - 0.5])
-    assert far.max(initial=0.0) <= NEAR_VERTEX
+    if near_vertex is not None:
+        far, _ = cKDTree(_window_vertices(prepared, view, SIZE)).query(np.c_[xs + 0.5, SIZE - ys - 0.5])
+        assert far.max(initial=0.0) <= near_vertex
     return len(xs), int(inked.sum())
 
 
@@ -101,27 +118,39 @@ def test_one_pass_differs_from_the_two_passes_only_near_vertices(renderer: Rende
     assert view is not None, "the one-pass wireframe was not used"
     apart, inked = _assert_within_tolerance(one, two, bare, prepared, view)
     assert inked > 0.05 * SIZE * SIZE
-    assert apart < 0.6 * inked  # the lines themselves are the two passes' lines
+    assert apart < 0.15 * inked  # the lines themselves are the two passes' lines
 
 
 def test_the_quads_are_the_edges_without_a_face_each_side(renderer: Renderer, meshes_dir: Any,
                                                           monkeypatch: pytest.MonkeyPatch) -> None:
-    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
-    *_, view, splits = _renders(renderer, prepared, {}, monkeypatch, 96)
+    prepared = renderer.load((meshes_dir / "fandisk.obj").read_bytes(), "fandisk.obj")
+    size = 512
+    *_, view, splits = _renders(renderer, prepared, {}, monkeypatch, size)
     assert view is not None
     f = prepared.features
-    sil = silhouette_edges(f, prepared.centroids, view)
-    singular = f.edges[f.edge_face_count != 2]
-    want = {tuple(e) for e in np.sort(np.concatenate([sil, singular]), axis=1)}
-    got = splits[0].quads
-    assert {tuple(e) for e in np.sort(got, axis=1)} == want and len(got) == len(want)
-    # a side is inked where its edge is manifold and not a silhouette: by both its faces
-    inked = np.array([[(splits[0].sides[i] >> s) & 1 for s in range(3)] for i in range(len(f.face_sides))])
-    contour = np.zeros(len(f.edges), bool)
     index = {tuple(e): i for i, e in enumerate(f.edges)}
-    for e in got:
-        contour[index[tuple(sorted(e))]] = True
-    np.testing.assert_array_equal(inked.astype(bool), ~contour[f.face_sides])
+    quad = np.zeros(len(f.edges), bool)
+    for e in splits[0].quads:
+        quad[index[tuple(e)]] = True
+    assert quad.sum() == len(splits[0].quads)
+    # the quads are the silhouette and singular edges, no more
+    want = np.zeros(len(f.edges), bool)
+    want[[index[tuple(e)] for e in silhouette_edges(f, prepared.centroids, view)]] = True
+    want[f.edge_face_count != 2] = True
+    np.testing.assert_array_equal(quad, want)
+    assert 0 < want.sum() < 0.2 * len(f.edges)
+    # each face inks exactly its other sides, and counts the inked edges at each corner
+    texels = splits[0].sides
+    inked = np.stack([(texels[:, 0] >> s) & 1 for s in range(3)], axis=1).astype(bool)
+    np.testing.assert_array_equal(inked, ~quad[f.face_sides])
+    at_vertex = np.zeros(len(prepared.mesh.vertices), int)
+    for a, b in f.edges[~quad]:
+        at_vertex[a] += 1
+        at_vertex[b] += 1
+    for face in range(0, len(f.face_sides), 97):
+        for c in range(3):
+            own = int(inked[face, c]) + int(inked[face, c - 1])
+            assert texels[face, 1 + c] == at_vertex[prepared.mesh.faces[face, c]] - own
 
 
 def test_back_faces_seen_inside_an_open_box_ink_their_sides(renderer: Renderer,
@@ -130,8 +159,11 @@ def test_back_faces_seen_inside_an_open_box_ink_their_sides(renderer: Renderer,
     prepared = renderer.load(open_box_obj(), "obj")
     params = {"preset": "lambert", "camera": {"elevation": 60, "azimuth": 30}}
     one, two, bare, view, splits = _renders(renderer, prepared, params, monkeypatch)
-    assert view is not None and splits[0].sides.any()
-    _assert_within_tolerance(one, two, bare, prepared, view)
+    assert view is not None and splits[0].sides[:, 0].any()
+    # the box's sides, seen steeply, narrow to their corners over many pixels: there the
+    # two passes' line spills past the face beside it, the one pass's does not
+    apart, inked = _assert_within_tolerance(one, two, bare, prepared, view, near_vertex=None)
+    assert apart < 0.05 * inked
 
 
 def test_a_strip_seen_face_on_draws_the_two_passes_lines(renderer: Renderer, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -140,7 +172,7 @@ def test_a_strip_seen_face_on_draws_the_two_passes_lines(renderer: Renderer, mon
     quad = obj_bytes(np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float), [[0, 1, 2], [0, 2, 3]])
     prepared = renderer.load(quad, "obj")
     one, two, bare, view, splits = _renders(renderer, prepared, {"preset": "lambert"}, monkeypatch)
-    assert view is not None and len(splits[0].quads) == 4 and splits[0].sides.tolist() == [4, 1]
+    assert view is not None and len(splits[0].quads) == 4 and splits[0].sides[:, 0].tolist() == [4, 1]
     apart, inked = _assert_within_tolerance(one, two, bare, prepared, view)
     assert inked > 4 * SIZE and apart < 40  # the corners and the diagonal's ends
 
