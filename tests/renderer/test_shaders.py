@@ -22,7 +22,8 @@ def test_include_is_spliced_with_line_directives() -> None:
     lines = source.splitlines()
     assert lines[0].startswith("#version") and lines[1] == "#define ANSWER 42"
     assert files == ["toon.frag", "include/lighting.glsl", "include/ramp.glsl", "include/asset.glsl",
-                     "include/wire_texture.glsl", "include/silhouette_ink.glsl", "include/sphere_map.glsl",
+                     "include/wire_texture.glsl", "include/wire_edges.glsl", "include/line_aa.glsl",
+                     "include/silhouette_ink.glsl", "include/sphere_map.glsl",
                      "include/gbuffer.glsl"]
     assert "#line 1 1" in lines and "#line 1 2" in lines
     assert not any(line.lstrip().startswith("#include") for line in lines)

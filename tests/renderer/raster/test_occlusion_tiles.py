@@ -173,6 +173,8 @@ def _quads(renderer: Renderer, prepared: Any, request: RenderRequest, monkeypatc
 def test_the_far_side_of_a_wireframe_is_not_drawn(
         renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """About half the bunny's edges face away and lie behind its front: their quads go."""
+    # every edge as a quad: the two passes (at AA 1 the fill inks most edges, wire_edges.py)
+    monkeypatch.setattr(frame, "folds_wireframe", lambda *args: False)
     prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
     request = _request({"lines": {**WIREFRAME, "silhouette": {"enabled": False}, "crease": {"enabled": False},
                                   "boundary": {"enabled": False}}}, 512)
@@ -190,6 +192,7 @@ def test_x_ray_frames_and_small_passes_draw_every_quad(
         renderer: Renderer, meshes_dir: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """No tiles where the surface writes no depth (``hidden.mode = show``) or the pass has
     fewer than MIN_EDGES edges (the tile pass would cost what it saves)."""
+    monkeypatch.setattr(frame, "folds_wireframe", lambda *args: False)  # every edge a quad
     prepared = renderer.load((meshes_dir / "fandisk.obj").read_bytes(), "fandisk.obj")
     edges = len(prepared.features.edges)
     assert edges >= MIN_EDGES
