@@ -3,6 +3,8 @@
 1. Surface: the fill with polygon offset, writing depth (hidden-line step 1; with fill
    ``none`` color writes are off). Under ``hidden.mode = show`` it writes no depth at all.
    The ``stencil`` and ``texture`` wireframe methods replace this pass with their own.
+   At AA 1 the polygon-offset wireframe's edges with a face each side are inked by this
+   pass (``passes/wire_edges.py``); step 5 draws the rest of its edges as quads.
 2. Silhouettes that are passes rather than edges (texture, back faces, image space); the
    texture silhouette's ink and the image-space G-buffer are drawn by the fill itself where
    the fill can carry them.

@@ -9,14 +9,18 @@ lack a face on some side — silhouettes (a front and a back face), boundaries, 
 edges — still need their quads: the line pass draws those, as before.
 
 What differs from the two-pass render, by design (``tests/renderer/raster/
-test_wire_edges.py`` bounds it): a pixel takes the ink of the sides of the face it shows,
-not of another face's sides reaching into it — the round caps of the other edges at a
-shared vertex and the edges of neighbouring faces thinner than the line's reach (1 px);
-and the blend of a pixel's sides is rounded once, not once per quad.
+test_wire_edges.py`` bounds it): a pixel takes the ink of the face it shows — its own sides,
+and at each corner the round caps of the other inked edges at that vertex, each at the
+corner's distance (the nearest any edge through the corner can be) — not of the other
+faces' sides reaching into it beside a narrow corner, where it is lighter; a cap the two
+passes lost to the depth test (their quad's depth runs on past the vertex, behind a steep
+face) it keeps, a little darker; and the blend of a pixel's sides is rounded once, not
+once per quad.
 
 Used at AA 1 (no MSAA, no supersampling) for lines up to :data:`MAX_WIDTH` px over a
 plain lit fill, with no halo; everything else keeps the two passes
-(:func:`folds_wireframe`).
+(:func:`folds_wireframe`). The fill stays pushed back by the polygon offset, so the quads
+drawn after it, and the hidden lines, meet the same depth buffer as before.
 """
 
 from __future__ import annotations
