@@ -12,7 +12,8 @@ What differs from the two-pass render, by design (``tests/renderer/raster/
 test_wire_edges.py`` bounds it): a pixel takes the ink of the face it shows — its own sides,
 and at each corner the round caps of the other inked edges at that vertex, each at the
 corner's distance (the nearest any edge through the corner can be) — not of the other
-faces' sides reaching into it beside a narrow corner, where it is lighter; a cap the two
+faces' sides reaching into it beside a narrow corner, nor of a line whose half lies over
+another surface where two surfaces cross: there it is lighter; a cap the two
 passes lost to the depth test (their quad's depth runs on past the vertex, behind a steep
 face) it keeps, a little darker; and the blend of a pixel's sides is rounded once, not
 once per quad.
