@@ -69,7 +69,7 @@ class _Shared:
     each vertex (``degree``) and the faces' corners as contiguous columns."""
 
     singular: NDArray[np.bool_]
-    manifold: NDArray[np.intp]
+    manifold: NDArray[np.int32]
     degree: NDArray[np.int32]
     corners: tuple[NDArray[np.int32], ...]
 
@@ -84,7 +84,7 @@ def _shared(prepared: PreparedMesh) -> _Shared:
         two = features.edge_face_count == 2
         degree = np.bincount(features.edges.ravel(), minlength=len(prepared.mesh.vertices)).astype(np.int32)
         corners = tuple(np.ascontiguousarray(prepared.mesh.faces[:, c], dtype=np.int32) for c in range(3))
-        shared = _SHARED[prepared] = _Shared(~two, np.flatnonzero(two), degree, corners)
+        shared = _SHARED[prepared] = _Shared(~two, np.flatnonzero(two).astype(np.int32), degree, corners)
     return shared
 
 
