@@ -29,7 +29,7 @@ from gallery import VARIANTS  # noqa: E402
 
 MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
 # beyond the gallery: the paths it does not take (orthographic, each antialias path, the
-# raster SVG fill, fill none under x-ray, halos over creases)
+# raster SVG fill, fill none under x-ray, halos over creases, the wireframe the fill inks at AA 1)
 EXTRA: dict[str, dict[str, Any]] = {
     "ortho-technical": {"preset": "technical", "camera": {"projection": "orthographic", "azimuth": 30}},
     "aa1-toon": {"output": {"antialias": 1}},
@@ -37,6 +37,7 @@ EXTRA: dict[str, dict[str, Any]] = {
     "svgraster-technical": {"preset": "technical", "output": {"svg_fill": "raster"}},
     "xray-nofill": {"fill": {"mode": "none"}, "lines": {"hidden": {"mode": "show"}}},
     "halo-dashed": {"preset": "halo", "lines": {"hidden": {"mode": "dashed"}, "halo": {"width": 2}}},
+    "aa1-wireframe": {"preset": "wireframe", "output": {"antialias": 1}},
     "wire-texture-nofill": {"fill": {"mode": "none"}, "lines": {"wireframe": {"enabled": True, "method": "texture"}}},
 }
 
