@@ -11,7 +11,10 @@ Each renderer is its own process, fed the same merged mesh (raw float32 / uint32
 parser is timed), the same camera (inkmesh's default framing) and light; each frame is a
 render plus a read-back of every pixel. The rounds interleave the peers; each round asks
 each for ``--frames`` frames; the table gives the medians over all frames and the ratios of
-inkmesh to each peer measured in the same run.
+inkmesh to each peer measured in the same run, in wall time (the targets) and, for the peers
+that render in their own process (inkmesh, VTK, the baseline), in that process's CPU time,
+llvmpipe's threads included: less sensitive to a shared box's load. three.js draws in
+Chromium's GPU process, which the page cannot time, so it has no CPU column.
 
   inkmesh toon     the toon preset (creases 60°, object-space silhouettes, boundaries)
   three.js         MeshToonMaterial (3 tones) + OutlineEffect + EdgesGeometry (60°) lines,
@@ -65,12 +68,13 @@ def serve_inkmesh(setup: dict[str, Any]) -> None:
             Path(message["snapshot"]).write_bytes(renderer.render(prepared, request).image[::-1].tobytes())
             answer({})
             continue
-        times = []
+        times, cpu = [], []
         for _ in range(message["frames"]):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             _ = renderer.render(prepared, request).image  # the raster render reads its pixels back
             times.append(1000 * (time.perf_counter() - t))
-        answer({"times": times})
+            cpu.append(1000 * (time.process_time() - c))
+        answer({"times": times, "cpu": cpu})
 
 
 def serve_vtk(setup: dict[str, Any]) -> None:
@@ -142,12 +146,13 @@ def serve_vtk(setup: dict[str, Any]) -> None:
             Path(message["snapshot"]).write_bytes(rgba.tobytes())
             answer({})
             continue
-        times = []
+        times, cpu = [], []
         for _ in range(message["frames"]):
-            t = time.perf_counter()
+            t, c = time.perf_counter(), time.process_time()
             frame()
             times.append(1000 * (time.perf_counter() - t))
-        answer({"times": times})
+            cpu.append(1000 * (time.process_time() - c))
+        answer({"times": times, "cpu": cpu})
 
 
 def answer(message: dict[str, Any]) -> None:
@@ -165,6 +170,7 @@ class Peer:
                                      text=True)
         self.renderer = self.ask({"setup": setup} if setup_line else None)["renderer"]
         self.times: list[float] = []
+        self.cpu: list[float] = []  # this process's CPU per frame (its llvmpipe threads included), where it says
 
     def ask(self, message: dict[str, Any] | None) -> dict[str, Any]:
         assert self.proc.stdin is not None and self.proc.stdout is not None
@@ -178,7 +184,9 @@ class Peer:
         return reply
 
     def run(self, frames: int) -> None:
-        self.times += self.ask({"frames": frames})["times"]
+        reply = self.ask({"frames": frames})
+        self.times += reply["times"]
+        self.cpu += reply.get("cpu", [])
 
     def snapshot(self, png: Path, size: int) -> None:
         """The peer's frame as a PNG, to check that every peer draws the same picture."""
@@ -260,12 +268,15 @@ def main() -> None:
             ink = statistics.median(peers[0].times)
             print(f"\n## {args.mesh} {args.size}x{args.size}, AA {aa}: render + read-back, median of "
                   f"{args.rounds} interleaved rounds x {args.frames} frames (ms)\n")
-            print("| renderer | GL | ms | inkmesh / this |")
-            print("|---|---|---:|---:|")
+            print("| renderer | GL | ms | inkmesh / this | CPU ms | inkmesh / this, CPU |")
+            print("|---|---|---:|---:|---:|---:|")
             medians = {peer.label: statistics.median(peer.times) for peer in peers}
+            ink_cpu = statistics.median(peers[0].cpu)
             for peer in peers:
+                cpu = f"{statistics.median(peer.cpu):.1f} | {ink_cpu / statistics.median(peer.cpu):.2f}x" \
+                    if peer.cpu else "— | —"  # three.js: its GL work runs in Chromium's GPU process
                 print(f"| {peer.label} | {peer.renderer} | {medians[peer.label]:.1f} | "
-                      f"{ink / medians[peer.label]:.2f}x |")
+                      f"{ink / medians[peer.label]:.2f}x | {cpu} |")
             goal = {1: (("three.js", 0.8), ("VTK features", 0.8)), 4: (("three.js", 0.9),)}.get(aa, ())
             print()
             for label, target in goal:
