@@ -15,8 +15,9 @@ threads included, so it moves less than the wall clock when other work shares th
 
 Targets: styled frame / lambert frame <= 2.5; styled svg / unstyled svg <= 1.2 (the same
 cases as ``vector_bench.py``'s 14.9 rows). ``--stages`` also prints, for this tree, where the
-styled frame's wall time goes (GL queue drained around each stage, so they add up to more
-than the frame, which overlaps them).
+styled frame's wall time goes (GL queue drained around each stage on the GL thread, so they
+add up to more than the frame, which overlaps them; the vector drawing is traced on a thread
+of its own beside the frame's submission, timed there undrained).
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import argparse
 import json
 import statistics
 import sys
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -79,10 +81,13 @@ def stages(size: int, runs: int) -> None:
         inner = getattr(owner, name)
 
         def wrapper(*args: Any, **kwargs: Any) -> Any:
-            renderer.ctx.finish()
+            gl = threading.current_thread() is threading.main_thread()  # the tracing thread has no GL
+            if gl:
+                renderer.ctx.finish()
             start = time.perf_counter()
             out = inner(*args, **kwargs)
-            renderer.ctx.finish()
+            if gl:
+                renderer.ctx.finish()
             spent[label] = spent.get(label, 0.0) + time.perf_counter() - start
             return out
 

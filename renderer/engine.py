@@ -9,12 +9,12 @@ import numpy as np
 
 from api_schemas.fill import HatchFill, NoFill
 from api_schemas.request import RenderRequest
-from renderer.camera import View, make_view, screen_box
+from renderer.camera import View, make_view, screen_box, sphere_ahead
 from renderer.errors import LimitExceeded, RenderError
 from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.context import CurrentContext, GLInfo, context_info, in_context, release_context
-from renderer.gl.item_buffer import ItemTarget
+from renderer.gl.item_buffer import BackFaces, ItemTarget
 from renderer.gl.pass_cache import PassCache
 from renderer.gl.peel import DepthPeel
 from renderer.gl.shaders import ProgramRegistry
@@ -194,13 +194,17 @@ class Renderer:
         if all(line.stroke is None for line in plan.lines):
             return self._raster(prepared, plan, (out.width, out.height), sampling)
         # Styled strokes come from the vector drawing, so PNG and SVG agree. Its item pass is
-        # read first; then the frame is submitted and rasterises (llvmpipe's threads) while
-        # the strokes are traced on this one, and the strokes are drawn over it last.
+        # read first; then the strokes are traced on a thread of their own while this one
+        # submits the frame (its big draws let go of the GIL) and llvmpipe's threads
+        # rasterise it, and the strokes are drawn over it last.
         vector = only_styled(plan_frame(prepared, request, view, vector=True))
         items, scale, layers, ahead = self._items(prepared, vector, view, out.width, out.height)
-        target = self._submit(prepared, plan, (out.width, out.height), sampling)
-        drawing = build_drawing(prepared, vector, items, scale, (out.width, out.height), "", Fill(), layers,
-                                ahead=ahead)
+        tracing = threads.beside(partial(build_drawing, prepared, vector, items, scale, (out.width, out.height), "",
+                                         Fill(), layers, ahead=ahead))
+        try:
+            target = self._submit(prepared, plan, (out.width, out.height), sampling)
+        finally:
+            drawing = tracing.result()
         target.use()
         draw_strokes(self._pass_target(target, prepared, plan, sampling), styled_triangles(drawing, vector))
         return self._read(target, plan)
@@ -280,7 +284,9 @@ class Renderer:
             target = self.items.get(size, lambda: ItemTarget(self.ctx, *size))
             box = screen_box(view, prepared.bounds, size, margin=2)
             working = threads.start(partial(work_ahead, prepared, plan, (size[1], size[0]), scale))
-            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box)
+            backs = BackFaces(self.programs, self.pass_cache, view,
+                              hidden=prepared.closed_outward and sphere_ahead(view, prepared.center, prepared.radius))
+            items = target.draw(self.programs["item"], self._gpu(prepared), view.mvp, box, backs=backs)
             ahead = working.result()
             if plan.hidden.drawn and plan.hidden.levels:
                 peel = self.pass_cache.lru("depth_peel", 2, lambda p: p.release()).get_or_make(

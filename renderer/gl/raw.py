@@ -152,12 +152,19 @@ def stencil_op(sfail: int, dpfail: int, dppass: int) -> None:
     _fn("glStencilOp", _u, _u, _u)(sfail, dpfail, dppass)
 
 
-def draw_indexed_triangles(count: int) -> None:
-    """glDrawElements of ``count`` uint32 indices from the start of the bound vertex array's
-    index buffer, with the bound program. ctypes lets go of the GIL for the call, which
+def draw_indexed_triangles(count: int, first: int = 0) -> None:
+    """glDrawElements of ``count`` uint32 indices from index ``first`` of the bound vertex
+    array's index buffer, with the bound program. ctypes lets go of the GIL for the call, which
     moderngl's ``render`` keeps: other Python threads run while the driver shades and bins
     the triangles (llvmpipe does that in the calling thread, rasterising later)."""
-    _fn("glDrawElements", _u, _i, _u, ctypes.c_void_p)(GL_TRIANGLES, count, GL_UNSIGNED_INT, None)
+    _fn("glDrawElements", _u, _i, _u, ctypes.c_void_p)(GL_TRIANGLES, count, GL_UNSIGNED_INT, 4 * first or None)
+
+
+def draw_triangles(count: int, first: int = 0) -> None:
+    """glDrawArrays of ``count`` vertices from vertex ``first`` of the bound vertex array
+    (one without an index buffer), with the bound program, without the GIL as
+    :func:`draw_indexed_triangles`."""
+    _fn("glDrawArrays", _u, _i, _i)(GL_TRIANGLES, first, count)
 
 
 def finish() -> None:

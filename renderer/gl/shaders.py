@@ -92,6 +92,8 @@ PROGRAMS: dict[str, ProgramSpec] = {
     "peel": ProgramSpec("item.vert", "peel.frag"),
     "stroke": ProgramSpec("stroke.vert", "stroke.frag"),  # styled strokes from the vector drawing  # depth layers with face ids (occlusion levels)
     "item": ProgramSpec("item.vert", "item.frag"),  # face ids per pixel, for SVG visibility
+    # its back faces that may show past its front ones (renderer/gl/item_buffer.py)
+    "item_backs": ProgramSpec("item.vert", "item.frag", "item_backs.geom"),
     # Silhouette passes (renderer/raster/passes/silhouette*.py, image_space.py).
     "silhouette_texture": ProgramSpec("silhouette_texture.vert", "silhouette_texture.frag"),
     "silhouette_hull": ProgramSpec("silhouette_hull.vert", "silhouette_hull.frag"),

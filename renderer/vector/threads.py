@@ -25,6 +25,7 @@ MAX_THREADS = 2  # the arrays of one request are not large enough to feed more
 
 _limit: int | None = None  # set by limit(): this process's share of the CPUs
 _pool: ThreadPoolExecutor | None = None
+_beside: ThreadPoolExecutor | None = None  # beside(): one thread of its own, not the pool's
 
 
 def limit(threads: int | None) -> None:
@@ -57,8 +58,9 @@ def _executor() -> ThreadPoolExecutor:
 
 def _forget_pool() -> None:
     """In a forked child: the parent's pool threads are not there, make a new pool on use."""
-    global _pool
+    global _pool, _beside
     _pool = None
+    _beside = None
 
 
 os.register_at_fork(after_in_child=_forget_pool)
@@ -123,3 +125,18 @@ def start(fn: Callable[[], T]) -> Future[T]:
         done.set_result(fn())
         return done
     return _executor().submit(fn)
+
+
+def beside(fn: Callable[[], T]) -> Future[T]:
+    """``fn`` begun on a thread of its own (not the pool's, so ``fn`` may share its own jobs
+    out with :func:`map_parts` and :func:`run_each`), for the caller to do other work
+    meanwhile: work that lets go of the GIL (a GL draw through ctypes) runs beside it. Run
+    at once, here, when this process has one CPU."""
+    global _beside
+    if thread_count() <= 1:
+        done: Future[T] = Future()
+        done.set_result(fn())
+        return done
+    if _beside is None:
+        _beside = ThreadPoolExecutor(1, thread_name_prefix="inkmesh-beside")
+    return _beside.submit(fn)

@@ -88,17 +88,25 @@ def build_grid(t: PassTarget) -> DepthGrid:
     uniform(first, "u_depth").value = GRID_UNIT
     t.depth.use(location=GRID_UNIT)
     with gl_state(t.ctx, grid.levels[0][0], flat):
-        vao.get_or_make(first.glo, lambda: t.ctx.vertex_array(first, [])).render(moderngl.TRIANGLES, vertices=3)
+        _fullscreen(vao.get_or_make(first.glo, lambda: t.ctx.vertex_array(first, [])))
     reduce = t.programs["depth_grid_reduce"]
     uniform(reduce, "u_below").value = GRID_UNIT
     grid.texture.use(location=GRID_UNIT)
     for level in range(1, grid.top + 1):
         raw.texture_levels(grid.texture.glo, level - 1, level - 1)  # read the level below only
         with gl_state(t.ctx, grid.levels[level][0], flat):
-            vao.get_or_make("reduce", lambda: t.ctx.vertex_array(reduce, [])).render(moderngl.TRIANGLES, vertices=3)
+            _fullscreen(vao.get_or_make("reduce", lambda: t.ctx.vertex_array(reduce, [])))
     raw.texture_levels(grid.texture.glo, 0, grid.top)
     t.fbo.use()
     return grid
+
+
+def _fullscreen(vao: moderngl.VertexArray) -> None:
+    """The fullscreen triangle of ``vao``: moderngl binds its program (drawing nothing), the
+    draw goes through ctypes without the GIL. llvmpipe waits in it for the scenes that drew
+    the depth it reads; the caller's other threads run meanwhile."""
+    vao.render(moderngl.TRIANGLES, vertices=0)
+    raw.draw_triangles(3)
 
 
 def bind_back_face_test(t: PassTarget, program: moderngl.Program, grid: DepthGrid) -> None:

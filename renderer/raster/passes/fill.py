@@ -127,11 +127,15 @@ def draw_in_scenes(vao: moderngl.VertexArray, faces: int) -> None:
     the calling thread and rasterises only what a flush hands its threads, so one draw is
     binned whole before any pixel is shaded; in runs, its threads shade one run while this
     thread bins the next. The same triangles in the same order (the fill shaders read no
-    ``gl_PrimitiveID``), so the same pixels."""
+    ``gl_PrimitiveID``), so the same pixels. The draws let go of the GIL."""
     runs = max(1, min(MAX_SCENES, -(-faces // SCENE_FACES)))
     step = 3 * -(-faces // runs)
+    # moderngl binds the program and the vertex array (drawing nothing); the draws go
+    # through ctypes, without the GIL: the caller's other threads run while this one bins
+    draw = raw.draw_triangles if vao.index_buffer is None else raw.draw_indexed_triangles
+    vao.render(moderngl.TRIANGLES, vertices=0)
     for first in range(0, 3 * faces, step):
-        vao.render(moderngl.TRIANGLES, vertices=min(step, 3 * faces - first), first=first)
+        draw(min(step, 3 * faces - first), first)
         raw.flush()
 
 

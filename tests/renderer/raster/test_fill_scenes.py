@@ -28,12 +28,19 @@ ROOT = Path(__file__).resolve().parents[3]
 
 
 class Recorder:
+    """An indexed VAO's stand-in: moderngl only binds it, the runs are drawn through
+    ``raw.draw_indexed_triangles`` (recorded by the test)."""
+
+    index_buffer = object()
+
     def __init__(self) -> None:
         self.calls: list[tuple[int, int]] = []
 
-    def render(self, mode: int, *, vertices: int, first: int) -> None:
-        assert mode == moderngl.TRIANGLES
-        self.calls.append((first, vertices))
+    def render(self, mode: int, *, vertices: int) -> None:
+        assert mode == moderngl.TRIANGLES and vertices == 0
+
+    def draw(self, count: int, first: int) -> None:
+        self.calls.append((first, count))
 
 
 @pytest.mark.parametrize("faces", [1, 7, fill.SCENE_FACES, fill.SCENE_FACES + 1, 5 * fill.SCENE_FACES - 3,
@@ -41,6 +48,7 @@ class Recorder:
 def test_runs_cover_every_face_once_in_order(faces: int, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(fill.raw, "flush", lambda: None)
     vao = Recorder()
+    monkeypatch.setattr(fill.raw, "draw_indexed_triangles", vao.draw)
     fill.draw_in_scenes(vao, faces)  # type: ignore[arg-type]
     starts = [first for first, _ in vao.calls]
     assert starts[0] == 0 and all(first % 3 == 0 and count % 3 == 0 and count > 0 for first, count in vao.calls)
