@@ -30,6 +30,7 @@ from renderer.raster.passes.strokes import draw_strokes
 from renderer.raster.png import encode_png
 from renderer.raster.target import PassTarget
 from renderer.result import RenderResult, unpremultiply
+from renderer.style import RGBA
 from renderer.types import Image
 from renderer.vector import threads
 from renderer.vector.drawing import (
@@ -194,19 +195,24 @@ class Renderer:
         if all(line.stroke is None for line in plan.lines):
             return self._raster(prepared, plan, (out.width, out.height), sampling)
         # Styled strokes come from the vector drawing, so PNG and SVG agree. Its item pass is
-        # read first; then the strokes are traced on a thread of their own while this one
-        # submits the frame (its big draws let go of the GIL) and llvmpipe's threads
-        # rasterise it, and the strokes are drawn over it last.
+        # read first; then the strokes are traced and made triangles on a thread of their
+        # own while this one submits the frame (its big draws let go of the GIL) and
+        # llvmpipe's threads rasterise it, and the strokes are drawn over it last.
         vector = only_styled(plan_frame(prepared, request, view, vector=True))
         items, scale, layers, ahead = self._items(prepared, vector, view, out.width, out.height)
-        tracing = threads.beside(partial(build_drawing, prepared, vector, items, scale, (out.width, out.height), "",
-                                         Fill(), layers, ahead=ahead))
+
+        def strokes() -> list[tuple[np.ndarray, RGBA]]:
+            drawing = build_drawing(prepared, vector, items, scale, (out.width, out.height), "", Fill(), layers,
+                                    ahead=ahead)
+            return styled_triangles(drawing, vector)
+
+        tracing = threads.beside(strokes)
         try:
             target = self._submit(prepared, plan, (out.width, out.height), sampling)
         finally:
-            drawing = tracing.result()
+            traced = tracing.result()
         target.use()
-        draw_strokes(self._pass_target(target, prepared, plan, sampling), styled_triangles(drawing, vector))
+        draw_strokes(self._pass_target(target, prepared, plan, sampling), traced)
         return self._read(target, plan)
 
     def _raster(self, prepared: PreparedMesh, plan: FramePlan, size: tuple[int, int], sampling: Sampling) -> Image:

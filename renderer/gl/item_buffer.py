@@ -9,7 +9,8 @@ faces, nearly all of them behind front faces. As the fill does
 (:mod:`renderer.raster.passes.back_faces`), the pass draws the front faces first, then only
 the back faces a max-depth grid of what the front faces left says may show
 (``item_backs.geom``), or none at all where none can show (a closed, outward-wound surface
-seen from outside). Each pixel then keeps the face one pass in face order keeps, but where a
+seen from outside). Each pass is drawn in flushed runs, as the fill is, so that llvmpipe's
+threads rasterise one run while the calling thread bins the next. Each pixel then keeps the face one pass in face order keeps, but where a
 front and a back face tie exactly in depth: the first drawn wins a tie, and the front faces
 are now drawn first (``tests/renderer/gl/test_item_buffer.py`` counts those pixels).
 """
@@ -26,13 +27,15 @@ from renderer.camera import View
 from renderer.gl import raw
 from renderer.gl.buffers import GpuMesh
 from renderer.gl.pass_cache import PassCache
-from renderer.gl.shaders import ProgramRegistry, write_matrix
+from renderer.gl.shaders import ProgramRegistry, uniform, write_matrix
 from renderer.gl.state import BASELINE, gl_state
 from renderer.raster.passes.back_faces import bind_back_face_test, build_grid
 from renderer.raster.target import PassTarget
 from renderer.types import Matrix4
 
 ItemImage = NDArray[np.uint32]  # (h, w) face id + 1 per pixel, 0 = background, row 0 the top
+RUN_FACES = 1 << 14  # faces per flushed run (see _draw_runs)
+MAX_RUNS = 8
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,6 +49,22 @@ class BackFaces:
     cache: PassCache
     view: View
     hidden: bool
+
+
+def _draw_runs(program: moderngl.Program, faces: int) -> None:
+    """The ``faces`` triangles of the bound vertex array in face order, in runs of about
+    ``RUN_FACES`` with a ``glFlush`` after each, through ctypes (without the GIL): llvmpipe
+    rasterises one run while this thread bins the next (as the fill's
+    :func:`renderer.raster.passes.fill.draw_in_scenes`). ``gl_PrimitiveID`` counts from 0 in
+    each draw, so ``item.frag`` adds the run's first face (``u_first``, back to 0 after)."""
+    first_face = uniform(program, "u_first")
+    runs = max(1, min(MAX_RUNS, -(-faces // RUN_FACES)))
+    step = -(-faces // runs)
+    for first in range(0, faces, step):
+        first_face.value = first
+        raw.draw_indexed_triangles(3 * min(step, faces - first), 3 * first)
+        raw.flush()
+    first_face.value = 0
 
 
 class ItemTarget:
@@ -85,7 +104,7 @@ class ItemTarget:
             self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
             write_matrix(program, "u_mvp", mvp)
             gpu.surface_vao(program).render(moderngl.TRIANGLES, vertices=0)
-            raw.draw_indexed_triangles(3 * gpu.face_count)
+            _draw_runs(program, gpu.face_count)
         if backs is not None and not backs.hidden:
             self._draw_backs(gpu, mvp, backs)
         raw.finish()  # the wait for the rasteriser, also without the GIL
@@ -111,7 +130,7 @@ class ItemTarget:
         with gl_state(self.ctx, self.fbo, replace(BASELINE, cull="front")):
             self.ctx.viewport = (0, 0, *self.size)
             gpu.surface_vao(program).render(moderngl.TRIANGLES, vertices=0)
-            raw.draw_indexed_triangles(3 * gpu.face_count)
+            _draw_runs(program, gpu.face_count)
 
     def release(self) -> None:
         self.fbo.release()

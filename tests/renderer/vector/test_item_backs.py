@@ -1,11 +1,13 @@
-"""The item buffer's back faces (``renderer/gl/item_buffer.py``): front faces first, then only
-the back faces that may show, or none on a closed outward-wound surface seen from outside.
+"""The item buffer (``renderer/gl/item_buffer.py``) in flushed runs, and its back faces: front
+faces first, then only the back faces that may show, or none on a closed outward-wound
+surface seen from outside.
 
 Oracle: the same buffer drawn in one pass with every face in face order (``backs=None``), on
 open and closed meshes, from the default view, from below (through the bunny's holes) and
 from inside. Every pixel that differs must be a tie: its two faces, one front- and one
 back-facing, have the same depth at the pixel's centre (their planes evaluated in float64
 from the mesh), where one pass keeps the first drawn and the two passes keep the front face.
+The runs against moderngl's one draw of every face: the same ids.
 """
 
 from __future__ import annotations
@@ -13,13 +15,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import moderngl
 import numpy as np
 import pytest
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
 from renderer.camera import make_view, sphere_ahead
-from renderer.gl.item_buffer import BackFaces, ItemTarget
+from renderer.gl.item_buffer import RUN_FACES, BackFaces, ItemTarget
+from renderer.gl.shaders import uniform, write_matrix
+from renderer.gl.state import BASELINE, gl_state
 from renderer.prepared import PreparedMesh
 
 SIZE = 512
@@ -118,3 +123,24 @@ def test_few_back_faces_reach_the_rasteriser(renderer: Renderer, meshes_dir: Pat
                     backs=BackFaces(renderer.programs, renderer.pass_cache, view, hidden=False))
     assert len(passed) == 1
     assert 0 < passed[0] < 0.2 * len(prepared.mesh.faces), passed  # of 69k faces, half of them back faces
+
+
+def test_runs_draw_what_one_draw_does(renderer: Renderer, meshes_dir: Path) -> None:
+    """The pass in flushed runs (each run's first face added to gl_PrimitiveID) against
+    moderngl's one draw of every face, on the bunny's 69k faces (five runs)."""
+    prepared = renderer.load((meshes_dir / "stanford-bunny.obj").read_bytes(), "stanford-bunny.obj")
+    assert len(prepared.mesh.faces) > 4 * RUN_FACES
+    view = make_view(RenderRequest.model_validate({}).camera, prepared.center, prepared.radius, SIZE, SIZE)
+    with renderer.current:
+        gpu, program = renderer._gpu(prepared), renderer.programs["item"]
+        target = renderer.items.get((SIZE, SIZE), lambda: ItemTarget(renderer.ctx, SIZE, SIZE))
+        got = target.draw(program, gpu, view.mvp)
+        assert uniform(program, "u_first").value == 0  # left as a plain draw expects it
+        with gl_state(target.ctx, target.fbo, BASELINE):  # the reference: moderngl's own draw
+            target.ctx.viewport = (0, 0, SIZE, SIZE)
+            target.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+            write_matrix(program, "u_mvp", view.mvp)
+            gpu.surface_vao(program).render(moderngl.TRIANGLES)
+        data = target.fbo.read(components=1, dtype="u4", alignment=1)
+    want = np.frombuffer(data, dtype=np.uint32).reshape(SIZE, SIZE)[::-1]
+    assert want.max() > 4 * RUN_FACES and np.array_equal(got, want)
