@@ -127,16 +127,31 @@ def start(fn: Callable[[], T]) -> Future[T]:
     return _executor().submit(fn)
 
 
+class _WhenAsked(Future[T]):
+    """A future whose ``fn`` runs in the thread that first asks for its result."""
+
+    def __init__(self, fn: Callable[[], T]) -> None:
+        super().__init__()
+        self._fn = fn
+
+    def result(self, timeout: float | None = None) -> T:
+        if not self.done():
+            try:
+                self.set_result(self._fn())
+            except BaseException as exc:
+                self.set_exception(exc)
+        return super().result(timeout)
+
+
 def beside(fn: Callable[[], T]) -> Future[T]:
     """``fn`` begun on a thread of its own (not the pool's, so ``fn`` may share its own jobs
     out with :func:`map_parts` and :func:`run_each`), for the caller to do other work
-    meanwhile: work that lets go of the GIL (a GL draw through ctypes) runs beside it. Run
-    at once, here, when this process has one CPU."""
+    meanwhile: work that lets go of the GIL (a GL draw through ctypes) runs beside it. When
+    this process has one CPU, ``fn`` runs in the caller's thread when it asks for the result
+    (after its own work: what llvmpipe was given meanwhile still rasterises beside it)."""
     global _beside
     if thread_count() <= 1:
-        done: Future[T] = Future()
-        done.set_result(fn())
-        return done
+        return _WhenAsked(fn)
     if _beside is None:
         _beside = ThreadPoolExecutor(1, thread_name_prefix="inkmesh-beside")
     return _beside.submit(fn)

@@ -22,6 +22,7 @@ import pytest
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
+from renderer.gl import raw
 from renderer.raster.passes import fill
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -48,7 +49,7 @@ class Recorder:
 def test_runs_cover_every_face_once_in_order(faces: int, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(fill.raw, "flush", lambda: None)
     vao = Recorder()
-    monkeypatch.setattr(fill.raw, "draw_indexed_triangles", vao.draw)
+    monkeypatch.setattr(raw, "draw_indexed_triangles", vao.draw)
     fill.draw_in_scenes(vao, faces)  # type: ignore[arg-type]
     starts = [first for first, _ in vao.calls]
     assert starts[0] == 0 and all(first % 3 == 0 and count % 3 == 0 and count > 0 for first, count in vao.calls)
