@@ -11,7 +11,6 @@ from numpy.typing import NDArray
 from api_schemas.lines import Lines, LineStyle, Smooth
 from renderer.camera import View
 from renderer.contours import light_contour, smooth_contour
-from renderer.features import crease_edges
 from renderer.prepared import PreparedMesh
 from renderer.segments import Segments
 from renderer.silhouettes import silhouette_edges
@@ -56,9 +55,9 @@ def line_sets(prepared: PreparedMesh, lines: Lines, view: View, light: NDArray[n
         out.append(LineSet("wireframe", lines.wireframe, features.edges, ("wireframe",)))
     if lines.crease.enabled:
         angle = lines.crease.angle
-        out.append(LineSet("crease", lines.crease, crease_edges(features, angle), ("crease", angle)))
+        out.append(LineSet("crease", lines.crease, prepared.crease_edges(angle), ("crease", angle)))
     if lines.boundary.enabled:
-        out.append(LineSet("boundary", lines.boundary, features.boundary_edges, ("boundary",)))
+        out.append(LineSet("boundary", lines.boundary, prepared.boundary_edges, ("boundary",)))
     if lines.material_boundary.enabled:
         out.append(LineSet("material_boundary", lines.material_boundary, prepared.material_boundary,
                            ("material_boundary",)))

@@ -10,7 +10,7 @@ from numpy.typing import NDArray
 from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
 from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 
-from renderer.features import MeshFeatures, compute_features, material_boundary_edges
+from renderer.features import MeshFeatures, compute_features, crease_edges, material_boundary_edges
 from renderer.intersections import intersection_segments
 from renderer.mesh import Mesh
 from renderer.segments import Segments
@@ -18,6 +18,8 @@ from renderer.silhouettes import FacingTest
 from renderer.smoothing import diffuse_normals
 from renderer.triangles import BLOCK
 from renderer.types import Edges, Points
+
+CREASE_ANGLES_KEPT = 4
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,6 +47,32 @@ class PreparedMesh:
             vertex = diffuse_normals(self.features, self.mesh.faces, smoothing)
             normals = self._smoothed[smoothing] = vertex[self.mesh.faces]
         return normals
+
+    def crease_edges(self, angle_deg: float) -> Edges:
+        """:func:`renderer.features.crease_edges` of ``angle_deg``, read-only, kept for the
+        last ``CREASE_ANGLES_KEPT`` angles (a styled PNG plans its frame twice, raster and
+        vector; a slider over the angle must not pile them up)."""
+        kept = self._creases
+        edges = kept.pop(angle_deg, None)
+        if edges is None:
+            edges = crease_edges(self.features, angle_deg)
+            edges.flags.writeable = False
+            while len(kept) >= CREASE_ANGLES_KEPT:
+                kept.pop(next(iter(kept)))
+        kept[angle_deg] = edges  # the most recent last
+        return edges
+
+    @cached_property
+    def _creases(self) -> dict[float, Edges]:
+        """The kept crease sets by angle, oldest first (a per-process cache, not a field)."""
+        return {}
+
+    @cached_property
+    def boundary_edges(self) -> Edges:
+        """:attr:`MeshFeatures.boundary_edges`, read-only, made once."""
+        edges = self.features.boundary_edges
+        edges.flags.writeable = False
+        return edges
 
     @staticmethod
     def build(mesh: Mesh) -> PreparedMesh:
