@@ -9,10 +9,11 @@ faces, nearly all of them behind front faces. As the fill does
 (:mod:`renderer.raster.passes.back_faces`), the pass draws the front faces first, then only
 the back faces a max-depth grid of what the front faces left says may show
 (``item_backs.geom``), or none at all where none can show (a closed, outward-wound surface
-seen from outside). Each pass is drawn in flushed runs, as the fill is, so that llvmpipe's
-threads rasterise one run while the calling thread bins the next. Each pixel then keeps the face one pass in face order keeps, but where a
-front and a back face tie exactly in depth: the first drawn wins a tie, and the front faces
-are now drawn first (``tests/renderer/gl/test_item_buffer.py`` counts those pixels).
+seen from outside). Each pixel then keeps the face one pass in face order keeps, but where a
+front and a back face tie in depth: the first drawn wins a tie, and the front faces are now
+drawn first (``tests/renderer/vector/test_item_backs.py`` checks that every changed pixel is
+such a tie). Each pass is drawn in flushed runs, as the fill is, so that llvmpipe's threads
+rasterise one run while the calling thread bins the next.
 """
 
 from __future__ import annotations
