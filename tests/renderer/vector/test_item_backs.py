@@ -15,16 +15,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import moderngl
 import numpy as np
 import pytest
+from item_reference import moderngl_items
 
 from api_schemas.request import RenderRequest
 from renderer import Renderer
 from renderer.camera import make_view, sphere_ahead
 from renderer.gl.item_buffer import RUN_FACES, BackFaces, ItemTarget
-from renderer.gl.shaders import uniform, write_matrix
-from renderer.gl.state import BASELINE, gl_state
+from renderer.gl.shaders import uniform
 from renderer.prepared import PreparedMesh
 
 SIZE = 512
@@ -136,11 +135,5 @@ def test_runs_draw_what_one_draw_does(renderer: Renderer, meshes_dir: Path) -> N
         target = renderer.items.get((SIZE, SIZE), lambda: ItemTarget(renderer.ctx, SIZE, SIZE))
         got = target.draw(program, gpu, view.mvp)
         assert uniform(program, "u_first").value == 0  # left as a plain draw expects it
-        with gl_state(target.ctx, target.fbo, BASELINE):  # the reference: moderngl's own draw
-            target.ctx.viewport = (0, 0, SIZE, SIZE)
-            target.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            write_matrix(program, "u_mvp", view.mvp)
-            gpu.surface_vao(program).render(moderngl.TRIANGLES)
-        data = target.fbo.read(components=1, dtype="u4", alignment=1)
-    want = np.frombuffer(data, dtype=np.uint32).reshape(SIZE, SIZE)[::-1]
+        want = moderngl_items(target, program, gpu, view.mvp)  # the reference: moderngl's own draw
     assert want.max() > 4 * RUN_FACES and np.array_equal(got, want)

@@ -10,15 +10,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-import moderngl
 import numpy as np
 import pytest
+from item_reference import moderngl_items
 
 from api_schemas.request import RenderRequest
 from renderer.camera import make_view, screen_box
 from renderer.gl.item_buffer import ItemTarget
-from renderer.gl.shaders import write_matrix
-from renderer.gl.state import BASELINE, gl_state
 from renderer.plan import plan_frame
 from renderer.vector import screen as screen_module
 from renderer.vector import threads
@@ -99,13 +97,7 @@ def test_item_buffer_drawn_without_the_gil_is_moderngls(renderer, meshes_dir) ->
         target = renderer.items.get((SIZE, SIZE), lambda: ItemTarget(renderer.ctx, SIZE, SIZE))
         box = screen_box(view, prepared.mesh.bounds, (SIZE, SIZE), margin=2)
         got = target.draw(program, gpu, view.mvp, box)
-        with gl_state(target.ctx, target.fbo, BASELINE):  # the reference: moderngl's own draw
-            target.ctx.viewport = (0, 0, SIZE, SIZE)
-            target.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
-            write_matrix(program, "u_mvp", view.mvp)
-            gpu.surface_vao(program).render(moderngl.TRIANGLES)
-        data = target.fbo.read(components=1, dtype="u4", alignment=1)
-    want = np.frombuffer(data, dtype=np.uint32).reshape(SIZE, SIZE)[::-1]
+        want = moderngl_items(target, program, gpu, view.mvp)  # the reference: moderngl's own draw
     assert np.count_nonzero(want) > 1000 and np.array_equal(got, want)
 
 
