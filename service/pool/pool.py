@@ -46,6 +46,7 @@ from service.pool.quarantine import Quarantine, fingerprint
 from service.pool.slots import Pending, Slot, describe_exit, error_of, log_fields
 from service.settings import Settings
 from service.store import shared_prepared
+from service.timeline import stamp
 
 log = logging.getLogger("inkmesh.pool")
 _MAX_BACKOFF_S = 30.0
@@ -115,6 +116,7 @@ class RenderPool:
         Raises the renderer's errors as the worker reported them, or :class:`Unavailable`,
         :class:`RenderTimeout`, :class:`WorkerCrashed`.
         """
+        stamp("pool.run")
         loop = asyncio.get_running_loop()
         retry = self.settings.retry_after_s
         bind(mesh_id=job.mesh_id)
@@ -143,6 +145,7 @@ class RenderPool:
         self._dispatch()
         try:
             reply = await pending.future
+            stamp("pool.resumed")
         except asyncio.CancelledError:
             self._withdraw(pending)
             raise
@@ -182,6 +185,7 @@ class RenderPool:
         slot.deadline = self._loop.call_later(deadline_s(self.settings, job), self._overrun, slot)
         try:
             slot.proc.send(job)
+            stamp("pool.sent")
         except OSError:
             pass  # the worker is gone: its reader reports the exit and this job fails there
         if pending.progress is not None:
@@ -190,6 +194,7 @@ class RenderPool:
     # -- events from workers (loop thread) -------------------------------------------------
 
     def _on_message(self, proc: WorkerProcess, message: object) -> None:
+        stamp("pool.message")
         slot = self._slot_of(proc)
         if slot is None:
             return

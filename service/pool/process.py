@@ -20,6 +20,7 @@ from multiprocessing.context import SpawnContext, SpawnProcess
 from service.pool import worker
 from service.pool.protocol import Cancel, Job, WorkerConfig
 from service.pool.reply_buffer import ReplyBuffer, ReplyBufferError
+from service.timeline import stamp
 
 log = logging.getLogger("inkmesh.pool")
 _REAP_TIMEOUT_S = 10.0
@@ -74,6 +75,7 @@ class WorkerProcess:
         while True:
             try:
                 message = self._conn.recv()
+                stamp("reader.recv")
             except (EOFError, OSError):
                 break
             except Exception:  # an unpicklable reply: treat the worker as broken
@@ -87,6 +89,7 @@ class WorkerProcess:
                     log.error("worker %d sent a reply its buffer does not hold: %s", self.config.index, exc)
                     self.kill()
                     break
+            stamp("reader.unpacked")
             self._post(self._on_message, message)
         self._process.join(_REAP_TIMEOUT_S)
         if self._process.exitcode is None:  # closed its pipe but does not exit

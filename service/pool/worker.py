@@ -49,6 +49,7 @@ from service.pool.reply_buffer import ReplyBuffer
 from service.pool.svg_size import estimate_svg_bytes
 from service.pool.warmup import warm_up
 from service.store.prepared import SharedMeshes
+from service.timeline import stamp
 
 log = logging.getLogger("inkmesh.worker")
 DEFAULT_CREASE_DEG = Crease().angle  # the angle MeshStats.crease_edges counts at
@@ -68,6 +69,7 @@ def main(conn: Connection, config: WorkerConfig, reply_buffer: ReplyBuffer | Non
     while True:
         try:
             job = conn.recv()
+            stamp("worker.recv")
         except (EOFError, OSError):
             break
         if job is None:
@@ -75,12 +77,15 @@ def main(conn: Connection, config: WorkerConfig, reply_buffer: ReplyBuffer | Non
         if isinstance(job, Cancel):  # came after its job had finished
             continue
         reply = worker.handle(job, progress=_reporter(conn, worker))
+        stamp("worker.handled")
         if reply_buffer is not None:
             reply_buffer.trim()  # the pool read the last reply before it sent this job
             reply = reply_buffer.pack(reply)
             if job.fault == "reply_crash" and config.fault_injection:
                 inject("crash")  # test-only: the body is in the buffer, its message never sent
+        stamp("worker.packed")
         conn.send(reply)
+        stamp("worker.sent")
         worker.after_reply()
         if worker.stopping:
             break
@@ -150,10 +155,13 @@ class Worker:
             if job.kind == "stats":
                 return Stats(mesh_stats(prepared), parsed, self.renderer.held())
             assert job.request is not None
+            stamp("worker.render")
             result = self.renderer.run(prepared, job.request, progress=self._frames(job, progress))
+            stamp("worker.rendered")
             renders = result.renders if isinstance(result, ViewsResult) else [result]
             self._check_svg([r.drawing for r in renders if r.drawing is not None])
             body, media_type = result.encode(level=self.config.png_level)
+            stamp("worker.encoded")
             return Rendered(body, media_type, self.renderer.info.renderer, parsed, self.renderer.held(),
                             result.headers)
         except InkmeshError as exc:

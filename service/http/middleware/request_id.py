@@ -24,6 +24,7 @@ from starlette.types import Message, Receive, Scope, Send
 from service.http.middleware.base import HttpMiddleware
 from service.http.problems import unexpected
 from service.logs import RequestContext, current
+from service.timeline import stamp
 
 HEADER = "X-Request-ID"
 _VALID = re.compile(r"[A-Za-z0-9._:-]{1,128}")
@@ -39,6 +40,7 @@ def accepted_id(value: str | None) -> str:
 
 class RequestId(HttpMiddleware):
     async def http(self, scope: Scope, receive: Receive, send: Send) -> None:
+        stamp("api.in")
         sent = None
         for name, value in scope["headers"]:
             if name == b"x-request-id":
@@ -54,7 +56,11 @@ class RequestId(HttpMiddleware):
             if message["type"] == "http.response.start":
                 status, response_started = int(message["status"]), True
                 MutableHeaders(scope=message)[HEADER] = context.request_id
+            elif message["type"] == "http.response.body":
+                stamp("api.body")
             await send(message)
+            if message["type"] == "http.response.body":
+                stamp("api.sent")
 
         try:
             await self.app(scope, receive, sending)
