@@ -15,7 +15,8 @@ reply buffer -> written to the pipe (``worker.sent``) -> the pool side reads it
 (``reader.recv``) -> body read back (``reader.unpacked``) -> the loop runs the message
 (``pool.message``) -> the route resumes (``pool.resumed``) -> response body to the server
 (``api.body``, ``api.sent``) -> the client has the whole response (``client.recv``).
-A stamp the tree does not make is left out of its table.
+Events are listed in the order of their median time; one that some request lacks (a
+worker's stamp after the client already had its answer) is left out.
 """
 
 from __future__ import annotations
@@ -31,10 +32,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 from bench.http_bench import CASES, MESHES, params, server  # noqa: E402
-
-ORDER = ["client.send", "api.in", "pool.run", "pool.sent", "worker.recv", "worker.render", "worker.rendered",
-         "worker.encoded", "worker.handled", "worker.packed", "worker.sent", "reader.recv", "reader.unpacked",
-         "pool.message", "pool.resumed", "api.body", "api.sent", "client.recv"]
 
 
 def now_ns() -> int:
@@ -63,7 +60,8 @@ def per_request(stamps: list[tuple[int, str]], windows: list[tuple[int, int]]) -
 
 
 def table(case: str, requests: list[dict[str, int]]) -> None:
-    present = [e for e in ORDER if all(e in r for r in requests)]
+    names = {e for r in requests for e in r if all(e in q for q in requests)}
+    present = sorted(names, key=lambda e: statistics.median(r[e] - r["client.send"] for r in requests))
     total = statistics.median((r["client.recv"] - r["client.send"]) / 1e6 for r in requests)
     print(f"\n{case}: median of {len(requests)} requests, total {total:.2f} ms\n")
     print("| hop | median ms |")
