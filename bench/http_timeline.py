@@ -6,7 +6,8 @@ Run as ``.venv/bin/python bench/http_timeline.py [--requests N] [--tree DIR]``. 
 ``CLOCK_MONOTONIC`` stamps at each hand-off to one file), uploads fandisk and the bunny,
 warms the worker, then sends ``N`` renders by id of each case one at a time, stamping the
 client's send and receive on the same clock. A request's stamps are the ones between its
-client stamps; per hop it prints the median gap over the requests (and the median total).
+client stamps; per span between two stamps (the hops grouped, :data:`SPANS`) it prints the
+median over the requests, then each stamp's median time after the client's send.
 
 Hops, in order: client -> API (``api.in``: the outermost middleware runs) -> route ->
 ``pool.run`` -> job pickled and written to the pipe (``pool.sent``) -> the worker's recv
@@ -15,8 +16,7 @@ reply buffer -> written to the pipe (``worker.sent``) -> the pool side reads it
 (``reader.recv``) -> body read back (``reader.unpacked``) -> the loop runs the message
 (``pool.message``) -> the route resumes (``pool.resumed``) -> response body to the server
 (``api.body``, ``api.sent``) -> the client has the whole response (``client.recv``).
-Events are listed in the order of their median time; one that some request lacks (a
-worker's stamp after the client already had its answer) is left out.
+A span whose stamps the tree does not make is left out.
 """
 
 from __future__ import annotations
@@ -59,16 +59,34 @@ def per_request(stamps: list[tuple[int, str]], windows: list[tuple[int, int]]) -
     return out
 
 
+SPANS = [  # (name, from, to): the hand-offs grouped, each a median of its own
+    ("client -> API: httpx, loopback, uvicorn h11, Starlette", "client.send", "api.in"),
+    ("API: middlewares, route, FastAPI dependencies, body, store, ETag", "api.in", "pool.run"),
+    ("job -> worker: dispatch, pickle, pipe, wake-up, unpickle", "pool.run", "worker.recv"),
+    ("worker: recv -> render", "worker.recv", "worker.render"),
+    ("worker: render", "worker.render", "worker.rendered"),
+    ("worker: PNG/SVG encode", "worker.rendered", "worker.encoded"),
+    ("worker: log, reply into the buffer", "worker.encoded", "worker.packed"),
+    ("reply -> loop: pipe, wake-up(s), unpickle, pread", "worker.packed", "pool.message"),
+    ("loop: reply -> route resumes", "pool.message", "pool.resumed"),
+    ("API: Response, middlewares' send", "pool.resumed", "api.body"),
+    ("API -> client: write, wake-up, httpx parse", "api.body", "client.recv"),
+    ("total", "client.send", "client.recv"),
+]
+
+
 def table(case: str, requests: list[dict[str, int]]) -> None:
-    names = {e for r in requests for e in r if all(e in q for q in requests)}
-    present = sorted(names, key=lambda e: statistics.median(r[e] - r["client.send"] for r in requests))
-    total = statistics.median((r["client.recv"] - r["client.send"]) / 1e6 for r in requests)
-    print(f"\n{case}: median of {len(requests)} requests, total {total:.2f} ms\n")
+    print(f"\n{case}: medians of {len(requests)} requests\n")
     print("| hop | median ms |")
     print("|---|---:|")
-    for a, b in zip(present, present[1:], strict=False):
-        gap = statistics.median((r[b] - r[a]) / 1e6 for r in requests)
-        print(f"| {a} → {b} | {gap:.3f} |")
+    for name, a, b in SPANS:
+        gaps = [(r[b] - r[a]) / 1e6 for r in requests if a in r and b in r]
+        if gaps:
+            print(f"| {name} | {statistics.median(gaps):.3f} |")
+    names = {e for r in requests for e in r if all(e in q for q in requests)}
+    order = sorted(names, key=lambda e: statistics.median(r[e] - r["client.send"] for r in requests))
+    print("\nevery stamp, median ms after the client's send: "
+          + ", ".join(f"{e} {statistics.median((r[e] - r['client.send']) / 1e6 for r in requests):.2f}" for e in order))
 
 
 def main() -> None:
