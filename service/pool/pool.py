@@ -187,7 +187,7 @@ class RenderPool:
             slot.proc.send(job)
             stamp("pool.sent")
         except OSError:
-            pass  # the worker is gone: the loop sees its pipe close, reports the exit, and this job fails there
+            pass  # the worker is gone: its reader reports the exit and this job fails there
         if pending.progress is not None:
             pending.progress(0, job.request.frames if job.request is not None else 1)
 

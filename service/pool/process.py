@@ -116,7 +116,7 @@ class WorkerProcess:
                     self._refused(exc)
                     break
             stamp("reader.unpacked")
-            self._handle(message)
+            self._on_message(self, message)
         if self._closing and not self._unpacking:
             self._close()
 
@@ -134,14 +134,8 @@ class WorkerProcess:
         if isinstance(result, Exception):
             self._refused(result)
         else:
-            self._handle(result)
+            self._on_message(self, result)
         self._deliver()
-
-    def _handle(self, message: object) -> None:
-        try:
-            self._on_message(self, message)
-        except Exception:  # a bug in the pool: the messages after this one still go through
-            log.exception("worker %d: handling its message failed", self.config.index)
 
     def _refused(self, exc: Exception) -> None:
         log.error("worker %d sent a reply its buffer does not hold: %s", self.config.index, exc)

@@ -4,10 +4,9 @@ The pipe pickles a reply: the image's bytes are copied into the pickle, through 
 in 200 KiB pieces (each a wake-up of the other side), out into a buffer and again into a
 ``bytes`` by the unpickler. Instead the worker writes the body it encoded into one
 ``memfd`` (``os.pwrite``: one copy) and sends only the small :class:`Rendered` message with
-``buffered = len(body)``; the pool takes the bytes out with one ``os.pread`` as it
-reads the message (on the event loop; a large body on a thread of its own, see
-:mod:`service.pool.process`). A worker handles one job at a time and gets the next only
-after its reply was read, so one file per worker suffices.
+``buffered = len(body)``; the pool's reader thread takes the bytes out with one
+``os.pread`` before the reply reaches the event loop. A worker handles one job at a time
+and gets the next only after its reply was read, so one file per worker suffices.
 
 The file has no name (``memfd_create``): nothing is left in ``/dev/shm`` whatever dies
 when, and its pages are freed when the worker and the pool have both closed it (the

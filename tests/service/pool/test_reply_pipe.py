@@ -16,7 +16,7 @@ from api_schemas.request import RenderRequest
 from renderer import Renderer
 from service.pool import process
 
-BIG_PNG: dict[str, object] = {"preset": "technical", "output": {"width": 2048, "height": 2048}}  # ~300 KB
+BIG_PNG = {"preset": "technical", "output": {"width": 2048, "height": 2048}}  # ~300 KB
 SOCKET_BUFFER = 212_992  # Linux's default net.core.wmem_max / rmem_max
 
 
@@ -62,7 +62,7 @@ def test_a_large_body_read_back_on_a_thread_arrives_whole(
     data = (meshes_dir / "fandisk.obj").read_bytes()
     want = expected(local, data, BIG_PNG)
     assert render_twice(server, data, BIG_PNG) == [want, want]
-    small: dict[str, object] = {"preset": "toon", "output": {"width": 64, "height": 48}}  # under the bound: on the loop
+    small = {"preset": "toon", "output": {"width": 64, "height": 48}}  # under the bound: on the loop
     assert render_twice(server, data, small) == [expected(local, data, small)] * 2
 
 
