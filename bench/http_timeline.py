@@ -33,6 +33,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 from bench.http_bench import CASES, MESHES, params, server  # noqa: E402
 
+ORDER = ["client.send", "api.in", "pool.run", "pool.sent", "worker.recv", "worker.render", "worker.rendered",
+         "worker.encoded", "worker.handled", "worker.packed", "worker.sent", "reader.recv", "reader.unpacked",
+         "pool.message", "pool.resumed", "api.body", "api.sent", "client.recv"]
+
 
 def now_ns() -> int:
     return time.clock_gettime_ns(time.CLOCK_MONOTONIC)

@@ -15,10 +15,8 @@ from __future__ import annotations
 
 import logging
 import os
-import pickle
 import resource
 import signal
-import struct
 import time
 from collections.abc import Callable
 from multiprocessing.connection import Connection
@@ -80,15 +78,11 @@ def main(conn: Connection, config: WorkerConfig, reply_buffer: ReplyBuffer | Non
             continue
         reply = worker.handle(job, progress=_reporter(conn, worker))
         stamp("worker.handled")
-        fault = job.fault if config.fault_injection else None  # test-only faults of the reply
-        if reply_buffer is not None and fault != "reply_pipe":  # reply_pipe: as if the buffer refused it
+        if reply_buffer is not None:
             reply_buffer.trim()  # the pool read the last reply before it sent this job
             reply = reply_buffer.pack(reply)
-            if fault == "reply_crash":
-                inject("crash")  # the body is in the buffer, its message never sent
-        if fault == "reply_cut":
-            _send_half(conn, reply)
-            inject("crash")  # half of the message is in the pipe
+            if job.fault == "reply_crash" and config.fault_injection:
+                inject("crash")  # test-only: the body is in the buffer, its message never sent
         stamp("worker.packed")
         conn.send(reply)
         stamp("worker.sent")
@@ -96,13 +90,6 @@ def main(conn: Connection, config: WorkerConfig, reply_buffer: ReplyBuffer | Non
         if worker.stopping:
             break
     worker.close()
-
-
-def _send_half(conn: Connection, reply: Reply) -> None:
-    """Test-only: the first half of ``reply``'s frame as ``Connection.send`` writes it."""
-    data = pickle.dumps(reply)
-    frame = struct.pack("!i", len(data)) + data
-    os.write(conn.fileno(), frame[:len(frame) // 2])
 
 
 class Cancelled(InkmeshError):
@@ -270,9 +257,7 @@ def mesh_stats(prepared: PreparedMesh) -> MeshStats:
 def inject(fault: str) -> None:
     """Test-only faults: ``crash`` (SIGSEGV), ``hang`` (never returns), ``sleep:S``
     (``frame_sleep:S``, S seconds after each view, is :meth:`Worker._frames`'s;
-    ``reply_crash``, SIGSEGV once the body is in the reply buffer, ``reply_cut``, SIGSEGV with
-    half of the reply's message in the pipe, and ``reply_pipe``, the body sent through the
-    pipe as when the buffer refuses it, are :func:`main`'s)."""
+    ``reply_crash``, SIGSEGV once the body is in the reply buffer, is :func:`main`'s)."""
     if fault == "crash":
         os.kill(os.getpid(), signal.SIGSEGV)
     elif fault == "hang":
