@@ -31,7 +31,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from tree_child import TreeChild
+from tree_child import TreeChild, interleaved
 
 ROOT = Path(__file__).resolve().parents[1]
 MESH = ROOT.parent / "shared" / "meshes" / "stanford-bunny.obj"
@@ -126,18 +126,7 @@ def main() -> None:
     trees = [TreeChild("this tree", ROOT, Path(__file__), ["--size", str(args.size)], {})]
     if args.baseline:
         trees.insert(0, TreeChild("baseline", args.baseline.resolve(), Path(__file__), ["--size", str(args.size)], {}))
-    for tree in trees:  # warm every case
-        for case in CASES:
-            tree.ask(case)
-    times: dict[tuple[str, str], list[list[float]]] = {(t.label, c): [] for t in trees for c in CASES}
-    for _ in range(args.rounds):
-        for case in CASES:
-            for tree in trees:
-                times[tree.label, case].append(tree.ask(case))
-    for tree in trees:
-        tree.close()
-    wall = {k: 1000 * statistics.median(v[0] for v in runs) for k, runs in times.items()}
-    cpu = {k: 1000 * statistics.median(v[1] for v in runs) for k, runs in times.items()}
+    wall, cpu = interleaved(trees, list(CASES), args.rounds)
     labels = [t.label for t in trees]
     print(f"{trees[0].ready['ready']}; bunny {args.size}x{args.size}, median of {args.rounds} rounds (ms)\n")
     print("| case | " + " | ".join(f"{label} wall | {label} CPU" for label in labels) + " |")

@@ -1,13 +1,16 @@
 """A bench's child process in a code tree of its own (this checkout, or a ``--baseline``):
 one JSON request a line on its stdin, one JSON reply a line on its stdout. Used by
-``mesh_growth.py`` and ``vector_bench.py`` to time two trees interleaved in one run."""
+``mesh_growth.py``, ``vector_bench.py``, ``styled_bench.py`` and ``render_bench.py`` to time
+two trees interleaved in one run; :func:`interleaved` is the rounds the vector and styled benches share."""
 
 from __future__ import annotations
 
 import json
 import os
+import statistics
 import subprocess
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -38,3 +41,23 @@ class TreeChild:
         assert self.proc.stdin is not None
         self.proc.stdin.close()
         self.proc.wait()
+
+
+def interleaved(trees: Sequence[TreeChild], cases: Sequence[str], rounds: int
+                ) -> tuple[dict[tuple[str, str], float], dict[tuple[str, str], float]]:
+    """Ask every tree for every case once (warm-up: loads, lazily computed features, shader
+    JIT), then ``rounds`` times, the trees taking turns per case; each reply is ``[wall s,
+    CPU s]``. Closes the trees. Returns the wall and CPU medians in ms per ``(label, case)``."""
+    for tree in trees:
+        for case in cases:
+            tree.ask(case)
+    times: dict[tuple[str, str], list[list[float]]] = {(t.label, c): [] for t in trees for c in cases}
+    for _ in range(rounds):
+        for case in cases:
+            for tree in trees:
+                times[tree.label, case].append(tree.ask(case))
+    for tree in trees:
+        tree.close()
+    wall = {key: 1000 * statistics.median(w for w, _ in runs) for key, runs in times.items()}
+    cpu = {key: 1000 * statistics.median(c for _, c in runs) for key, runs in times.items()}
+    return wall, cpu

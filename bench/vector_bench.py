@@ -26,13 +26,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from tree_child import TreeChild
+from tree_child import TreeChild, interleaved
 
 ROOT = Path(__file__).resolve().parents[1]
 MESHES = ROOT.parent / "shared" / "meshes"
@@ -106,18 +105,7 @@ def main() -> None:
     trees = [open_tree("this tree", ROOT, args.size, args.cache)]
     if args.baseline:
         trees.insert(0, open_tree("baseline", args.baseline.resolve(), args.size, args.cache))
-    for tree in trees:  # warm every case (loads, lazily computed features, JIT of shaders)
-        for case in cases:
-            tree.ask(case)
-    times: dict[tuple[str, str], list[list[float]]] = {(t.label, c): [] for t in trees for c in cases}
-    for _ in range(args.rounds):
-        for case in cases:
-            for tree in trees:
-                times[tree.label, case].append(tree.ask(case))
-    for tree in trees:
-        tree.close()
-    med = {key: 1000 * statistics.median(w for w, _ in v) for key, v in times.items()}
-    cpu = {key: 1000 * statistics.median(c for _, c in v) for key, v in times.items()}
+    med, cpu = interleaved(trees, cases, args.rounds)
     labels = [t.label for t in trees]
     print(f"{trees[0].ready['ready']}; {args.size}x{args.size}, median of {args.rounds} rounds (ms)\n")
     print("| case | " + " | ".join(f"{label} | {label} CPU" for label in labels) + " |")
